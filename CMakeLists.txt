@@ -1,0 +1,95 @@
+cmake_minimum_required(VERSION 3.16)
+project(toricut VERSION 0.1.0 LANGUAGES CXX)
+
+# One tree, two builds:
+#   native:     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build
+#   WebAssembly: npm run build   (emcmake cmake -S . -B build-wasm ...; see wasm/CMakeLists.txt)
+# The core is one static library per pipeline stage (core/<stage>/*.cpp), so a
+# stage and its tests build without the stages after it.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(TORICUT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+if(TORICUT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(EMSCRIPTEN)
+  # Never put /usr/include on em++'s include path (it would pull the host's libc
+  # headers): a build-local shim folder links just the header-only libraries.
+  set(TORICUT_SHIM ${CMAKE_BINARY_DIR}/include-shim)
+  file(MAKE_DIRECTORY ${TORICUT_SHIM})
+  foreach(pair "Eigen=/usr/include/eigen3/Eigen" "boost=/usr/include/boost"
+               "tiny_gltf.h=/usr/include/tiny_gltf.h" "nlohmann=/usr/include/nlohmann")
+    string(REPLACE "=" ";" kv ${pair})
+    list(GET kv 0 name)
+    list(GET kv 1 target)
+    if(NOT EXISTS ${TORICUT_SHIM}/${name})
+      file(CREATE_LINK ${target} ${TORICUT_SHIM}/${name} SYMBOLIC)
+    endif()
+  endforeach()
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
+  set(TORICUT_THIRD_PARTY_INCLUDES ${TORICUT_SHIM})
+else()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(Boost 1.74 REQUIRED)
+  set(TORICUT_THIRD_PARTY_INCLUDES /usr/include/eigen3 ${Boost_INCLUDE_DIRS})
+endif()
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+endif()
+
+# toricut_stage(NAME DEPS...) builds core/NAME/*.cpp as library tc_NAME.
+function(toricut_stage name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/${name}/*.cpp)
+  if(srcs)
+    add_library(tc_${name} STATIC ${srcs})
+    set(scope PUBLIC)
+  else()  # a stage with headers only (or not written yet)
+    add_library(tc_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(tc_${name} ${scope} ${CMAKE_CURRENT_SOURCE_DIR}/core)
+  target_include_directories(tc_${name} SYSTEM ${scope} ${TORICUT_THIRD_PARTY_INCLUDES})
+  foreach(dep ${ARGN})
+    target_link_libraries(tc_${name} ${scope} tc_${dep})
+  endforeach()
+endfunction()
+
+# The pipeline, in order (see README "Architecture").
+toricut_stage(mesh)
+toricut_stage(io mesh)
+toricut_stage(topology mesh io)
+toricut_stage(generate mesh)
+toricut_stage(curvature mesh)
+toricut_stage(geodesics mesh)
+toricut_stage(cycles mesh curvature)
+toricut_stage(classify mesh)
+toricut_stage(cut mesh)
+toricut_stage(verify mesh)
+toricut_stage(decompose mesh topology curvature geodesics cycles classify cut verify)
+toricut_stage(api mesh io topology generate decompose verify)
+
+add_library(toricut_core INTERFACE)
+target_link_libraries(toricut_core INTERFACE tc_api)
+
+if(EMSCRIPTEN)
+  add_subdirectory(wasm)
+else()
+  file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/cli/*.cpp)
+  add_executable(toricut ${cli_srcs})
+  target_link_libraries(toricut PRIVATE toricut_core)
+
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests/native)
+  endif()
+endif()

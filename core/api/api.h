@@ -1,0 +1,27 @@
+// The project's one entry layer, shared by the native CLI and the WASM binding
+// so both give byte-identical JSON. Every function returns a JSON document:
+// {"ok":true, ...} or {"ok":false,"code":"<code name>","message":"..."}.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace toricut {
+
+// Progress: stage name ("read", "diagnose", "curvature", "cycles", "classify",
+// "geodesics", "cuts", "verify") and a fraction in [0,1] within the stage.
+using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
+
+// Diagnosis report (README "info JSON schema"). options: {"weldTolerance": T}.
+std::string infoJson(const uint8_t* data, size_t size, const std::string& fileName, const std::string& optionsJson,
+                     bool allowExternalFiles = false);
+
+// Decomposition result (README "decompose JSON schema"). options:
+// {"alpha":1,"beta":0.5,"disjoint":false,"weldTolerance":0}.
+std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,
+                          const std::string& optionsJson, const ProgressFn& progress = {},
+                          bool allowExternalFiles = false);
+
+}  // namespace toricut

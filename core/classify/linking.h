@@ -1,0 +1,44 @@
+// Handle / tunnel classification by linking numbers (paper §4, after Dey, Fan,
+// Wang 2013): a cycle c is a tunnel iff lk(c+, z-) = 0 for every basis cycle z,
+// a handle iff lk(z+, c-) = 0 for every z, where c+ / c- are c pushed off the
+// surface outward / inward along the vertex normals.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/halfedges.h"
+#include "mesh/mesh.h"
+
+namespace toricut {
+
+using Polyline = std::vector<Vec3>;  // closed: the last point connects to the first
+
+// Gauss linking number of two closed polylines, exact for straight segments
+// (Klenin & Langowski 2000), not rounded. Disjoint bounding boxes give 0.
+double linkingNumber(const Polyline& a, const Polyline& b);
+
+// Push-offs of a closed vertex cycle along the given unit vertex normals, by a
+// small fraction of the shortest incident edge (validated so that the offset
+// copy does not cross the surface near the cycle).
+struct PushOffs {
+  Polyline outward, inward;
+};
+PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
+                 const std::vector<int32_t>& cycle);
+
+// L[i][j] = round(lk(c_i+, c_j-)) for the cycles given (vertex lists). Bounding
+// boxes prune far pairs. `maxRoundingError` receives the largest |lk - round(lk)|.
+std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
+                                                const std::vector<Vec3>& normals,
+                                                const std::vector<std::vector<int32_t>>& cycles,
+                                                double* maxRoundingError = nullptr);
+
+enum class CycleKind { Tunnel, Handle, Neither };
+// Tunnel: zero row; handle: zero column; else neither (cycles must form a basis).
+std::vector<CycleKind> classifyCycles(const std::vector<std::vector<int32_t>>& linking);
+
+// Integer rank of a small integer matrix (fraction-free elimination).
+int integerRank(const std::vector<std::vector<int64_t>>& m);
+
+}  // namespace toricut

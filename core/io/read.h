@@ -1,0 +1,48 @@
+// Mesh readers: OBJ, glTF 2.0 (.gltf / .glb, through tinygltf), PLY (ascii and
+// binary), STL (ascii and binary), OFF. All work from a byte buffer (the
+// browser has no files); readMeshFile adds side-car files for .gltf natively.
+//
+// Triangle order (every later result labels triangles in exactly this order):
+// faces in file order, each polygon fan-triangulated (v0,v1,v2), (v0,v2,v3), ...;
+// for glTF, the primitives of the default scene's nodes in depth-first node
+// order, meshes' primitives in order, strips and fans converted in order.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "mesh/status.h"
+
+namespace toricut {
+
+struct ReadOptions {
+  double weldTolerance = 0;         // 0 = exact weld by position; > 0: absolute distance (warns)
+  bool allowExternalFiles = false;  // glTF side-car .bin / URIs (only readMeshFile sets this)
+  size_t maxBytes = size_t(2) << 30;        // refuse larger inputs (TooLarge)
+  size_t maxTriangles = size_t(50) << 20;   // checked before allocating
+};
+
+struct ReadInfo {
+  std::string format;          // "obj", "gltf", "glb", "ply", "stl", "off"
+  int64_t fileVertices = 0;    // vertices as stored in the file (before welding)
+  int64_t fileFaces = 0;       // faces / polygons as stored
+  int64_t triangles = 0;       // after fan triangulation
+  int64_t mergedVertices = 0;  // vertices removed by welding
+  std::vector<std::string> warnings;
+};
+
+// Reads and welds. `mesh` receives the welded mesh: triangles in the documented
+// order, vertex ids compacted in order of first appearance in the file's vertex list.
+// Unreferenced file vertices are kept (the diagnosis reports them).
+Status readMesh(const uint8_t* data, size_t size, const std::string& fileName, const ReadOptions& options,
+                Mesh& mesh, ReadInfo& info);
+Status readMeshFile(const std::string& path, const ReadOptions& options, Mesh& mesh, ReadInfo& info);
+
+// Welding alone (used by readMesh). tolerance 0 = bit-identical positions (-0 == +0).
+// `remap[v]` = welded id of input vertex v.
+int64_t weldVertices(const Mesh& soup, double tolerance, Mesh& welded, std::vector<int32_t>* remap = nullptr);
+
+}  // namespace toricut
