@@ -1,0 +1,42 @@
+# The WebAssembly module (only under emcmake; the top CMakeLists adds this folder
+# when EMSCRIPTEN): one thin embind file over core/api and core/generate.
+#   emcmake cmake -S . -B build-wasm -DCMAKE_BUILD_TYPE=Release
+#   cmake --build build-wasm --target toricut_wasm
+# Output: build-wasm/wasm/toricut_core.js + toricut_core.wasm, an ES module whose
+# default export is the factory createToricutCore(moduleOverrides) -> Promise.
+
+add_executable(toricut_wasm binding.cpp)
+set_target_properties(toricut_wasm PROPERTIES OUTPUT_NAME toricut_core SUFFIX ".js")
+target_link_libraries(toricut_wasm PRIVATE toricut_core tc_generate)
+target_compile_definitions(toricut_wasm PRIVATE TORICUT_VERSION="${PROJECT_VERSION}")
+
+# decompose() is exported once core/api defines toricut::decomposeJson (written
+# after infoJson). The sources are scanned for the definition and listed as
+# configure dependencies, so adding it re-runs this check on the next build.
+file(GLOB api_srcs ${PROJECT_SOURCE_DIR}/core/api/*.cpp)
+set(has_decompose 0)
+foreach(src ${api_srcs})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${src})
+  file(READ ${src} text)
+  if(text MATCHES "std::string[ \t\r\n]+(toricut::)?decomposeJson[ \t\r\n]*\\(")
+    set(has_decompose 1)
+  endif()
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/api)
+target_compile_definitions(toricut_wasm PRIVATE TORICUT_HAS_DECOMPOSE_JSON=${has_decompose})
+message(STATUS "toricut_wasm: decompose() export ${has_decompose}")
+
+target_link_options(toricut_wasm PRIVATE
+  --bind
+  -fexceptions                 # the core reports std::bad_alloc as Status; catching needs it
+  -sMODULARIZE=1
+  -sEXPORT_ES6=1
+  # Not "node": with EXPORT_ES6 the node branch uses __dirname and breaks under
+  # Node's ESM loader. Node users pass {wasmBinary} (tests/node/load.mjs).
+  -sENVIRONMENT=web,worker
+  -sEXPORT_NAME=createToricutCore
+  -sALLOW_MEMORY_GROWTH=1
+  -sMAXIMUM_MEMORY=4GB
+  -sDYNAMIC_EXECUTION=0        # no eval / new Function: the page runs under a strict CSP
+  -sFILESYSTEM=0
+  $<$<CONFIG:Release>:-O3>)

@@ -1,0 +1,149 @@
+// The WebAssembly binding: a thin embind layer over core/api (the same JSON the
+// native CLI prints) and core/generate. Arrays are copied in and out, so a JS
+// caller never holds a view into the wasm heap (which dies when memory grows)
+// and never has to .delete() anything. Errors come back as values
+// ({ok:false, code, message}), never as thrown numbers.
+//
+//   info(bytes, fileName, optionsJson) -> JSON string        (toricut::infoJson)
+//   decompose(bytes, fileName, optionsJson, onProgress) -> JSON string
+//                                                             (toricut::decomposeJson)
+//   generate(kind, paramsJson) -> {ok, positions: Float64Array, triangles: Int32Array}
+//                                 | {ok:false, code, message}
+//   version() -> string
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <cstdint>
+#include <exception>
+#include <new>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "api/api.h"
+#include "generate/generate.h"
+#include "mesh/mesh.h"
+#include "mesh/status.h"
+
+namespace {
+
+using emscripten::val;
+
+std::string errorJson(toricut::Code code, const std::string& message) {
+  return nlohmann::ordered_json{{"ok", false}, {"code", toricut::codeName(code)}, {"message", message}}.dump();
+}
+
+val errorObject(toricut::Code code, const std::string& message) {
+  val result = val::object();
+  result.set("ok", false);
+  result.set("code", std::string(toricut::codeName(code)));
+  result.set("message", message);
+  return result;
+}
+
+// Copies a Uint8Array / ArrayBuffer / any ArrayBuffer view into `out`.
+bool copyBytes(const val& bytes, std::vector<uint8_t>& out) {
+  val uint8Array = val::global("Uint8Array");
+  val view = val::undefined();
+  if (bytes.instanceof(uint8Array)) {
+    view = bytes;
+  } else if (bytes.instanceof(val::global("ArrayBuffer"))) {
+    view = uint8Array.new_(bytes);
+  } else if (val::global("ArrayBuffer").call<bool>("isView", bytes)) {
+    view = uint8Array.new_(bytes["buffer"], bytes["byteOffset"], bytes["byteLength"]);
+  } else {
+    return false;
+  }
+  out.resize(view["length"].as<size_t>());
+  // No allocation between creating the heap view and filling it, so the view
+  // cannot be detached by memory growth.
+  val(emscripten::typed_memory_view(out.size(), out.data())).call<void>("set", view);
+  return true;
+}
+
+std::string info(const val& bytes, const std::string& fileName, const std::string& optionsJson) {
+  try {
+    std::vector<uint8_t> data;
+    if (!copyBytes(bytes, data)) {
+      return errorJson(toricut::Code::InvalidArgument, "info: bytes must be a Uint8Array or an ArrayBuffer");
+    }
+    return toricut::infoJson(data.data(), data.size(), fileName, optionsJson);
+  } catch (const std::bad_alloc&) {
+    return errorJson(toricut::Code::OutOfMemory, "info: out of memory");
+  } catch (const std::exception& e) {
+    return errorJson(toricut::Code::InvalidArgument, std::string("info: ") + e.what());
+  } catch (...) {  // anything else would reach JS as a bare number (a C++ exception pointer)
+    return errorJson(toricut::Code::InvalidArgument, "info: unexpected C++ exception");
+  }
+}
+
+#if TORICUT_HAS_DECOMPOSE_JSON
+std::string decompose(const val& bytes, const std::string& fileName, const std::string& optionsJson,
+                      const val& onProgress) {
+  try {
+    std::vector<uint8_t> data;
+    if (!copyBytes(bytes, data)) {
+      return errorJson(toricut::Code::InvalidArgument, "decompose: bytes must be a Uint8Array or an ArrayBuffer");
+    }
+    toricut::ProgressFn progress;
+    if (onProgress.typeOf().as<std::string>() == "function") {
+      progress = [&onProgress](const std::string& stage, double fraction) { onProgress(stage, fraction); };
+    }
+    return toricut::decomposeJson(data.data(), data.size(), fileName, optionsJson, progress);
+  } catch (const std::bad_alloc&) {
+    return errorJson(toricut::Code::OutOfMemory, "decompose: out of memory");
+  } catch (const std::exception& e) {
+    return errorJson(toricut::Code::InvalidArgument, std::string("decompose: ") + e.what());
+  } catch (...) {  // anything else would reach JS as a bare number (a C++ exception pointer)
+    return errorJson(toricut::Code::InvalidArgument, "decompose: unexpected C++ exception");
+  }
+}
+#endif
+
+// paramsJson: {"holes": 3, "resolution": 2, "noise": 0.1, ...}; "" means {}.
+val generate(const std::string& kind, const std::string& paramsJson) {
+  try {
+    toricut::GenerateParams params;
+    nlohmann::json json = nlohmann::json::parse(paramsJson.empty() ? std::string("{}") : paramsJson, nullptr, false);
+    if (json.is_discarded() || !json.is_object()) {
+      return errorObject(toricut::Code::InvalidArgument, "generate: paramsJson must be a JSON object");
+    }
+    for (const auto& [name, value] : json.items()) {  // nlohmann's object is a std::map: sorted, deterministic
+      if (!value.is_number()) {
+        return errorObject(toricut::Code::InvalidArgument, "generate: parameter \"" + name + "\" is not a number");
+      }
+      params.values.emplace_back(name, value.get<double>());
+    }
+    toricut::Mesh mesh;
+    toricut::Status status = toricut::generate(kind, params, mesh);
+    if (!status.ok()) return errorObject(status.code, status.message);
+    val result = val::object();
+    result.set("ok", true);
+    // slice() copies out of the heap: the returned arrays survive memory growth.
+    result.set("positions",
+               val(emscripten::typed_memory_view(mesh.positions.size(), mesh.positions.data())).call<val>("slice"));
+    result.set("triangles",
+               val(emscripten::typed_memory_view(mesh.triangles.size(), mesh.triangles.data())).call<val>("slice"));
+    return result;
+  } catch (const std::bad_alloc&) {
+    return errorObject(toricut::Code::OutOfMemory, "generate: out of memory");
+  } catch (const std::exception& e) {
+    return errorObject(toricut::Code::InvalidArgument, std::string("generate: ") + e.what());
+  } catch (...) {  // anything else would reach JS as a bare number (a C++ exception pointer)
+    return errorObject(toricut::Code::InvalidArgument, "generate: unexpected C++ exception");
+  }
+}
+
+std::string version() { return TORICUT_VERSION; }
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(toricut) {
+  emscripten::function("info", &info);
+#if TORICUT_HAS_DECOMPOSE_JSON
+  emscripten::function("decompose", &decompose);
+#endif
+  emscripten::function("generate", &generate);
+  emscripten::function("version", &version);
+}
