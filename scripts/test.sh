@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs every test:
+#   setup -> native build (build/) -> ctest -> WASM build (build-wasm/, copied to web/wasm/)
+#   -> node --test tests/node -> node --test tests/web (when it holds *.test.mjs)
+# Every step runs even after an earlier one failed (except the tests of a build
+# that failed); the exit code is non-zero if anything failed.
+# Usage: scripts/test.sh [--no-setup]      Overrides: see scripts/build.sh.
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+build=${TORICUT_BUILD_DIR:-build}
+export TORICUT_BUILD_DIR=$build
+jobs=${TORICUT_JOBS:-$(nproc)}
+runSetup=1
+for arg in "$@"; do
+  case "$arg" in
+    --no-setup) runSetup=0 ;;
+    *) echo "usage: $0 [--no-setup]" >&2; exit 2 ;;
+  esac
+done
+
+logs=$(mktemp -d)
+trap 'rm -rf "$logs"' EXIT
+failed=()
+recap=()
+passed=0; failedTests=0; skipped=0
+start=$SECONDS
+
+# step NAME COMMAND...: runs it, records the outcome and its duration.
+step() {
+  local name=$1; shift
+  local t0=$SECONDS
+  echo
+  echo "==== $name"
+  "$@"
+  local rc=$?
+  local took=$((SECONDS - t0))
+  if [ $rc -eq 0 ]; then recap+=("ok      $name (${took}s)"); else recap+=("FAILED  $name (${took}s, exit $rc)"); failed+=("$name"); fi
+  return $rc
+}
+
+runCtest() {
+  ctest --test-dir "$build" --output-on-failure -j"$jobs" 2>&1 | tee "$logs/ctest.log"
+  local rc=${PIPESTATUS[0]}
+  local line
+  line=$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$logs/ctest.log" | tail -1)
+  if [ -n "$line" ]; then
+    local failedN total
+    failedN=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<<"$line")
+    total=$(sed -E 's/.* failed out of ([0-9]+).*/\1/' <<<"$line")
+    passed=$((passed + total - failedN)); failedTests=$((failedTests + failedN))
+  fi
+  return $rc
+}
+
+# runNode LABEL DIR: node's test runner over DIR/*.test.mjs, counts added to the totals.
+runNode() {
+  local label=$1 dir=$2
+  node --test "$dir"/ 2>&1 | tee "$logs/$label.log"
+  local rc=${PIPESTATUS[0]}
+  local n
+  n=$(grep -E '^# pass [0-9]+' "$logs/$label.log" | tail -1 | awk '{print $3}'); passed=$((passed + ${n:-0}))
+  n=$(grep -E '^# fail [0-9]+' "$logs/$label.log" | tail -1 | awk '{print $3}'); failedTests=$((failedTests + ${n:-0}))
+  n=$(grep -E '^# cancelled [0-9]+' "$logs/$label.log" | tail -1 | awk '{print $3}'); failedTests=$((failedTests + ${n:-0}))
+  n=$(grep -E '^# skipped [0-9]+' "$logs/$label.log" | tail -1 | awk '{print $3}'); skipped=$((skipped + ${n:-0}))
+  return $rc
+}
+
+if [ $runSetup -eq 1 ]; then
+  step "setup" bash scripts/setup.sh || { echo "setup failed: cannot build or test" >&2; exit 1; }
+fi
+
+if step "native build" bash scripts/build.sh native; then
+  step "ctest" runCtest
+else
+  recap+=("SKIPPED ctest (native build failed)")
+fi
+
+if step "wasm build" bash scripts/build.sh wasm; then
+  step "node tests" runNode node tests/node
+else
+  recap+=("SKIPPED node tests (wasm build failed)")
+fi
+
+if compgen -G "tests/web/*.test.mjs" >/dev/null; then
+  step "web tests" runNode web tests/web
+else
+  recap+=("none    web tests (no tests/web/*.test.mjs yet)")
+fi
+
+echo
+echo "==== summary ($((SECONDS - start))s)"
+for line in "${recap[@]}"; do echo "  $line"; done
+[ -f "$logs/ctest.log" ] && grep -E '^[0-9]+% tests passed' "$logs/ctest.log" | sed 's/^/  ctest: /'
+for label in node web; do
+  if [ -f "$logs/$label.log" ]; then
+    echo "  node --test tests/$label: $(grep -E '^# (tests|pass|fail|skipped) ' "$logs/$label.log" | tr '\n' ' ')"
+  fi
+done
+echo "total: $passed passed, $failedTests failed, $skipped skipped"
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "FAILED: ${failed[*]}"
+  exit 1
+fi
+exit 0
