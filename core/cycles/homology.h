@@ -1,0 +1,46 @@
+// Z2 homology coordinates from a fixed reference tree-cotree (spec
+// algorithm.md §3.4, after Eppstein 2003): every edge gets a 2g-bit vector so
+// that the class of any cycle in H1(M; Z2) is the XOR over its edges. Used to
+// guarantee the independence the paper's Algorithm 1 (§4.2) only hopes for,
+// and to pick independent terminals (§5).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cycles/tree_cotree.h"
+
+namespace toricut {
+
+using Bits = std::vector<uint64_t>;
+
+class HomologyCoords {
+ public:
+  // Reference basis: unit-weight tree-cotree from the first non-virtual vertex.
+  HomologyCoords(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex);
+  int32_t rank() const { return rank_; }  // 2g
+  Bits coords(const Cycle& c) const;      // XOR over the loop's edges
+  Bits edgeCoords(int32_t e) const;
+
+ private:
+  const Mesh& mesh_;
+  const Halfedges& he_;
+  int32_t rank_ = 0, words_ = 0;
+  std::vector<uint64_t> bits_;  // words_ per edge
+};
+
+// Incremental GF(2) row echelon form: add() inserts a vector if it is not in
+// the span of the ones already inserted, and says whether it was.
+class Gf2Span {
+ public:
+  bool independent(const Bits& v) const;
+  bool add(const Bits& v);
+  int32_t size() const { return static_cast<int32_t>(rows_.size()); }
+
+ private:
+  Bits reduce(Bits v) const;
+  std::vector<Bits> rows_;
+  std::vector<int32_t> pivots_;
+};
+
+}  // namespace toricut

@@ -1,0 +1,265 @@
+#include "cycles/terminals.h"
+
+#include "mesh/cone.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+namespace toricut {
+
+namespace {
+
+// Span of real vectors (linking columns, small integers) by Gaussian elimination.
+class RealSpan {
+ public:
+  bool add(std::vector<double> v) {
+    for (size_t i = 0; i < rows_.size(); ++i) {
+      const double f = v[piv_[i]] / rows_[i][piv_[i]];
+      if (f != 0)
+        for (size_t k = 0; k < v.size(); ++k) v[k] -= f * rows_[i][k];
+    }
+    size_t best = 0;
+    for (size_t k = 1; k < v.size(); ++k)
+      if (std::fabs(v[k]) > std::fabs(v[best])) best = k;
+    if (v.empty() || std::fabs(v[best]) < 1e-6) return false;
+    rows_.push_back(std::move(v));
+    piv_.push_back(best);
+    return true;
+  }
+  bool wouldRaise(const std::vector<double>& v) const {
+    RealSpan copy = *this;
+    return copy.add(v);
+  }
+
+ private:
+  std::vector<std::vector<double>> rows_;
+  std::vector<size_t> piv_;
+};
+
+// Vertices within `radius` hops (through real vertices) of the marked ones.
+void growHops(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+              const Cycle& seeds, int radius, std::vector<int32_t>& hop) {
+  std::vector<int32_t> frontier;
+  for (int32_t v : seeds) {
+    hop[v] = 0;
+    frontier.push_back(v);
+  }
+  for (int r = 1; r <= radius; ++r) {
+    std::vector<int32_t> next;
+    for (int32_t v : frontier)
+      forEachOutgoing(he, v, [&](int32_t h) {
+        const int32_t w = headVertex(mesh, h);
+        if (virtualVertex[w] || hop[w] <= r) return;
+        hop[w] = r;
+        next.push_back(w);
+      });
+    frontier.swap(next);
+  }
+}
+
+struct Candidate {
+  Cycle cycle;
+  bool tunnel = false;
+  double length = 0;
+  std::vector<double> column;  // lk(b_i+, c-) over the basis
+};
+
+Candidate describe(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
+                   const std::vector<PushOffs>& basisPush, Cycle c) {
+  Candidate out;
+  const PushOffs p = pushOff(mesh, he, normals, c);
+  bool zeroRow = true;
+  for (const PushOffs& b : basisPush) {
+    out.column.push_back(std::round(linkingNumber(b.outward, p.inward)));
+    if (std::round(linkingNumber(p.outward, b.inward)) != 0) zeroRow = false;
+  }
+  out.tunnel = zeroRow;
+  out.length = cycleLength(mesh, c);
+  out.cycle = std::move(c);
+  return out;
+}
+
+// The surface minus the faces touching `blocked` vertices, with each boundary
+// loop coned, as its own mesh (ids mapped back through `origin`).
+struct Complement {
+  Mesh mesh;
+  Halfedges he;
+  std::vector<uint8_t> isVirtual;
+  std::vector<int32_t> origin;  // complement vertex -> surface vertex (-1: new apex)
+  int32_t genus = -1;
+  bool connected = false;
+};
+
+bool buildComplement(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                     const std::vector<uint8_t>& blocked, Complement& out) {
+  const int32_t nv = static_cast<int32_t>(mesh.numVertices());
+  const int32_t nf = static_cast<int32_t>(mesh.numTriangles());
+  std::vector<int32_t> map(nv, -1);
+  out = Complement{};
+  for (int32_t f = 0; f < nf; ++f) {
+    const int32_t* t = &mesh.triangles[3 * f];
+    if (blocked[t[0]] || blocked[t[1]] || blocked[t[2]]) continue;
+    for (int k = 0; k < 3; ++k) {
+      if (map[t[k]] < 0) {
+        map[t[k]] = static_cast<int32_t>(out.origin.size());
+        out.origin.push_back(t[k]);
+        const Vec3 p = mesh.position(t[k]);
+        out.mesh.positions.insert(out.mesh.positions.end(), p.begin(), p.end());
+        out.isVirtual.push_back(virtualVertex[t[k]]);
+      }
+      out.mesh.triangles.push_back(map[t[k]]);
+    }
+  }
+  if (out.mesh.triangles.empty()) return false;
+  if (!buildHalfedges(out.mesh, out.he).ok()) return false;
+  // The removed bands leave 2 boundary loops per chosen cycle: cone them.
+  if (!coneBoundaries(out.mesh, out.he, out.isVirtual).ok()) return false;
+  out.origin.resize(out.mesh.numVertices(), -1);
+  // Closed now: genus from Euler characteristic; connectivity by face BFS.
+  const int32_t F = static_cast<int32_t>(out.mesh.numTriangles());
+  const int32_t E = out.he.numEdges();
+  const int32_t V = static_cast<int32_t>(out.mesh.numVertices());
+  std::vector<uint8_t> reached(F, 0);
+  std::vector<int32_t> stack{0};
+  reached[0] = 1;
+  int32_t count = 0;
+  while (!stack.empty()) {
+    const int32_t f = stack.back();
+    stack.pop_back();
+    ++count;
+    for (int k = 0; k < 3; ++k) {
+      const int32_t t = out.he.twin[3 * f + k];
+      if (t >= 0 && !reached[faceOf(t)]) reached[faceOf(t)] = 1, stack.push_back(faceOf(t));
+    }
+  }
+  out.connected = count == F;
+  const int32_t chi = V - E + F;
+  if ((2 - chi) % 2) return false;
+  out.genus = (2 - chi) / 2;
+  return true;
+}
+
+}  // namespace
+
+Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                       const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
+                       int32_t genus, std::vector<Cycle>& terminals, TerminalStats& stats) {
+  terminals.clear();
+  stats = TerminalStats{};
+  const int32_t nv = static_cast<int32_t>(mesh.numVertices());
+  const int kSeparation = 3;  // hop distance between terminals
+
+  // Linking numbers are meaningful only if the classification's identities hold.
+  std::vector<std::vector<int64_t>> Lint;
+  for (const auto& row : basis.linking) Lint.emplace_back(row.begin(), row.end());
+  const bool embedded = basis.maxRoundingError < 0.1 && integerRank(Lint) == genus;
+
+  std::vector<PushOffs> basisPush;
+  for (const Cycle& b : basis.cycles) basisPush.push_back(pushOff(mesh, he, curvature.normal, b));
+
+  Gf2Span z2;
+  RealSpan columns;
+  std::vector<int32_t> hop(nv, 1 << 30);
+  auto admissible = [&](const Candidate& c, bool needColumn) {
+    for (int32_t v : c.cycle)
+      if (hop[v] < kSeparation) return false;
+    if (!z2.independent(coords.coords(c.cycle))) return false;
+    return !needColumn || !embedded || columns.wouldRaise(c.column);
+  };
+  auto accept = [&](const Candidate& c) {
+    z2.add(coords.coords(c.cycle));
+    columns.add(c.column);
+    growHops(mesh, he, virtualVertex, c.cycle, kSeparation - 1, hop);
+    terminals.push_back(c.cycle);
+    if (c.tunnel) ++stats.pureTunnels;
+  };
+
+  // 1. Greedy from the basis: pure tunnels first, then shorter.
+  std::vector<Candidate> cands;
+  for (size_t i = 0; i < basis.cycles.size(); ++i) {
+    Candidate c;
+    c.cycle = basis.cycles[i];
+    c.tunnel = basis.kinds[i] == CycleKind::Tunnel;
+    c.length = cycleLength(mesh, c.cycle);
+    for (size_t r = 0; r < basis.cycles.size(); ++r) c.column.push_back(basis.linking[r][i]);
+    cands.push_back(std::move(c));
+  }
+  auto byPreference = [](const Candidate& a, const Candidate& b) {
+    return a.tunnel != b.tunnel ? a.tunnel : a.length < b.length;
+  };
+  std::stable_sort(cands.begin(), cands.end(), byPreference);
+  for (const Candidate& c : cands)
+    if (static_cast<int32_t>(terminals.size()) < genus && admissible(c, true)) {
+      accept(c);
+      ++stats.fromBasis;
+    }
+
+  // 2. Batches from the coned complement of the chosen ones (spec §5.3).
+  const std::vector<double> wMin = directionWeights(mesh, he, curvature, curvature.dMin, 0.1);
+  while (static_cast<int32_t>(terminals.size()) < genus) {
+    ++stats.batches;
+    if (stats.batches > genus + 2) break;
+    const int32_t remaining = genus - static_cast<int32_t>(terminals.size());
+    Complement comp;
+    bool ok = false;
+    for (int radius : {kSeparation - 1, kSeparation - 2}) {
+      std::vector<uint8_t> blocked(nv, 0);
+      for (int32_t v = 0; v < nv; ++v) blocked[v] = hop[v] <= radius;
+      if (buildComplement(mesh, he, virtualVertex, blocked, comp) && comp.connected && comp.genus == remaining) {
+        ok = true;
+        break;
+      }
+    }
+    if (!ok)
+      return fail(Code::SplitFailed, "no room for terminal " + std::to_string(terminals.size() + 1) + " of " +
+                                         std::to_string(genus) + ": the complement of the chosen tunnels is too thin");
+    // Root: the real vertex farthest (in hops) from the chosen terminals.
+    int32_t root = -1, best = -1;
+    for (int32_t v = 0; v < static_cast<int32_t>(comp.origin.size()); ++v) {
+      const int32_t o = comp.origin[v];
+      if (o < 0 || comp.isVirtual[v]) continue;
+      const int32_t d = std::min(hop[o], 1 << 20);
+      if (d > best) best = d, root = v;
+    }
+    std::vector<double> w(comp.he.numEdges(), 1.0);
+    for (int32_t e = 0; e < comp.he.numEdges(); ++e) {
+      const int32_t a = comp.origin[edgeTail(comp.mesh, comp.he, e)], b = comp.origin[edgeHead(comp.mesh, comp.he, e)];
+      if (a < 0 || b < 0) continue;
+      const int32_t oe = findEdge(mesh, he, a, b);
+      if (oe >= 0) w[e] = wMin[oe];
+    }
+    TreeCotree tc(comp.mesh, comp.he, comp.isVirtual);
+    std::vector<Candidate> batch;
+    for (int32_t e : tc.run(w, root)) {
+      Cycle c = tc.generatorCycle(e);
+      bool real = true;
+      for (int32_t& v : c) {
+        v = comp.origin[v];
+        if (v < 0) real = false;
+      }
+      if (real) batch.push_back(describe(mesh, he, curvature.normal, basisPush, std::move(c)));
+    }
+    std::stable_sort(batch.begin(), batch.end(), byPreference);
+    int accepted = 0;
+    for (bool needColumn : {true, false}) {
+      for (const Candidate& c : batch)
+        if (static_cast<int32_t>(terminals.size()) < genus && admissible(c, needColumn)) {
+          accept(c);
+          ++accepted;
+          ++stats.extracted;
+        }
+      if (accepted) break;
+    }
+    if (!accepted)
+      return fail(Code::SplitFailed, "no admissible terminal cycle found in the complement (batch " +
+                                         std::to_string(stats.batches) + ")");
+  }
+  if (static_cast<int32_t>(terminals.size()) != genus)
+    return fail(Code::SplitFailed, "found " + std::to_string(terminals.size()) + " disjoint terminals for genus " +
+                                       std::to_string(genus));
+  return Status::success();
+}
+
+}  // namespace toricut

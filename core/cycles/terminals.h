@@ -1,0 +1,32 @@
+// The terminal system for the min-cuts (spec algorithm.md §5): g pairwise
+// disjoint (hop distance >= 3), Z2-independent, tunnel-like cycles. The paper
+// (§5.1) takes the faces around each tunnel as terminals, but tree-cotree
+// tunnels share vertices, which makes the max-flow infinite; disjointness plus
+// independence is exactly what makes every min-cut side a one-holed torus
+// (§5.1 of the spec). Pure tunnels are preferred (the torus is then "the
+// region around one hole"), then cycles whose linking column raises the rank
+// (tunnel-like), extracted batch by batch from the complement of the chosen ones.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cycles/fundamental_cycles.h"
+#include "mesh/status.h"
+
+namespace toricut {
+
+struct TerminalStats {
+  int fromBasis = 0;    // taken from Algorithm 1's basis
+  int extracted = 0;    // found in the complement of the chosen ones
+  int batches = 0;
+  int pureTunnels = 0;
+};
+
+// Fails (SplitFailed) when no admissible candidate exists: the mesh is too
+// coarse around some handle; the caller refines and retries.
+Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                       const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
+                       int32_t genus, std::vector<Cycle>& terminals, TerminalStats& stats);
+
+}  // namespace toricut

@@ -1,0 +1,291 @@
+#include "decompose/decompose.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <new>
+#include <string>
+#include <unordered_map>
+
+#include "classify/linking.h"
+#include "curvature/curvature.h"
+#include "cut/split.h"
+#include "cycles/fundamental_cycles.h"
+#include "cycles/homology.h"
+#include "cycles/terminals.h"
+#include "decompose/cut_pieces.h"
+#include "decompose/surface.h"
+#include "geodesics/heat.h"
+#include "topology/prepare.h"
+
+namespace toricut {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// 1->4 midpoint subdivision, positions linear (the geometry is unchanged).
+// The children of triangle t are 4t..4t+3, so labels map back to input triangles.
+Mesh refine(const Mesh& m) {
+  Mesh out;
+  out.positions = m.positions;
+  std::unordered_map<uint64_t, int32_t> mid;
+  auto midpoint = [&](int32_t a, int32_t b) {
+    const uint64_t key = (uint64_t(uint32_t(std::min(a, b))) << 32) | uint32_t(std::max(a, b));
+    auto it = mid.find(key);
+    if (it != mid.end()) return it->second;
+    const int32_t id = static_cast<int32_t>(out.positions.size() / 3);
+    const Vec3 p = 0.5 * (m.position(a) + m.position(b));
+    out.positions.insert(out.positions.end(), p.begin(), p.end());
+    mid.emplace(key, id);
+    return id;
+  };
+  out.triangles.reserve(m.triangles.size() * 4);
+  for (size_t t = 0; t < m.numTriangles(); ++t) {
+    const int32_t a = m.corner(t, 0), b = m.corner(t, 1), c = m.corner(t, 2);
+    const int32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    for (int32_t v : {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca}) out.triangles.push_back(v);
+  }
+  return out;
+}
+
+// Eq. (1) of the paper (§5.4), corrected (spec algorithm.md §6.1): a cost
+// density times length, w = (l/lbar)(1 + alpha(1 - dhat) + beta khat). The
+// paper's "+alpha*dist" would attract cuts to the tunnels; we want them in the
+// middle between tunnels and along concave creases (small khat).
+std::vector<double> capacities(const Surface& s, const Curvature& k, const std::vector<double>& dist,
+                               const DecomposeOptions& o) {
+  const int32_t ne = s.he.numEdges();
+  std::vector<double> len(ne), cap(ne);
+  double meanLen = 0, maxDist = 0;
+  for (int32_t e = 0; e < ne; ++e)
+    meanLen += (len[e] = norm(s.mesh.position(edgeHead(s.mesh, s.he, e)) - s.mesh.position(edgeTail(s.mesh, s.he, e))));
+  meanLen = ne ? meanLen / ne : 1;
+  if (!(meanLen > 0)) meanLen = 1;
+  for (size_t v = 0; v < dist.size(); ++v)
+    if (!s.isVirtual[v] && std::isfinite(dist[v])) maxDist = std::max(maxDist, dist[v]);
+  // Percentiles of k_min over real vertices: robust to noise, unlike min/max.
+  std::vector<double> km;
+  for (size_t v = 0; v < k.kMin.size(); ++v)
+    if (!s.isVirtual[v] && std::isfinite(k.kMin[v])) km.push_back(k.kMin[v]);
+  std::sort(km.begin(), km.end());
+  const double p5 = km.empty() ? 0 : km[km.size() * 5 / 100];
+  const double p95 = km.empty() ? 0 : km[std::min(km.size() - 1, km.size() * 95 / 100)];
+  auto khat = [&](int32_t v) {
+    if (s.isVirtual[v] || !(p95 > p5) || !std::isfinite(k.kMin[v])) return 0.5;
+    return std::clamp((k.kMin[v] - p5) / (p95 - p5), 0.0, 1.0);
+  };
+  auto dhat = [&](int32_t v) {
+    if (!(maxDist > 0) || !std::isfinite(dist[v])) return 0.5;
+    return std::clamp(dist[v] / maxDist, 0.0, 1.0);
+  };
+  for (int32_t e = 0; e < ne; ++e) {
+    const int32_t a = edgeTail(s.mesh, s.he, e), b = edgeHead(s.mesh, s.he, e);
+    const double d = 0.5 * (dhat(a) + dhat(b)), kk = 0.5 * (khat(a) + khat(b));
+    cap[e] = std::max(len[e] / meanLen, 1e-6) * (1 + o.alpha * (1 - d) + o.beta * kk);
+  }
+  return cap;
+}
+
+struct LevelOutcome {
+  bool needRefine = false;
+  std::string refineReason;
+};
+
+Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, DecomposeResult& r,
+                      const StageProgress& progress, LevelOutcome& outcome) {
+  auto report = [&](const char* stage, double f) {
+    if (progress) progress(stage, f);
+  };
+  const auto tStart = Clock::now();
+  report("prepare", 0);
+  PreparedMesh prep;
+  Status st = prepare(mesh, prep);
+  if (!st.ok()) return st;
+  r.labels.assign(mesh.numTriangles(), -2);
+  r.genus = 0;
+  for (const ComponentInfo& c : prep.components) r.genus += std::max(0, c.genus);
+  if (r.genus == 0)
+    return fail(Code::GenusZero, "the mesh has genus 0 (" + std::to_string(prep.components.size()) +
+                                     " component(s), each a sphere or disk): there are no tori to cut it into");
+  r.timings.pre += msSince(tStart);
+
+  auto toWelded = [&](const Surface& s, const Cycle& c) {
+    std::vector<int32_t> out;
+    for (int32_t v : c) out.push_back(prep.vertexOrigin[s.vertexOrigin[v]]);
+    return out;
+  };
+  int32_t nextLabel = 0;
+  const int32_t numComp = static_cast<int32_t>(prep.components.size());
+  for (int32_t ci = 0; ci < numComp; ++ci) {
+    const ComponentInfo& info = prep.components[ci];
+    DecomposedComponent dc;
+    dc.genus = info.genus;
+    dc.faces = info.numFaces;
+    dc.boundaryLoops = info.boundaryLoops;
+    auto frac = [&](double within) { return (ci + within) / numComp; };
+    if (info.genus <= 0) {
+      for (size_t f = 0; f < prep.mesh.numTriangles(); ++f)
+        if (prep.componentOf[f] == ci) r.labels[prep.inputTriangle[f]] = -1;
+      r.components.push_back(dc);
+      continue;
+    }
+    auto t0 = Clock::now();
+    Surface s;
+    if (!(st = buildSurface(prep, ci, s)).ok()) return st;
+    report("curvature", frac(0));
+    const Curvature k = computeCurvature(s.mesh, s.he, 1);
+    r.timings.pre += msSince(t0);
+
+    t0 = Clock::now();
+    report("cycles", frac(0.1));
+    const HomologyCoords coords(s.mesh, s.he, s.isVirtual);
+    if (coords.rank() != 2 * info.genus)
+      return fail(Code::SplitFailed, "component " + std::to_string(ci) + ": tree-cotree found " +
+                                         std::to_string(coords.rank()) + " generators for genus " +
+                                         std::to_string(info.genus));
+    CycleOptions co;
+    co.maxIterations = options.maxIterations;
+    const FundamentalCycles fc = computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, coords, co);
+    dc.iterations = fc.iterations;
+    dc.goodCycles = fc.goodCycles;
+    for (size_t i = 0; i < fc.cycles.size(); ++i) {
+      auto loop = toWelded(s, fc.cycles[i]);
+      switch (fc.kinds[i]) {
+        case CycleKind::Tunnel: ++dc.pureTunnels; r.tunnels.push_back(std::move(loop)); break;
+        case CycleKind::Handle: ++dc.pureHandles; r.handles.push_back(std::move(loop)); break;
+        case CycleKind::Neither: ++dc.neither; r.otherCycles.push_back(std::move(loop)); break;
+      }
+    }
+    report("classify", frac(0.3));
+    dc.firstLabel = nextLabel;
+    if (info.genus == 1) {
+      for (int32_t f = 0; f < s.realFaces; ++f) r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel;
+      nextLabel += 1;
+      r.timings.cycles += msSince(t0);
+      r.components.push_back(dc);
+      continue;
+    }
+    report("terminals", frac(0.35));
+    std::vector<Cycle> terminals;
+    TerminalStats ts;
+    st = selectTerminals(s.mesh, s.he, s.isVirtual, k, coords, fc, info.genus, terminals, ts);
+    dc.terminalsFromBasis = ts.fromBasis;
+    dc.terminalsExtracted = ts.extracted;
+    r.timings.cycles += msSince(t0);
+    if (!st.ok()) {
+      outcome = {true, "component " + std::to_string(ci) + ": " + st.message};
+      return st;
+    }
+
+    t0 = Clock::now();
+    report("geodesics", frac(0.5));
+    HeatGeodesics heat;
+    if (!(st = heat.build(s.mesh, s.he)).ok()) return st;
+    std::vector<int32_t> sources;
+    for (const Cycle& t : terminals) sources.insert(sources.end(), t.begin(), t.end());
+    const std::vector<double> dist = heat.distance(sources);
+
+    report("cuts", frac(0.6));
+    SplitInput in;
+    in.mesh = &s.mesh;
+    in.halfedges = &s.he;
+    in.capacity = capacities(s, k, dist, options);
+    in.uncuttable.assign(s.he.numEdges(), 0);
+    for (int32_t e = 0; e < s.he.numEdges(); ++e)
+      if (s.isVirtual[edgeTail(s.mesh, s.he, e)] || s.isVirtual[edgeHead(s.mesh, s.he, e)]) in.uncuttable[e] = 1;
+    in.terminals = terminals;
+    in.disjoint = options.disjoint;
+    SplitResult split;
+    st = splitIntoTori(in, split);
+    dc.maxFlows = split.stats.maxFlows;
+    dc.growthRounds = split.stats.growthRounds;
+    dc.retries = split.stats.retries;
+    r.timings.decomp += msSince(t0);
+    if (!st.ok()) {
+      outcome = {true, "component " + std::to_string(ci) + ": " + st.message};
+      return st;
+    }
+    for (const Cycle& t : terminals) r.terminals.push_back(toWelded(s, t));
+    for (int32_t f = 0; f < s.realFaces; ++f)
+      r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + split.faceLabel[f];
+    nextLabel += info.genus;
+    r.components.push_back(dc);
+  }
+  r.numParts = nextLabel;
+
+  // Cut pieces, read off the labels on the prepared (manifold) mesh.
+  Halfedges phe;
+  if ((st = buildHalfedges(prep.mesh, phe)).ok()) {
+    std::vector<int32_t> prepLabels(prep.mesh.numTriangles());
+    for (size_t f = 0; f < prepLabels.size(); ++f) prepLabels[f] = r.labels[prep.inputTriangle[f]];
+    for (CutPiece& p : cutPieces(prep.mesh, phe, prepLabels)) {
+      for (int32_t& v : p.vertices) v = prep.vertexOrigin[v];
+      r.cuts.push_back(std::move(p.vertices));
+      r.cutClosed.push_back(p.closed);
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace
+
+Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeResult& r,
+                 const StageProgress& progress) {
+  try {
+    const auto tStart = Clock::now();
+    r = DecomposeResult{};
+    r.options = options;
+    Mesh current = welded;
+    Status st;
+    for (int level = 0;; ++level) {
+      DecomposeResult attempt;
+      attempt.options = options;
+      attempt.timings = r.timings;
+      LevelOutcome outcome;
+      st = decomposeLevel(current, options, attempt, progress, outcome);
+      if (st.ok() || !outcome.needRefine || level >= options.maxRefinements) {
+        const auto warnings = r.warnings;
+        r = std::move(attempt);
+        r.warnings = warnings;
+        r.refinementLevels = level;
+        break;
+      }
+      r.timings = attempt.timings;
+      r.warnings.push_back("refined the mesh 1->4 (level " + std::to_string(level + 1) + "): " + outcome.refineReason);
+      current = refine(current);
+    }
+    r.mesh = std::move(current);
+    if (!st.ok()) {
+      r.timings.total = msSince(tStart);
+      return st;
+    }
+
+    const auto tVerify = Clock::now();
+    if (progress) progress("verify", 0);
+    std::vector<std::vector<int32_t>> cycles = r.tunnels;
+    cycles.insert(cycles.end(), r.handles.begin(), r.handles.end());
+    cycles.insert(cycles.end(), r.otherCycles.begin(), r.otherCycles.end());
+    CertificateInput ci;
+    ci.mesh = &r.mesh;
+    ci.labels = &r.labels;
+    ci.cuts = &r.cuts;
+    ci.cutsMayBeArcs = true;
+    ci.cycles = &cycles;
+    r.certificate = verifyDecomposition(ci);
+    for (const CertificatePart& p : r.certificate.partList)
+      r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
+    r.timings.verify = msSince(tVerify);
+    r.timings.total = msSince(tStart);
+    if (progress) progress("verify", 1);
+    if (!r.certificate.ok)
+      return fail(Code::VerifyFailed, "the certificate rejected the result: " +
+                                          (r.certificate.failures.empty() ? std::string("?") : r.certificate.failures[0]));
+    return Status::success();
+  } catch (const std::bad_alloc&) {
+    return fail(Code::OutOfMemory, "out of memory while decomposing");
+  }
+}
+
+}  // namespace toricut
