@@ -1,0 +1,132 @@
+#include "api/decompose_json.h"
+
+#include <new>
+#include <nlohmann/json.hpp>
+
+#include "api/api.h"
+
+namespace toricut {
+
+using nlohmann::json;
+
+std::string errorJson(const Status& s) {
+  return json{{"ok", false}, {"code", codeName(s.code)}, {"message", s.message}}.dump();
+}
+
+Status parseDecomposeOptions(const std::string& text, DecomposeRequest& out) {
+  out = DecomposeRequest{};
+  if (text.empty()) return Status::success();
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return fail(Code::InvalidArgument, "options are not a JSON object: " + text);
+  for (const auto& [key, value] : j.items()) {
+    const bool number = value.is_number();
+    if (key == "alpha" && number) out.options.alpha = value.get<double>();
+    else if (key == "beta" && number) out.options.beta = value.get<double>();
+    else if (key == "weldTolerance" && number) out.weldTolerance = value.get<double>();
+    else if (key == "maxIterations" && value.is_number_integer()) out.options.maxIterations = value.get<int>();
+    else if (key == "disjoint" && value.is_boolean()) out.options.disjoint = value.get<bool>();
+    else return fail(Code::InvalidArgument, "unknown option or wrong type: \"" + key + "\"");
+  }
+  if (!(out.options.alpha >= 0) || !(out.options.beta >= 0) || !(out.weldTolerance >= 0))
+    return fail(Code::InvalidArgument, "alpha, beta and weldTolerance must be >= 0");
+  if (out.options.maxIterations < 1 || out.options.maxIterations > 10000)
+    return fail(Code::InvalidArgument, "maxIterations must be in 1..10000");
+  return Status::success();
+}
+
+namespace {
+json points(const Mesh& m, const std::vector<std::vector<int32_t>>& loops) {
+  json out = json::array();
+  for (const auto& loop : loops) {
+    json pts = json::array();
+    for (int32_t v : loop) pts.push_back({m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]});
+    out.push_back(std::move(pts));
+  }
+  return out;
+}
+}  // namespace
+
+std::string resultToJson(const Status& status, const DecomposeResult& r, const ReadInfo& info,
+                         const DecomposeRequest& request) {
+  json j;
+  j["ok"] = status.ok();
+  if (!status.ok()) {
+    j["code"] = codeName(status.code);
+    j["message"] = status.message;
+  }
+  j["input"] = {{"format", info.format}, {"fileVertices", info.fileVertices}, {"fileFaces", info.fileFaces},
+                {"triangles", info.triangles}, {"mergedVertices", info.mergedVertices}};
+  j["genus"] = r.genus;
+  j["numParts"] = r.numParts;
+  j["labels"] = r.labels;
+  json parts = json::array();
+  for (const DecomposedPart& p : r.parts)
+    parts.push_back({{"label", p.label}, {"component", p.component}, {"faces", p.faces}, {"area", p.area},
+                     {"genus", p.genus}, {"boundaryLoops", p.boundaryLoops}});
+  j["parts"] = std::move(parts);
+  json comps = json::array();
+  for (const DecomposedComponent& c : r.components)
+    comps.push_back({{"genus", c.genus}, {"faces", c.faces}, {"boundaryLoops", c.boundaryLoops},
+                     {"firstLabel", c.firstLabel}, {"pureTunnels", c.pureTunnels}, {"pureHandles", c.pureHandles},
+                     {"neither", c.neither}, {"iterations", c.iterations}, {"goodCycles", c.goodCycles},
+                     {"terminalsFromBasis", c.terminalsFromBasis}, {"terminalsExtracted", c.terminalsExtracted},
+                     {"maxFlows", c.maxFlows}, {"growthRounds", c.growthRounds}, {"retries", c.retries}});
+  j["components"] = std::move(comps);
+  j["cuts"] = points(r.mesh, r.cuts);
+  j["cutVertices"] = r.cuts;
+  j["cutsClosed"] = r.cutClosed;
+  j["tunnels"] = points(r.mesh, r.tunnels);
+  j["tunnelVertices"] = r.tunnels;
+  j["handles"] = points(r.mesh, r.handles);
+  j["handleVertices"] = r.handles;
+  j["otherCycles"] = points(r.mesh, r.otherCycles);
+  j["otherCycleVertices"] = r.otherCycles;
+  j["terminals"] = points(r.mesh, r.terminals);
+  j["terminalVertices"] = r.terminals;
+  const Certificate& c = r.certificate;
+  json cparts = json::array();
+  for (const CertificatePart& p : c.partList)
+    cparts.push_back({{"label", p.label}, {"component", p.component}, {"faces", p.faces}, {"euler", p.euler},
+                      {"boundaryLoops", p.boundaryLoops}, {"genus", p.genus}, {"connected", p.connected}});
+  j["certificate"] = {{"ok", c.ok}, {"inputGenus", c.inputGenus}, {"parts", c.parts}, {"cutsClosed", c.cutsClosed},
+                      {"cyclesIndependent", c.cyclesIndependent}, {"cycleRank", c.cycleRank},
+                      {"failures", c.failures}, {"partList", std::move(cparts)}};
+  j["timings"] = {{"pre", r.timings.pre}, {"cycles", r.timings.cycles}, {"decomp", r.timings.decomp},
+                  {"verify", r.timings.verify}, {"total", r.timings.total}};
+  j["options"] = {{"alpha", request.options.alpha}, {"beta", request.options.beta},
+                  {"disjoint", request.options.disjoint}, {"weldTolerance", request.weldTolerance},
+                  {"maxIterations", request.options.maxIterations}};
+  j["refined"] = r.refinementLevels > 0;
+  j["refinementLevels"] = r.refinementLevels;
+  if (r.refinementLevels > 0) j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}};
+  j["warnings"] = r.warnings;
+  return j.dump();
+}
+
+std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,
+                          const std::string& optionsJson, const ProgressFn& progress, bool allowExternalFiles) {
+  try {
+    DecomposeRequest request;
+    Status st = parseDecomposeOptions(optionsJson, request);
+    if (!st.ok()) return errorJson(st);
+    if (progress) progress("read", 0);
+    ReadOptions ro;
+    ro.weldTolerance = request.weldTolerance;
+    ro.allowExternalFiles = allowExternalFiles;
+    Mesh mesh;
+    ReadInfo info;
+    st = readMesh(data, size, fileName, ro, mesh, info);
+    if (!st.ok()) return errorJson(st);
+    if (progress) progress("read", 1);
+    DecomposeResult result;
+    st = decompose(mesh, request.options, result, progress);
+    if (!st.ok() && st.code != Code::VerifyFailed) return errorJson(st);
+    return resultToJson(st, result, info, request);
+  } catch (const std::bad_alloc&) {
+    return errorJson(fail(Code::OutOfMemory, "out of memory"));
+  } catch (const std::exception& e) {
+    return errorJson(fail(Code::InvalidArgument, e.what()));
+  }
+}
+
+}  // namespace toricut

@@ -1,0 +1,28 @@
+// JSON for the decomposition (README "decompose JSON schema"), shared by the
+// CLI and the WASM binding so both print the same document.
+#pragma once
+
+#include <string>
+
+#include "decompose/decompose.h"
+#include "io/read.h"
+#include "mesh/status.h"
+
+namespace toricut {
+
+struct DecomposeRequest {
+  DecomposeOptions options;
+  double weldTolerance = 0;
+};
+
+// Parses {"alpha","beta","disjoint","weldTolerance","maxIterations"}; unknown keys are errors.
+Status parseDecomposeOptions(const std::string& json, DecomposeRequest& out);
+
+// {"ok":true, ...}. `status` is the decompose() status: for VerifyFailed the
+// document is {"ok":false, "code", "message", "certificate", ...} with the result.
+std::string resultToJson(const Status& status, const DecomposeResult& result, const ReadInfo& info,
+                         const DecomposeRequest& request);
+
+std::string errorJson(const Status& status);
+
+}  // namespace toricut

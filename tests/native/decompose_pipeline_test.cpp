@@ -1,0 +1,153 @@
+// End-to-end: every procedural mesh of known genus g decomposes into g parts,
+// each of genus 1 counted independently here from the part's own faces.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "decompose/decompose.h"
+#include "generate/generate.h"
+#include "support/fixtures.h"
+
+using namespace toricut;
+
+namespace {
+
+// Independent count: the faces of one label as their own surface, cut open at
+// vertices where the part touches itself (one vertex copy per fan).
+struct Count {
+  int components = 0, genus = 0, boundary = 0;
+};
+
+Count countPart(const Mesh& m, const std::vector<int32_t>& labels, int32_t label) {
+  std::map<std::pair<int, int>, std::vector<int>> edgeFaces;
+  std::vector<int> faces;
+  for (size_t f = 0; f < m.numTriangles(); ++f)
+    if (labels[f] == label) {
+      faces.push_back(static_cast<int>(f));
+      for (int k = 0; k < 3; ++k) {
+        int a = m.corner(f, k), b = m.corner(f, (k + 1) % 3);
+        edgeFaces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(f));
+      }
+    }
+  // union-find over face corners (f,k) merged across interior edges -> wedges
+  std::map<std::pair<int, int>, std::pair<int, int>> parent;
+  std::function<std::pair<int, int>(std::pair<int, int>)> find = [&](std::pair<int, int> x) {
+    auto it = parent.find(x);
+    if (it == parent.end() || it->second == x) return x;
+    return it->second = find(it->second);
+  };
+  auto unite = [&](std::pair<int, int> a, std::pair<int, int> b) { parent[find(a)] = find(b); };
+  std::map<int, int> faceComp;
+  std::function<int(int)> findF = [&](int x) { return faceComp[x] == x ? x : faceComp[x] = findF(faceComp[x]); };
+  for (int f : faces) faceComp[f] = f;
+  auto cornerOf = [&](int f, int v) {
+    for (int k = 0; k < 3; ++k)
+      if (m.corner(f, k) == v) return std::make_pair(f, k);
+    return std::make_pair(-1, -1);
+  };
+  int boundaryEdges = 0;
+  for (auto& [e, fs] : edgeFaces) {
+    if (fs.size() == 2) {
+      unite(cornerOf(fs[0], e.first), cornerOf(fs[1], e.first));
+      unite(cornerOf(fs[0], e.second), cornerOf(fs[1], e.second));
+      faceComp[findF(fs[0])] = findF(fs[1]);
+    } else {
+      ++boundaryEdges;
+    }
+  }
+  std::set<std::pair<int, int>> wedges;
+  for (int f : faces)
+    for (int k = 0; k < 3; ++k) wedges.insert(find({f, k}));
+  std::set<int> comps;
+  for (int f : faces) comps.insert(findF(f));
+  // boundary loops: boundary halfedges chained wedge -> wedge
+  std::map<std::pair<int, int>, std::pair<int, int>> nextW;
+  for (int f : faces)
+    for (int k = 0; k < 3; ++k) {
+      int a = m.corner(f, k), b = m.corner(f, (k + 1) % 3);
+      if (edgeFaces[{std::min(a, b), std::max(a, b)}].size() == 1) nextW[find({f, k})] = find({f, (k + 1) % 3});
+    }
+  std::set<std::pair<int, int>> seen;
+  int loops = 0;
+  for (auto& [w, n] : nextW) {
+    if (seen.count(w)) continue;
+    ++loops;
+    for (auto x = w; !seen.count(x); x = nextW[x]) seen.insert(x);
+  }
+  Count c;
+  c.components = static_cast<int>(comps.size());
+  c.boundary = loops;
+  const int chi = static_cast<int>(wedges.size()) - static_cast<int>(edgeFaces.size()) + static_cast<int>(faces.size());
+  c.genus = (2 * c.components - chi - loops) / 2;
+  return c;
+}
+
+void expectTori(const Mesh& input, int genus, const DecomposeOptions& options = {}) {
+  DecomposeResult r;
+  const Status s = decompose(input, options, r);
+  ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+  EXPECT_TRUE(r.certificate.ok);
+  EXPECT_EQ(r.genus, genus);
+  ASSERT_EQ(r.numParts, genus);
+  ASSERT_EQ(r.labels.size(), r.mesh.numTriangles());
+  for (int32_t l = 0; l < genus; ++l) {
+    const Count c = countPart(r.mesh, r.labels, l);
+    EXPECT_EQ(c.components, 1) << "part " << l;
+    EXPECT_EQ(c.genus, 1) << "part " << l;
+  }
+  for (int32_t l : r.labels) EXPECT_TRUE(l >= 0 && l < genus);
+}
+
+}  // namespace
+
+TEST(DecomposePipeline, TorusIsOnePart) { expectTori(makeTorus(), 1); }
+TEST(DecomposePipeline, TwoHolePlateGivesTwoTori) { expectTori(makeHolePlate(2), 2); }
+TEST(DecomposePipeline, ThreeHolePlateGivesThreeTori) { expectTori(makeHolePlate(3), 3); }
+TEST(DecomposePipeline, EightHolePlateGivesEightTori) { expectTori(makeHolePlate(8), 8); }
+TEST(DecomposePipeline, TorusChainGivesOneTorusPerLink) { expectTori(makeTorusChain(4), 4); }
+TEST(DecomposePipeline, DumbbellGivesTwoTori) { expectTori(makeDumbbell(), 2); }
+TEST(DecomposePipeline, LinkedRingsGiveTwoTori) { expectTori(makeLinkedRings(), 2); }
+TEST(DecomposePipeline, TrefoilTubeIsOnePart) { expectTori(makeTrefoil(), 1); }
+TEST(DecomposePipeline, TwoByTwoGridGivesFourTori) { expectTori(makeGridPlate(2, 2, 4, 2), 4); }
+TEST(DecomposePipeline, NoisyFiveHolePlateGivesFiveTori) { expectTori(addNoise(makeHolePlate(5), 0.05), 5); }
+TEST(DecomposePipeline, GenusSixtyFourGridGivesSixtyFourTori) { expectTori(makeGridPlate(8, 8, 3, 1), 64); }
+TEST(DecomposePipeline, DisjointModeStillGivesTori) {
+  DecomposeOptions o;
+  o.disjoint = true;
+  expectTori(makeHolePlate(4), 4, o);
+}
+
+TEST(DecomposePipeline, SphereIsRejectedAsGenusZero) {
+  // An octahedron.
+  Mesh m;
+  m.positions = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
+  m.triangles = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+  DecomposeResult r;
+  EXPECT_EQ(decompose(m, {}, r).code, Code::GenusZero);
+}
+
+TEST(DecomposePipeline, InputIsNotModifiedAndResultIsDeterministic) {
+  const Mesh m = makeHolePlate(3);
+  const Mesh copy = m;
+  DecomposeResult a, b;
+  ASSERT_TRUE(decompose(m, {}, a).ok());
+  ASSERT_TRUE(decompose(m, {}, b).ok());
+  EXPECT_EQ(m.positions, copy.positions);
+  EXPECT_EQ(m.triangles, copy.triangles);
+  EXPECT_EQ(a.labels, b.labels);
+}
+
+TEST(DecomposePipeline, DumbbellCutLiesOnTheSymmetryPlane) {
+  // Paper Fig. 11: two equal tori joined by a tube, mirror-symmetric about x = 0.
+  const Mesh m = makeDumbbell();
+  DecomposeResult r;
+  ASSERT_TRUE(decompose(m, {}, r).ok());
+  ASSERT_EQ(r.cuts.size(), 1u);
+  double lo = 1e300, hi = -1e300;
+  for (size_t v = 0; v < m.numVertices(); ++v) lo = std::min(lo, m.positions[3 * v]), hi = std::max(hi, m.positions[3 * v]);
+  double meanX = 0;
+  for (int32_t v : r.cuts[0]) meanX += r.mesh.positions[3 * v];
+  meanX /= r.cuts[0].size();
+  EXPECT_LT(std::abs(meanX), 0.02 * (hi - lo)) << "cut centre x = " << meanX;
+}

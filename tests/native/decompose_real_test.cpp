@@ -1,0 +1,55 @@
+// Real meshes shipped by Debian's libcgal-demo: every one of genus g >= 1 is
+// decomposed into g certified parts of genus 1.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "decompose/decompose.h"
+#include "io/read.h"
+#include "support/fixtures.h"
+
+using namespace toricut;
+
+namespace {
+
+struct RealCase {
+  const char* file;
+  int genus;
+};
+
+class RealMesh : public ::testing::TestWithParam<RealCase> {};
+
+TEST_P(RealMesh, EveryPartHasGenusOneAndTheCertificateHolds) {
+  const std::string path = testing::cgalMesh(GetParam().file);
+  TORICUT_REQUIRE_CGAL(path);
+  Mesh mesh;
+  ReadInfo info;
+  ASSERT_TRUE(readMeshFile(path, {}, mesh, info).ok());
+  DecomposeResult r;
+  const Status s = decompose(mesh, {}, r);
+  ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+  EXPECT_EQ(r.genus, GetParam().genus);
+  EXPECT_EQ(r.numParts, GetParam().genus);
+  ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
+  for (const CertificatePart& p : r.certificate.partList) {
+    EXPECT_EQ(p.genus, 1) << "part " << p.label;
+    EXPECT_TRUE(p.connected) << "part " << p.label;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cgal, RealMesh,
+    ::testing::Values(RealCase{"eight.off", 2}, RealCase{"3torus.off", 3}, RealCase{"double-torus-example.off", 2},
+                      RealCase{"double-torus-3-holes.off", 2}, RealCase{"joint.off", 2}, RealCase{"helmet.off", 3},
+                      RealCase{"anchor.off", 4}, RealCase{"femur.off", 2}, RealCase{"elephant.off", 3},
+                      RealCase{"couplingdown.off", 9}, RealCase{"turbine.off", 11}, RealCase{"knot2.off", 2},
+                      RealCase{"refined_elephant.off", 3}, RealCase{"cheese.off", 133}),
+    [](const ::testing::TestParamInfo<RealCase>& i) {
+      std::string n = i.param.file;
+      n = n.substr(0, n.find('.'));
+      for (char& c : n)
+        if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
+
+}  // namespace
