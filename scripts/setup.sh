@@ -9,8 +9,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
+# chromium's recommended fonts and Mesa are listed explicitly (installed here with
+# --no-install-recommends): the browser tests render text and WebGL headless.
 packages=(cmake g++ make emscripten libeigen3-dev libboost-graph-dev libtinygltf-dev nlohmann-json3-dev
-          libgtest-dev chromium)
+          libgtest-dev chromium fonts-liberation libgl1-mesa-dri)
 # Node.js and npm: this machine kind ships them (NodeSource build, npm bundled);
 # fall back to Debian's only when a command is missing.
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
