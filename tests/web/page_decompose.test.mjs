@@ -1,0 +1,100 @@
+// A user drops a genus-3 mesh: three coloured, verified tori with their loops,
+// a legend with hide / isolate, and exports (GLB with one node per torus that
+// three's GLTFLoader reads back in Node, JSON with labels and the input hash, PNG).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { createHash } from 'node:crypto';
+import { readFile } from 'node:fs/promises';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { createToricut } from '../../web/toricut.js';
+import { coloursInCanvas, dropFile, foreignRequests, openPage, waitIdle } from './support/harness.mjs';
+import { meshToOffText } from './support/meshes.mjs';
+
+let session;
+let plateOff;
+before(async () => {
+  const tc = await createToricut();
+  plateOff = Buffer.from(meshToOffText(await tc.generate('plate', { holes: 3 })));
+  session = await openPage();
+});
+after(async () => { if (session) await session.close(); });
+
+async function download(page, selector) {
+  const [file] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  return { name: file.suggestedFilename(), bytes: await readFile(await file.path()) };
+}
+
+test('DroppedGenusThreeMeshShowsThreeVerifiedColouredTori', async () => {
+  const { page } = session;
+  await dropFile(page, 'plate3.off', plateOff);
+  await page.waitForFunction(() => !document.getElementById('result-panel').hidden, null, { timeout: 180_000 });
+  await waitIdle(page);
+  const rows = await page.$$eval('#legend li', (els) => els.map((e) => ({ label: e.dataset.label, colour: e.dataset.colour })));
+  assert.equal(rows.length, 3, JSON.stringify(rows));
+  assert.equal(await page.getAttribute('#certificate', 'data-verified'), 'true');
+  assert.match(await page.textContent('#certificate'), /genus 3 → 3 parts, each genus 1: verified/);
+  const colours = [...new Set(rows.map((r) => r.colour))];
+  assert.equal(colours.length, 3, 'three tori, three colours');
+  await page.evaluate(() => window.toricutPage.state.viewer.renderNow());
+  const seen = await coloursInCanvas(page, colours);
+  assert.equal(seen.length, 3, `colours in the canvas: ${seen.join(', ')} of ${colours.join(', ')}`);
+  const loops = await page.evaluate(() => window.toricutPage.state.result.cuts.length);
+  assert.equal(loops, 2, 'g - 1 = 2 cut loops');
+  assert.deepEqual(session.problems, []);
+});
+
+test('IsolateShowsOneTorusAndShowAllBringsThemBack', async () => {
+  const { page } = session;
+  const colours = await page.$$eval('#legend li', (els) => els.map((e) => e.dataset.colour));
+  await page.click('#legend li:nth-child(2) button:nth-of-type(2)'); // Isolate torus 2
+  assert.deepEqual(await coloursInCanvas(page, colours), [colours[1]]);
+  await page.click('#show-all');
+  assert.equal((await coloursInCanvas(page, colours)).length, 3);
+  await page.click('#legend li:nth-child(1) button:nth-of-type(1)'); // Hide torus 1
+  assert.ok(!(await coloursInCanvas(page, colours)).includes(colours[0]));
+  await page.click('#show-all');
+});
+
+test('ExportedGlbHasOneNodePerTorusWithItsId', async () => {
+  const { page } = session;
+  const { name, bytes } = await download(page, '#export-glb');
+  assert.match(name, /\.glb$/);
+  const gltf = await new Promise((resolve, reject) =>
+    new GLTFLoader().parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '', resolve, reject));
+  const meshes = [];
+  gltf.scene.traverse((o) => { if (o.isMesh) meshes.push(o); });
+  assert.equal(meshes.length, 3);
+  const ids = meshes.map((m) => {
+    const attr = m.geometry.getAttribute('_torus_id');
+    assert.ok(attr, 'per-vertex torus id attribute');
+    const values = new Set(Array.from(attr.array));
+    assert.equal(values.size, 1, 'one torus id per node');
+    return [...values][0];
+  });
+  assert.equal(new Set(ids).size, 3);
+  const faces = meshes.reduce((s, m) => s + m.geometry.index.count / 3, 0);
+  const labels = await page.evaluate(() => window.toricutPage.state.result.labels.length);
+  assert.equal(faces, labels, 'every triangle exported once');
+});
+
+test('ExportedJsonHasLabelsLoopsAndTheInputHash', async () => {
+  const { page } = session;
+  const { bytes } = await download(page, '#export-json');
+  const json = JSON.parse(bytes.toString('utf8'));
+  assert.equal(json.input.sha256, createHash('sha256').update(plateOff).digest('hex'));
+  assert.equal(json.labels.length, json.input.triangles);
+  assert.equal(json.cuts.length, 2);
+  assert.equal(json.certificate.ok, true);
+});
+
+test('ExportedPngIsAPicture', async () => {
+  const { page } = session;
+  const { bytes } = await download(page, '#export-png');
+  assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  assert.ok(bytes.length > 5000);
+});
+
+test('NothingLeftTheBrowser', () => {
+  assert.deepEqual(foreignRequests(session.requests, session.origin), []);
+  assert.deepEqual(session.problems, []);
+});

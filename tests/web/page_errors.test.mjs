@@ -1,0 +1,50 @@
+// Broken files get a readable message, the page keeps working, and nothing is
+// thrown uncaught.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { openPage, pickFile, waitIdle } from './support/harness.mjs';
+import { nonManifoldObj, tetrahedronGlb } from './support/meshes.mjs';
+
+let session;
+before(async () => { session = await openPage(); });
+after(async () => { if (session) await session.close(); });
+
+test('TruncatedGlbGivesAReadableMessage', async () => {
+  const { page } = session;
+  const glb = tetrahedronGlb();
+  await pickFile(page, 'broken.glb', glb.subarray(0, glb.length - 40));
+  await waitIdle(page);
+  await page.waitForSelector('#message:not([hidden])');
+  const text = await page.textContent('#message strong');
+  assert.ok(text.length > 20, text);
+  assert.doesNotMatch(text, /undefined|\[object|exception/i);
+  assert.equal(await page.getAttribute('#message', 'data-kind'), 'error');
+  assert.deepEqual(session.problems, []);
+});
+
+test('NonManifoldObjIsExplainedAndItsEdgeHighlighted', async () => {
+  const { page } = session;
+  await pickFile(page, 'fin.obj', Buffer.from(nonManifoldObj));
+  await waitIdle(page);
+  await page.waitForSelector('#diagnosis-panel:not([hidden])');
+  assert.equal(await page.textContent('#diagnosis tr[data-key="nonManifoldEdges"] td'), '1');
+  const verdict = await page.textContent('#verdict');
+  assert.match(verdict, /Cannot be decomposed/);
+  assert.match(verdict, /manifold/i);
+  assert.equal(await page.getAttribute('#verdict', 'data-decomposable'), 'false');
+  assert.equal(await page.isDisabled('#run'), true);
+  const defects = await page.evaluate(() => window.toricutPage.state.viewer.loopCount('defects'));
+  assert.ok(defects >= 1, 'the non-manifold edge is drawn');
+  assert.deepEqual(session.problems, []);
+});
+
+test('ThePageRecoversAfterErrors', async () => {
+  const { page } = session;
+  const glb = tetrahedronGlb();
+  await pickFile(page, 'tetra.glb', glb);
+  await waitIdle(page);
+  await page.waitForSelector('#diagnosis-panel:not([hidden])');
+  assert.equal(await page.textContent('#diagnosis tr[data-key="genus"] td'), '0');
+  assert.match(await page.textContent('#verdict'), /genus 0/i);
+  assert.deepEqual(session.problems, []);
+});

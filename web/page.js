@@ -1,0 +1,565 @@
+// The page: loading (drop, picker, ?model=, gallery), the diagnosis panel, the
+// job panel (progress, cancel), options, the result legend, view toggles and
+// exports. All heavy work goes through toricut.js (a module worker); the viewer
+// (viewer.js) only draws.
+import { createToricut, defaultOptions } from './toricut.js';
+import { createViewer, loopStyles } from './viewer.js';
+import { loadDisplayMesh, meshToOff } from './mesh_loader.js';
+import { findDefectEdges, findNonManifoldVertices } from './defects.js';
+import { explainFailure } from './messages.js';
+import { exportGlb, exportJson, download } from './export.js';
+
+const $ = (id) => document.getElementById(id);
+
+// Gallery: procedural meshes from the core's generators, and small real meshes in samples/.
+const gallery = [
+  { id: 'torus', label: 'Torus', note: 'genus 1', kind: 'torus', params: {} },
+  { id: 'double-torus', label: 'Double torus', note: 'genus 2', kind: 'chain', params: { k: 2 } },
+  { id: 'plate-3', label: '3-hole plate', note: 'genus 3', kind: 'plate', params: { holes: 3 } },
+  { id: 'trefoil', label: 'Trefoil knot', note: 'genus 1, knotted', kind: 'trefoil', params: {} },
+  { id: 'rings', label: 'Interlocked rings', note: 'genus 2, linked', kind: 'rings', params: {} },
+  { id: 'grid-64', label: 'Genus-64 grid', note: '8 × 8 holes', kind: 'grid', params: { rows: 8, cols: 8 } },
+  { id: 'eight', label: 'Eight', note: 'genus 2, CGAL', file: 'samples/eight.off' },
+  { id: 'joint', label: 'Joint', note: 'genus 2, CGAL', file: 'samples/joint.off' },
+  { id: '3torus', label: 'Coarse 3-torus', note: 'genus 3, 23 faces, CGAL', file: 'samples/3torus.off' },
+];
+
+const stages = ['read', 'diagnose', 'curvature', 'cycles', 'classify', 'geodesics', 'cuts', 'verify'];
+
+const state = {
+  tc: null,
+  viewer: null,
+  input: null,     // {name, bytes, coreBytes, coreName, mesh, note}
+  info: null,
+  result: null,
+  labels: null,    // per displayed triangle
+  parts: [],       // from the viewer: [{label, colour, faces}]
+  displayMesh: null,
+  job: 0,          // increments per load / run: stale replies are ignored
+  busy: false,
+};
+
+// ---------------------------------------------------------------- small UI helpers
+function el(tag, attrs = {}, ...children) {
+  const node = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'class') node.className = v;
+    else if (k === 'dataset') Object.assign(node.dataset, v);
+    else if (k.startsWith('on')) node.addEventListener(k.slice(2), v);
+    else node.setAttribute(k, v);
+  }
+  for (const c of children) if (c !== null && c !== undefined) node.append(c);
+  return node;
+}
+
+function showMessage(kind, title, detail) {
+  const box = $('message');
+  box.hidden = false;
+  box.className = 'panel message ' + kind;
+  box.replaceChildren(el('strong', {}, title), detail ? el('p', { class: 'detail' }, detail) : '');
+  box.dataset.kind = kind;
+}
+
+function hideMessage() {
+  $('message').hidden = true;
+  $('message').replaceChildren();
+}
+
+function showFailure(reply) {
+  const { title, detail, code } = explainFailure(reply);
+  showMessage('error', title, detail);
+  $('message').dataset.code = code;
+}
+
+function setBusy(busy, text) {
+  state.busy = busy;
+  $('job-panel').hidden = !busy;
+  if (busy) setProgress(text || 'Starting…', 0);
+  document.body.classList.toggle('busy', busy);
+}
+
+function setProgress(text, fraction) {
+  $('stage-name').textContent = text;
+  const pct = Math.max(0, Math.min(100, Math.round(fraction * 100)));
+  $('progress-bar').style.width = pct + '%';
+  $('progress').setAttribute('aria-valuenow', String(pct));
+}
+
+const fmt = (x) => (typeof x === 'number' ? (Number.isInteger(x) ? x.toLocaleString('en') : x.toPrecision(4)) : String(x));
+
+function totalGenus(info) {
+  return typeof info.genus === 'number' ? info.genus : null;
+}
+
+const count = (x) => (x && typeof x === 'object' ? x.count : x);
+
+// ---------------------------------------------------------------- diagnosis panel
+// Fields: docs/info-schema.md (core/topology/report_json.cpp).
+function renderDiagnosis(info, input) {
+  $('diagnosis-panel').hidden = false;
+  $('file-name').textContent = input.name;
+  const rows = [];
+  const add = (label, value, bad = false, key = '') => {
+    if (value === undefined || value === null) return;
+    rows.push(el('tr', { class: bad ? 'bad' : '', dataset: { key } }, el('th', {}, label), el('td', {}, fmt(value))));
+  };
+  const read = info.input || {};
+  add('format', read.format, false, 'format');
+  add('vertices (V)', info.vertices, false, 'vertices');
+  add('edges (E)', info.edges, false, 'edges');
+  add('faces (F)', info.faces, false, 'faces');
+  add('components', info.componentCount, false, 'components');
+  add('boundary loops', info.boundaryLoops, info.boundaryLoops > 0, 'boundaryLoops');
+  add('non-manifold edges', count(info.nonManifoldEdges), count(info.nonManifoldEdges) > 0, 'nonManifoldEdges');
+  add('non-manifold vertices', count(info.nonManifoldVertices), count(info.nonManifoldVertices) > 0, 'nonManifoldVertices');
+  if (info.orientable === false) add('orientation', 'not orientable (one-sided)', true, 'orientation');
+  else if (info.orientable === true) {
+    add('orientation', info.consistentlyOriented ? 'consistent' :
+      `fixable: ${fmt(info.inconsistentEdges)} edges disagree`, false, 'orientation');
+  }
+  add('genus', info.genus === null ? 'undefined' : info.genus, info.genus === null, 'genus');
+  if (read.mergedVertices) add('vertices merged by welding', read.mergedVertices, false, 'merged');
+  for (const [key, label] of [['degenerateFaces', 'degenerate faces (dropped)'], ['duplicateFaces', 'duplicate faces (dropped)'],
+    ['invalidFaces', 'invalid faces (dropped)'], ['zeroAreaFaces', 'zero-area faces']]) {
+    if (info[key]) add(label, info[key], false, key);
+  }
+  if (input.note) rows.push(el('tr', {}, el('th', {}, 'note'), el('td', {}, input.note)));
+  $('diagnosis').replaceChildren(...rows);
+
+  const comps = Array.isArray(info.components) ? info.components : [];
+  const compBox = $('components');
+  compBox.replaceChildren();
+  if (comps.length > 1 || comps.some((c) => c.genus === null)) {
+    const list = el('ul', { class: 'components' });
+    comps.forEach((c, i) => {
+      const bits = [c.genus === null ? `genus undefined (${c.genusUndefinedReason || 'not a manifold'})` : `genus ${fmt(c.genus)}`,
+        `${fmt(c.faces)} faces`];
+      if (c.boundaryLoops) bits.push(`${fmt(c.boundaryLoops)} boundary loops`);
+      list.append(el('li', {}, `component ${i + 1}: ${bits.join(', ')}`));
+    });
+    compBox.append(el('h3', {}, 'Components'), list);
+  }
+
+  const warnings = Array.isArray(info.warnings) ? info.warnings : [];
+  const verdict = decomposability(info);
+  $('verdict').replaceChildren(el('span', { class: verdict.ok ? 'ok' : 'bad' }, verdict.text),
+    ...warnings.map((w) => el('span', { class: 'warning' }, String(w))));
+  $('verdict').dataset.decomposable = String(verdict.ok);
+}
+
+function decomposability(info) {
+  if (info.decomposable) return { ok: true, text: 'Can be decomposed: ' + (info.reason || `genus ${info.genus}`) + '.' };
+  const words = explainFailure({ code: info.reasonCode }).title;
+  return { ok: false, text: 'Cannot be decomposed: ' + (info.reason || words) + '. ' + (info.reasonCode && info.reasonCode !== 'ok' ? words : '') };
+}
+
+// ---------------------------------------------------------------- loading
+async function loadBytes(bytes, name, { autoRun = true } = {}) {
+  const job = ++state.job;
+  hideMessage();
+  clearResult();
+  $('run').disabled = true;
+  $('diagnosis-panel').hidden = true;
+  setBusy(true, 'Reading ' + name + '…');
+  let input;
+  let displayError = null;
+  try {
+    input = { name, bytes, ...(await loadDisplayMesh(bytes, name)) };
+  } catch (e) {
+    displayError = e;
+    input = { name, bytes, mesh: null, coreBytes: bytes, coreName: name, note: '' };
+  }
+  if (job !== state.job) return;
+  setProgress('Diagnosing…', 0.05);
+  const info = await state.tc.info(input.coreBytes, input.coreName, currentOptions());
+  if (job !== state.job) return;
+  setBusy(false);
+  state.input = input;
+  state.info = info;
+  if (!info.ok) {
+    showFailure(info);
+    if (input.mesh) showMesh(input.mesh);
+    return;
+  }
+  if (!input.mesh) {
+    showFailure({ code: 'display_failed', message: String(displayError && displayError.message ? displayError.message : displayError) });
+    renderDiagnosis(info, input);
+    return;
+  }
+  const triangles = info.input && info.input.triangles;
+  if (typeof triangles === 'number' && triangles !== input.mesh.triangles.length / 3) {
+    input.note = (input.note ? input.note + ' ' : '') +
+      `The viewer reads ${input.mesh.triangles.length / 3} triangles, the core ${triangles}: colours may be missing.`;
+  }
+  showMesh(input.mesh);
+  renderDiagnosis(info, input);
+  highlightDefects(input.mesh, info);
+  const verdict = decomposability(info);
+  $('run').disabled = !verdict.ok;
+  if (verdict.ok && autoRun) await runDecompose();
+}
+
+function showMesh(mesh) {
+  state.displayMesh = mesh;
+  $('empty-hint').hidden = true;
+  state.viewer.setMesh(mesh);
+}
+
+function highlightDefects(mesh, info) {
+  const { boundary, nonManifold } = findDefectEdges(mesh);
+  const lines = [...boundary, ...nonManifold];
+  if (count(info.nonManifoldVertices) > 0) {
+    // A small cross at each non-manifold vertex.
+    const r = meshRadius(mesh) / 60;
+    for (const p of findNonManifoldVertices(mesh)) {
+      for (let a = 0; a < 3; a++) {
+        const q0 = [...p], q1 = [...p];
+        q0[a] -= r; q1[a] += r;
+        lines.push([q0, q1]);
+      }
+    }
+  }
+  state.viewer.setLoops('defects', lines, { closed: false });
+}
+
+function meshRadius(mesh) {
+  let min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < mesh.positions.length; i += 3) {
+    for (let a = 0; a < 3; a++) {
+      min[a] = Math.min(min[a], mesh.positions[i + a]);
+      max[a] = Math.max(max[a], mesh.positions[i + a]);
+    }
+  }
+  return Math.hypot(max[0] - min[0], max[1] - min[1], max[2] - min[2]) / 2 || 1;
+}
+
+async function loadFile(file) {
+  if (!file) return;
+  const bytes = new Uint8Array(await file.arrayBuffer());
+  await loadBytes(bytes, file.name);
+}
+
+async function loadUrl(url, name) {
+  const target = new URL(url, location.href);
+  if (target.origin !== location.origin) {
+    showFailure({ code: 'fetch_failed', message: `Only meshes from this site can be opened by URL (${target.origin} is another site). Download the file and drop it here instead.` });
+    return;
+  }
+  const job = ++state.job;
+  setBusy(true, 'Downloading ' + target.pathname.split('/').pop() + '…');
+  let bytes;
+  try {
+    const response = await fetch(target, { credentials: 'same-origin' });
+    if (!response.ok) throw new Error(`HTTP ${response.status} for ${target.pathname}`);
+    bytes = new Uint8Array(await response.arrayBuffer());
+  } catch (e) {
+    if (job === state.job) {
+      setBusy(false);
+      showFailure({ code: 'fetch_failed', message: e.message });
+    }
+    return;
+  }
+  if (job !== state.job) return;
+  await loadBytes(bytes, name || decodeURIComponent(target.pathname.split('/').pop() || 'mesh'));
+}
+
+async function loadGenerated(item) {
+  const job = ++state.job;
+  hideMessage();
+  setBusy(true, `Generating ${item.label.toLowerCase()}…`);
+  const mesh = await state.tc.generate(item.kind, item.params);
+  if (job !== state.job) return;
+  if (!mesh || !mesh.ok) {
+    setBusy(false);
+    showFailure(mesh);
+    return;
+  }
+  const bytes = meshToOff(mesh.positions, mesh.triangles);
+  await loadBytes(bytes, `${item.id}.off`);
+}
+
+function openGalleryItem(item) {
+  if (item.file) return loadUrl(item.file, item.file.split('/').pop());
+  return loadGenerated(item);
+}
+
+// ---------------------------------------------------------------- decomposition
+function currentOptions() {
+  const num = (id, fallback) => {
+    const v = parseFloat($(id).value);
+    return Number.isFinite(v) && v >= 0 ? v : fallback;
+  };
+  return { alpha: num('alpha', defaultOptions.alpha), beta: num('beta', defaultOptions.beta),
+    disjoint: $('disjoint').checked, weldTolerance: defaultOptions.weldTolerance };
+}
+
+function stageText(stage, fraction, genus) {
+  const i = stages.indexOf(stage);
+  const name = stage === 'cuts' && genus > 1
+    ? `cuts ${Math.min(genus - 1, Math.floor(fraction * (genus - 1) + 1e-9))}/${genus - 1}`
+    : stage;
+  return { text: `Stage ${i >= 0 ? i + 1 : '?'} of ${stages.length}: ${name}`,
+    overall: i >= 0 ? (i + Math.min(1, Math.max(0, fraction))) / stages.length : 0 };
+}
+
+async function runDecompose() {
+  if (!state.input || !state.info || !state.info.ok) return;
+  const job = ++state.job;
+  const input = state.input;
+  const genus = totalGenus(state.info);
+  clearResult();
+  hideMessage();
+  setBusy(true, 'Decomposing…');
+  const t0 = performance.now();
+  const result = await state.tc.decompose(input.coreBytes, input.coreName, currentOptions(), (stage, fraction) => {
+    if (job !== state.job) return;
+    const { text, overall } = stageText(stage, fraction, genus);
+    setProgress(text, overall);
+  });
+  if (job !== state.job) return;
+  setBusy(false);
+  if (result && !result.ok && result.code === 'verify_failed' && Array.isArray(result.labels)) {
+    // The core computed a result its own certificate rejects: show it, marked as not verified.
+    showResult(result, performance.now() - t0);
+    showFailure(result);
+    return;
+  }
+  if (!result || !result.ok) {
+    if (result && result.code === 'cancelled') showMessage('info', 'Cancelled.', 'Pick another mesh or press Decompose to start again.');
+    else showFailure(result);
+    $('message').dataset.code = (result && result.code) || 'worker_failed';
+    return;
+  }
+  showResult(result, performance.now() - t0);
+}
+
+function clearResult() {
+  state.result = null;
+  state.labels = null;
+  $('result-panel').hidden = true;
+  $('export-glb').disabled = true;
+  $('export-json').disabled = true;
+  for (const kind of ['cuts', 'tunnels', 'handles']) state.viewer.setLoops(kind, []);
+}
+
+function polylines(list) {
+  // Each loop is a list of [x, y, z] points (README "decompose JSON schema").
+  return (Array.isArray(list) ? list : []).map((l) => (Array.isArray(l) ? l : []));
+}
+
+function showResult(result, elapsedMs) {
+  state.result = result;
+  let mesh = state.displayMesh;
+  if (result.mesh && result.mesh.positions && result.mesh.triangles) {
+    // The core refined the mesh (very coarse input): show its mesh, which the labels refer to.
+    mesh = { positions: Float32Array.from(result.mesh.positions.flat ? result.mesh.positions.flat() : result.mesh.positions),
+      triangles: Uint32Array.from(result.mesh.triangles.flat ? result.mesh.triangles.flat() : result.mesh.triangles) };
+    showMesh(mesh);
+  }
+  const labels = Int32Array.from(result.labels || []);
+  let parts = [];
+  if (labels.length * 3 === mesh.triangles.length) {
+    parts = state.viewer.setLabels(labels);
+    state.labels = labels;
+  } else {
+    showMessage('warning', 'The result cannot be coloured on this view.',
+      `The core labelled ${labels.length} triangles, the view shows ${mesh.triangles.length / 3}.`);
+  }
+  state.parts = parts;
+  state.viewer.setLoops('defects', []);
+  state.viewer.setLoops('cuts', polylines(result.cuts), { closed: Array.isArray(result.cutsClosed) ? result.cutsClosed : true });
+  state.viewer.setLoops('tunnels', polylines(result.tunnels));
+  state.viewer.setLoops('handles', polylines(result.handles));
+  applyToggles();
+
+  // Certificate.
+  const cert = result.certificate || {};
+  const g = typeof result.genus === 'number' ? result.genus : totalGenus(state.info);
+  const resultParts = Array.isArray(result.parts) ? result.parts : [];
+  const tori = resultParts.filter((p) => p.label === undefined || p.label >= 0);
+  const allGenusOne = tori.length > 0 && tori.every((p) => p.genus === undefined || p.genus === 1);
+  const certBox = $('certificate');
+  if (cert.ok === true) {
+    certBox.className = 'certificate ok';
+    certBox.textContent = `genus ${g} → ${tori.length} ${tori.length === 1 ? 'part' : 'parts'}, each genus 1: verified`;
+  } else {
+    certBox.className = 'certificate bad';
+    const failures = Array.isArray(cert.failures) ? cert.failures.map((f) => (typeof f === 'string' ? f : f.message || f.check || JSON.stringify(f))) : [];
+    certBox.textContent = `genus ${g} → ${tori.length} parts${allGenusOne ? ', each genus 1' : ''}: NOT verified` +
+      (failures.length ? ` — ${failures.join('; ')}` : cert.ok === undefined ? ' (no certificate returned)' : '');
+  }
+  certBox.dataset.verified = String(cert.ok === true);
+  const t = result.timings || {};
+  const total = typeof t.total === 'number' ? t.total : null;
+  $('timings').textContent = total !== null
+    ? `Core time: ${formatSeconds(total)} (preprocessing ${formatSeconds(t.pre)}, cycles ${formatSeconds(t.cycles)}, cuts ${formatSeconds(t.decomp)}).`
+    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`;
+
+  renderLegend(parts, resultParts);
+  $('result-panel').hidden = false;
+  $('export-glb').disabled = !state.labels;
+  $('export-json').disabled = false;
+}
+
+function formatSeconds(ms) {
+  // The core reports milliseconds (core/decompose/decompose.h DecomposeTimings).
+  if (typeof ms !== 'number') return '–';
+  return ms >= 1000 ? (ms / 1000).toFixed(2) + ' s' : Math.round(ms) + ' ms';
+}
+
+function renderLegend(parts, resultParts) {
+  const info = new Map(resultParts.map((p) => [p.label, p]));
+  const list = $('legend');
+  list.replaceChildren();
+  let n = 0;
+  for (const part of parts) {
+    const meta = info.get(part.label) || {};
+    const name = part.label >= 0 ? `Torus ${++n}` : 'No torus (genus-0 pieces)';
+    const area = typeof meta.area === 'number' ? `, area ${meta.area.toPrecision(3)}` : '';
+    const faces = meta.faces !== undefined ? meta.faces : part.faces;
+    const hide = el('button', { type: 'button', class: 'button tiny', 'aria-pressed': 'false' }, 'Hide');
+    hide.addEventListener('click', () => {
+      const hidden = hide.getAttribute('aria-pressed') !== 'true';
+      hide.setAttribute('aria-pressed', String(hidden));
+      hide.textContent = hidden ? 'Show' : 'Hide';
+      row.classList.toggle('hidden', hidden);
+      state.viewer.setPartVisible(part.label, !hidden);
+    });
+    const isolate = el('button', { type: 'button', class: 'button tiny' }, 'Isolate');
+    isolate.addEventListener('click', () => {
+      state.viewer.isolate(part.label);
+      for (const r of list.children) {
+        const on = Number(r.dataset.label) === part.label;
+        r.classList.toggle('hidden', !on);
+        const b = r.querySelector('button');
+        b.setAttribute('aria-pressed', String(!on));
+        b.textContent = on ? 'Hide' : 'Show';
+      }
+    });
+    const row = el('li', { class: 'torus', dataset: { label: String(part.label), colour: part.colour } },
+      el('span', { class: 'swatch', style: '' }),
+      el('span', { class: 'name' }, name),
+      el('span', { class: 'meta' }, `${fmt(faces)} faces${area}`),
+      hide, isolate);
+    row.querySelector('.swatch').style.background = part.colour;
+    list.append(row);
+  }
+}
+
+function showAllParts() {
+  state.viewer.showAll();
+  for (const r of $('legend').children) {
+    r.classList.remove('hidden');
+    const b = r.querySelector('button');
+    b.setAttribute('aria-pressed', 'false');
+    b.textContent = 'Hide';
+  }
+}
+
+function applyToggles() {
+  state.viewer.setLoopVisible('cuts', $('show-cuts').checked);
+  state.viewer.setLoopVisible('tunnels', $('show-tunnels').checked);
+  state.viewer.setLoopVisible('handles', $('show-handles').checked);
+  state.viewer.setLoopVisible('defects', $('show-defects').checked);
+}
+
+// ---------------------------------------------------------------- exports
+function baseName() {
+  return ((state.input && state.input.name) || 'mesh').replace(/\.[^.]*$/, '');
+}
+
+async function onExportGlb() {
+  if (!state.labels) return;
+  const glb = await exportGlb(state.viewer.mesh, state.labels, state.parts);
+  download(glb, `${baseName()}-tori.glb`, 'model/gltf-binary');
+}
+
+async function onExportJson() {
+  if (!state.result) return;
+  const text = await exportJson(state.result, state.input.bytes, state.input.name);
+  download(text, `${baseName()}-tori.json`, 'application/json');
+}
+
+function onExportPng() {
+  download(state.viewer.screenshot(), `${baseName()}-tori.png`, 'image/png');
+}
+
+// ---------------------------------------------------------------- wiring
+function wireDropZone() {
+  let depth = 0;
+  const overlay = $('drop-overlay');
+  const hasFiles = (e) => e.dataTransfer && [...e.dataTransfer.types].includes('Files');
+  window.addEventListener('dragenter', (e) => { if (hasFiles(e)) { depth++; overlay.hidden = false; e.preventDefault(); } });
+  window.addEventListener('dragleave', () => { depth = Math.max(0, depth - 1); if (!depth) overlay.hidden = true; });
+  window.addEventListener('dragover', (e) => { if (hasFiles(e)) { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; } });
+  window.addEventListener('drop', (e) => {
+    e.preventDefault();
+    depth = 0;
+    overlay.hidden = true;
+    const file = e.dataTransfer && e.dataTransfer.files && e.dataTransfer.files[0];
+    if (file) loadFile(file);
+  });
+}
+
+function wireControls() {
+  $('file-input').addEventListener('change', (e) => {
+    const file = e.target.files && e.target.files[0];
+    e.target.value = '';
+    loadFile(file);
+  });
+  $('cancel').addEventListener('click', () => {
+    state.tc.cancel(); // the pending call resolves {ok:false, code:'cancelled'}
+  });
+  $('run').addEventListener('click', () => runDecompose());
+  let rerun = 0;
+  for (const id of ['alpha', 'beta', 'disjoint']) {
+    $(id).addEventListener('change', () => {
+      clearTimeout(rerun);
+      if (!state.info || !state.info.ok || $('run').disabled) return;
+      rerun = setTimeout(() => {
+        if (state.busy) state.tc.cancel();
+        runDecompose();
+      }, 250);
+    });
+  }
+  for (const id of ['show-cuts', 'show-tunnels', 'show-handles', 'show-defects']) $(id).addEventListener('change', applyToggles);
+  $('wireframe').addEventListener('change', (e) => state.viewer.setWireframe(e.target.checked));
+  $('explode').addEventListener('input', (e) => state.viewer.setExplode(Number(e.target.value)));
+  $('fit').addEventListener('click', () => state.viewer.fit());
+  $('show-all').addEventListener('click', showAllParts);
+  $('export-glb').addEventListener('click', onExportGlb);
+  $('export-json').addEventListener('click', onExportJson);
+  $('export-png').addEventListener('click', onExportPng);
+  for (const [kind, style] of Object.entries(loopStyles)) {
+    const key = document.querySelector('.key.' + kind);
+    if (key) key.style.background = style.colour;
+  }
+  const box = $('gallery');
+  for (const item of gallery) {
+    box.append(el('button', { type: 'button', class: 'gallery-item', dataset: { id: item.id }, onclick: () => openGalleryItem(item) },
+      el('span', { class: 'label' }, item.label), el('span', { class: 'note' }, item.note)));
+  }
+}
+
+async function main() {
+  state.viewer = createViewer($('viewport'));
+  wireControls();
+  wireDropZone();
+  state.tc = await createToricut();
+  state.tc.version().then((v) => { if (typeof v === 'string') $('version').textContent = v; });
+  document.body.dataset.ready = 'true';
+  const model = new URLSearchParams(location.search).get('model');
+  if (model) await loadUrl(model);
+}
+
+// Page-level safety net: an unexpected failure becomes a message, never a silent stop.
+window.addEventListener('unhandledrejection', (e) => {
+  e.preventDefault();
+  setBusy(false);
+  showFailure({ code: 'worker_failed', message: String(e.reason && e.reason.message ? e.reason.message : e.reason) });
+});
+
+main();
+
+// For tests and the curious: the page's state, read-only in spirit.
+window.toricutPage = { state, loadBytes, runDecompose, gallery };

@@ -1,0 +1,189 @@
+// Hand-written TypeScript declarations for web/toricut.js (the embeddable API).
+// JSON shapes: docs/info-schema.md and README "decompose JSON schema".
+
+export interface ToricutOptions {
+  /** Weight of the principal-curvature direction term in the cut capacities (default 1). */
+  alpha?: number;
+  /** Weight of the geodesic-distance term in the cut capacities (default 0.5). */
+  beta?: number;
+  /** Cut loops never share a vertex (default false: touching cuts allowed). */
+  disjoint?: boolean;
+  /** Weld vertices closer than this absolute distance; 0 = exact positions (default 0). */
+  weldTolerance?: number;
+  /** Algorithm 1 iteration cap (core default when absent). */
+  maxIterations?: number;
+}
+
+export declare const defaultOptions: Readonly<Required<Omit<ToricutOptions, 'maxIterations'>>>;
+
+/** Stable error code names (core/mesh/status.h), plus the API's own. */
+export type ErrorCode =
+  | 'empty_input' | 'unknown_format' | 'truncated' | 'bad_header' | 'too_large' | 'parse_error' | 'non_finite'
+  | 'index_out_of_range' | 'bad_face' | 'no_triangles' | 'external_resource' | 'non_manifold_edge'
+  | 'non_manifold_vertex' | 'non_orientable' | 'genus_zero' | 'split_failed' | 'verify_failed' | 'out_of_memory'
+  | 'io_error' | 'invalid_argument'
+  // from toricut.js itself:
+  | 'cancelled' | 'disposed' | 'worker_failed' | 'load_failed' | 'bad_reply';
+
+export interface Failure {
+  ok: false;
+  code: ErrorCode | string;
+  message: string;
+}
+
+export type Vec3 = [number, number, number];
+/** A loop or path on the surface, as points. */
+export type Polyline = Vec3[];
+
+export interface InputInfo {
+  format: 'obj' | 'gltf' | 'glb' | 'ply' | 'stl' | 'off' | string;
+  fileVertices: number;
+  fileFaces: number;
+  /** Triangles after fan triangulation: the length of `labels`. */
+  triangles: number;
+  mergedVertices: number;
+}
+
+export interface InfoComponent {
+  faces: number;
+  vertices: number;
+  edges: number;
+  boundaryEdges: number;
+  boundaryLoops: number;
+  euler: number;
+  manifold: boolean;
+  orientable: boolean;
+  genus: number | null;
+  genusUndefinedReason?: string;
+}
+
+/** Diagnosis report (docs/info-schema.md). */
+export interface InfoReport {
+  ok: true;
+  input: InputInfo;
+  vertices: number;
+  edges: number;
+  faces: number;
+  euler: number;
+  unreferencedVertices: number;
+  invalidFaces: number;
+  degenerateFaces: number;
+  zeroAreaFaces: number;
+  duplicateFaces: number;
+  oppositeDuplicateFaces: number;
+  nonManifoldEdges: { count: number; first: [number, number][] };
+  nonManifoldVertices: { count: number; first: number[] };
+  splitVertices: number;
+  boundaryEdges: number;
+  boundaryLoops: number;
+  orientable: boolean;
+  consistentlyOriented: boolean;
+  inconsistentEdges: number;
+  flippedFaces: number | null;
+  componentCount: number;
+  components: InfoComponent[];
+  genus: number | null;
+  boundingBox: { min: Vec3; max: Vec3 } | null;
+  decomposable: boolean;
+  reasonCode: string;
+  /** Why (not) decomposable, in words a user understands. */
+  reason: string;
+  warnings: string[];
+}
+
+export interface ResultPart {
+  label: number;
+  component: number;
+  faces: number;
+  area: number;
+  genus: number;
+  boundaryLoops: number;
+}
+
+export interface Certificate {
+  ok: boolean;
+  inputGenus: number;
+  parts: number;
+  cutsClosed: boolean;
+  cyclesIndependent: boolean;
+  cycleRank: number;
+  failures: string[];
+  partList: { label: number; component: number; faces: number; euler: number; boundaryLoops: number; genus: number; connected: boolean }[];
+}
+
+/** Decomposition result (README "decompose JSON schema"). */
+export interface DecomposeResult {
+  ok: true;
+  input: InputInfo;
+  genus: number;
+  numParts: number;
+  /** Torus label per input triangle (per refined triangle when `refined`); -1 = in a genus-0 component. */
+  labels: number[];
+  parts: ResultPart[];
+  components: Record<string, number>[];
+  cuts: Polyline[];
+  cutVertices: number[][];
+  cutsClosed: boolean[];
+  tunnels: Polyline[];
+  tunnelVertices: number[][];
+  handles: Polyline[];
+  handleVertices: number[][];
+  otherCycles: Polyline[];
+  terminals: Polyline[];
+  certificate: Certificate;
+  /** Milliseconds. */
+  timings: { pre: number; cycles: number; decomp: number; verify: number; total: number };
+  options: Required<ToricutOptions>;
+  refined: boolean;
+  refinementLevels: number;
+  /** The refined mesh (flat arrays), only when `refined`. */
+  mesh?: { positions: number[]; triangles: number[] };
+  warnings: string[];
+}
+
+/** The certificate rejected the result: the result is still there, marked. */
+export interface VerifyFailure extends Omit<DecomposeResult, 'ok'> {
+  ok: false;
+  code: 'verify_failed';
+  message: string;
+}
+
+export interface GeneratedMesh {
+  ok: true;
+  positions: Float64Array;
+  triangles: Int32Array;
+}
+
+export type GeneratorKind = 'torus' | 'plate' | 'grid' | 'chain' | 'trefoil' | 'rings' | 'dumbbell';
+
+export type ProgressCallback = (
+  stage: 'read' | 'diagnose' | 'curvature' | 'cycles' | 'classify' | 'geodesics' | 'cuts' | 'verify' | string,
+  fraction: number,
+) => void;
+
+export type Bytes = Uint8Array | ArrayBuffer | ArrayBufferView;
+
+export interface Toricut {
+  /** Diagnosis (read, weld, topology). Only `weldTolerance` of the options applies. */
+  info(bytes: Bytes, fileName: string, options?: Pick<ToricutOptions, 'weldTolerance'>): Promise<InfoReport | Failure>;
+  /** Decomposition into tori; `onProgress` is called during the run. */
+  decompose(bytes: Bytes, fileName: string, options?: ToricutOptions, onProgress?: ProgressCallback):
+    Promise<DecomposeResult | VerifyFailure | Failure>;
+  /** A procedural mesh; params by name (holes, rows, cols, k, resolution, noise, ...). */
+  generate(kind: GeneratorKind | string, params?: Record<string, number>): Promise<GeneratedMesh | Failure>;
+  /** The core's version string. */
+  version(): Promise<string | Failure>;
+  /** Browser: ends the running call (it resolves {ok:false, code:'cancelled'}) and starts a fresh worker. Node: no-op. */
+  cancel(): void;
+  /** Ends the worker; later calls resolve {ok:false, code:'disposed'}. */
+  dispose(): void;
+}
+
+export interface CreateOptions {
+  /** URL of web/worker.js (browser only; default: next to toricut.js). */
+  workerUrl?: string | URL;
+  /** URL (browser) or path / file URL (Node) of toricut_core.wasm (default: web/wasm/ next to toricut.js). */
+  wasmUrl?: string | URL;
+}
+
+export declare function createToricut(options?: CreateOptions): Promise<Toricut>;

@@ -1,0 +1,341 @@
+// The three.js view: the mesh (one THREE.Mesh per torus sharing one position
+// buffer), defects and loops as fat lines (LineSegments2), explode, wireframe,
+// hide / isolate, fit-to-view and PNG screenshots. Renders on demand (orbit
+// changes, state changes), never in a busy loop, so an idle page costs nothing.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { colourParts, partAdjacency, torusPalette, unassignedColour } from './palette.js';
+
+export const loopStyles = {
+  cuts: { colour: '#ffffff', width: 4, label: 'Cut loops' },
+  tunnels: { colour: '#111111', width: 3.5, label: 'Tunnel loops' },
+  handles: { colour: '#7a7a7a', width: 3, label: 'Handle loops' },
+  defects: { colour: '#ff2020', width: 4, label: 'Defects' },
+};
+
+// Nearest-vertex lookup on a uniform grid (loops are assigned to the part they lie on).
+function buildVertexGrid(positions, cell) {
+  const grid = new Map();
+  const key = (x, y, z) => `${Math.floor(x / cell)},${Math.floor(y / cell)},${Math.floor(z / cell)}`;
+  for (let v = 0; v < positions.length / 3; v++) {
+    const k = key(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+    if (!grid.has(k)) grid.set(k, []);
+    grid.get(k).push(v);
+  }
+  return (p) => {
+    const cx = Math.floor(p[0] / cell), cy = Math.floor(p[1] / cell), cz = Math.floor(p[2] / cell);
+    let best = -1, bestD = Infinity;
+    for (let dx = -1; dx <= 1; dx++) for (let dy = -1; dy <= 1; dy++) for (let dz = -1; dz <= 1; dz++) {
+      const list = grid.get(`${cx + dx},${cy + dy},${cz + dz}`);
+      if (!list) continue;
+      for (const v of list) {
+        const d = (positions[3 * v] - p[0]) ** 2 + (positions[3 * v + 1] - p[1]) ** 2 + (positions[3 * v + 2] - p[2]) ** 2;
+        if (d < bestD) { bestD = d; best = v; }
+      }
+    }
+    return best;
+  };
+}
+
+function polylinesToSegments(polylines, closed) {
+  const out = [];
+  for (const line of polylines) {
+    if (!Array.isArray(line) || line.length < 2) continue;
+    const n = line.length;
+    const last = closed ? n : n - 1;
+    for (let i = 0; i < last; i++) {
+      const a = line[i], b = line[(i + 1) % n];
+      if (a === b) continue;
+      out.push(a[0], a[1], a[2], b[0], b[1], b[2]);
+    }
+  }
+  return out;
+}
+
+export function createViewer(container) {
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  renderer.outputColorSpace = THREE.SRGBColorSpace;
+  container.appendChild(renderer.domElement);
+  renderer.domElement.setAttribute('aria-label', 'Mesh view: drag to orbit, scroll to zoom');
+
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color('#23272e');
+  const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
+  scene.add(new THREE.HemisphereLight('#ffffff', '#50545c', 1.6));
+  const headlight = new THREE.DirectionalLight('#ffffff', 1.6);
+  headlight.position.set(0.4, 0.6, 1);
+  camera.add(headlight);
+  scene.add(camera);
+
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.enableDamping = false;
+
+  const root = new THREE.Group(); // everything that belongs to the current mesh
+  scene.add(root);
+
+  const state = {
+    mesh: null,          // {positions, triangles}
+    positionAttr: null,
+    normalAttr: null,
+    parts: [],           // [{label, object, colour, offsetDir, faces}]
+    loopObjects: {},     // kind -> [{object, label}]
+    loopVisible: { cuts: true, tunnels: true, handles: true, defects: true },
+    explode: 0,
+    wireframe: false,
+    radius: 1,
+    centre: new THREE.Vector3(),
+    lineMaterials: [],
+  };
+
+  let frame = 0;
+  const render = () => {
+    frame = 0;
+    renderer.render(scene, camera);
+  };
+  const requestRender = () => {
+    if (!frame) frame = requestAnimationFrame(render);
+  };
+  controls.addEventListener('change', requestRender);
+
+  const resize = () => {
+    const w = Math.max(1, container.clientWidth), h = Math.max(1, container.clientHeight);
+    renderer.setSize(w, h, false);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    for (const m of state.lineMaterials) m.resolution.set(w, h);
+    requestRender();
+  };
+  new ResizeObserver(resize).observe(container);
+
+  function clear() {
+    for (const child of [...root.children]) {
+      root.remove(child);
+      child.traverse((o) => {
+        if (o.geometry && o.geometry !== state.sharedGeometry) o.geometry.dispose();
+        if (o.material) o.material.dispose();
+      });
+    }
+    state.parts = [];
+    state.loopObjects = {};
+    state.lineMaterials = [];
+  }
+
+  function makePartMesh(index, colour) {
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', state.positionAttr);
+    geometry.setAttribute('normal', state.normalAttr);
+    geometry.setIndex(new THREE.BufferAttribute(index, 1));
+    geometry.computeBoundingSphere();
+    const material = new THREE.MeshStandardMaterial({
+      color: colour, roughness: 0.62, metalness: 0, side: THREE.DoubleSide,
+      polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+    });
+    const object = new THREE.Mesh(geometry, material);
+    const wire = new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({
+      color: '#000000', wireframe: true, transparent: true, opacity: 0.25 }));
+    wire.visible = state.wireframe;
+    wire.userData.isWire = true;
+    object.add(wire);
+    root.add(object);
+    return object;
+  }
+
+  /** Shows a plain mesh ({positions: Float32Array, triangles: Uint32Array}), replacing everything. */
+  function setMesh(mesh) {
+    clear();
+    state.mesh = mesh;
+    const full = new THREE.BufferGeometry();
+    state.positionAttr = new THREE.BufferAttribute(mesh.positions, 3);
+    full.setAttribute('position', state.positionAttr);
+    full.setIndex(new THREE.BufferAttribute(mesh.triangles, 1));
+    full.computeVertexNormals();
+    state.normalAttr = full.getAttribute('normal');
+    full.computeBoundingSphere();
+    state.radius = full.boundingSphere.radius || 1;
+    state.centre.copy(full.boundingSphere.center);
+    state.vertexGrid = null;
+    state.parts = [{ label: -1, object: makePartMesh(mesh.triangles, '#c8c8c8'), colour: '#c8c8c8', faces: mesh.triangles.length / 3 }];
+    fit();
+  }
+
+  /**
+   * Colours the mesh by per-triangle labels (length = triangle count). Returns the
+   * parts [{label, colour, faces}] in ascending label order (label -1 last).
+   */
+  function setLabels(labels) {
+    const mesh = state.mesh;
+    if (!mesh || labels.length * 3 !== mesh.triangles.length) throw new Error('labels do not match the displayed mesh');
+    for (const p of state.parts) { root.remove(p.object); p.object.material.dispose(); }
+    const byLabel = new Map();
+    for (let t = 0; t < labels.length; t++) {
+      const l = labels[t] >= 0 ? labels[t] : -1;
+      if (!byLabel.has(l)) byLabel.set(l, []);
+      byLabel.get(l).push(t);
+    }
+    const colourIndex = colourParts(partAdjacency(mesh.triangles, labels, mesh.positions.length / 3));
+    const order = [...byLabel.keys()].sort((a, b) => (a < 0) - (b < 0) || a - b);
+    const centroid = new THREE.Vector3(), p = new THREE.Vector3();
+    state.parts = order.map((label) => {
+      const tris = byLabel.get(label);
+      const index = new Uint32Array(tris.length * 3);
+      centroid.set(0, 0, 0);
+      tris.forEach((t, k) => {
+        for (let i = 0; i < 3; i++) {
+          const v = mesh.triangles[3 * t + i];
+          index[3 * k + i] = v;
+          centroid.add(p.fromArray(mesh.positions, 3 * v));
+        }
+      });
+      centroid.divideScalar(Math.max(1, index.length));
+      const colour = label < 0 ? unassignedColour : torusPalette[colourIndex.get(label) % torusPalette.length];
+      return { label, colour, faces: tris.length, object: makePartMesh(index, colour),
+        offsetDir: centroid.clone().sub(state.centre) };
+    });
+    applyExplode();
+    return state.parts.map(({ label, colour, faces }) => ({ label, colour, faces }));
+  }
+
+  function vertexLabels() {
+    const labelsOfVertex = new Int32Array(state.mesh.positions.length / 3).fill(-1);
+    for (const part of state.parts) {
+      const idx = part.object.geometry.index.array;
+      for (let i = 0; i < idx.length; i++) if (labelsOfVertex[idx[i]] < 0) labelsOfVertex[idx[i]] = part.label;
+    }
+    return labelsOfVertex;
+  }
+
+  /**
+   * Draws polylines ([[x,y,z],...] each) of one kind (cuts, tunnels, handles, defects).
+   * closed: true / false for all, or an array of booleans, one per polyline.
+   */
+  function setLoops(kind, polylines, { closed = true } = {}) {
+    for (const { object } of state.loopObjects[kind] || []) {
+      root.remove(object);
+      object.geometry.dispose();
+    }
+    state.loopObjects[kind] = [];
+    if (!state.mesh || !polylines || !polylines.length) { requestRender(); return; }
+    const style = loopStyles[kind] || loopStyles.cuts;
+    if (!state.vertexGrid) state.vertexGrid = buildVertexGrid(state.mesh.positions, state.radius / 40);
+    const vl = state.parts.length > 1 ? vertexLabels() : null;
+    for (let n = 0; n < polylines.length; n++) {
+      const line = polylines[n];
+      const segments = polylinesToSegments([line], Array.isArray(closed) ? closed[n] !== false : closed);
+      if (!segments.length) continue;
+      // The part a loop belongs to (moves with it when exploded): majority of its points' nearest vertices.
+      let label = -1;
+      if (vl) {
+        const votes = new Map();
+        for (const point of line) {
+          const l = vl[state.vertexGrid(point)];
+          if (l !== undefined) votes.set(l, (votes.get(l) || 0) + 1);
+        }
+        let best = 0;
+        for (const [l, n] of [...votes].sort((a, b) => a[0] - b[0])) if (n > best) { best = n; label = l; }
+      }
+      const geometry = new LineSegmentsGeometry();
+      geometry.setPositions(segments);
+      const material = new LineMaterial({ color: style.colour, linewidth: style.width, worldUnits: false,
+        depthTest: true });
+      material.resolution.set(renderer.domElement.width / renderer.getPixelRatio(), renderer.domElement.height / renderer.getPixelRatio());
+      state.lineMaterials.push(material);
+      const object = new LineSegments2(geometry, material);
+      object.renderOrder = 2;
+      object.visible = state.loopVisible[kind] !== false;
+      root.add(object);
+      state.loopObjects[kind].push({ object, label });
+    }
+    applyExplode();
+  }
+
+  function partByLabel(label) {
+    return state.parts.find((p) => p.label === label);
+  }
+
+  function applyExplode() {
+    const k = state.explode;
+    for (const part of state.parts) {
+      if (part.offsetDir) part.object.position.copy(part.offsetDir).multiplyScalar(k);
+    }
+    for (const kind of Object.keys(state.loopObjects)) {
+      for (const { object, label } of state.loopObjects[kind]) {
+        const part = partByLabel(label);
+        object.position.copy(part ? part.object.position : new THREE.Vector3());
+        object.visible = state.loopVisible[kind] !== false && (!part || part.object.visible);
+      }
+    }
+    requestRender();
+  }
+
+  /** Explode amount in [0, 1]: each torus moves away from the centre by up to its own centroid distance. */
+  function setExplode(amount) {
+    state.explode = Math.max(0, Number(amount) || 0);
+    applyExplode();
+  }
+
+  function setWireframe(on) {
+    state.wireframe = !!on;
+    root.traverse((o) => { if (o.userData.isWire) o.visible = state.wireframe; });
+    requestRender();
+  }
+
+  function setPartVisible(label, visible) {
+    const part = partByLabel(label);
+    if (part) part.object.visible = !!visible;
+    applyExplode();
+  }
+
+  function isolate(label) {
+    for (const part of state.parts) part.object.visible = part.label === label;
+    applyExplode();
+  }
+
+  function showAll() {
+    for (const part of state.parts) part.object.visible = true;
+    applyExplode();
+  }
+
+  function setLoopVisible(kind, visible) {
+    state.loopVisible[kind] = !!visible;
+    applyExplode();
+  }
+
+  function fit() {
+    const r = state.radius;
+    const distance = r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.1;
+    const dir = new THREE.Vector3(0.55, -0.75, 0.65).normalize();
+    camera.near = distance / 100;
+    camera.far = distance * 10;
+    camera.position.copy(state.centre).addScaledVector(dir, distance);
+    camera.up.set(0, 0, 1);
+    camera.updateProjectionMatrix();
+    controls.target.copy(state.centre);
+    controls.update();
+    requestRender();
+  }
+
+  /** PNG of the current view as a data URL. */
+  function screenshot() {
+    renderer.render(scene, camera);
+    return renderer.domElement.toDataURL('image/png');
+  }
+
+  resize();
+  return {
+    setMesh, setLabels, setLoops, setExplode, setWireframe, setPartVisible, isolate, showAll, setLoopVisible,
+    fit, screenshot, render: requestRender, renderNow: render,
+    loopCount: (kind) => (state.loopObjects[kind] || []).length,
+    get parts() { return state.parts; },
+    get mesh() { return state.mesh; },
+    dispose() {
+      clear();
+      controls.dispose();
+      renderer.dispose();
+      renderer.domElement.remove();
+    },
+  };
+}

@@ -1,0 +1,101 @@
+// Module worker that runs the toricut WASM core, so parsing, diagnosis and
+// decomposition never block the page.
+//
+// Protocol (every message is {type, id, ...}):
+//   in:  {type:'init', wasmUrl}                                    once, first
+//        {type:'info'|'decompose', id, bytes: Uint8Array, name, options: JSON text}
+//        {type:'generate', id, kind, params: JSON text}
+//        {type:'version', id}
+//   out: {type:'progress', id, stage, fraction}   at most every 40 ms, and on every stage change
+//        {type:'result', id, reply: JSON text}    info / decompose (parsed by toricut.js)
+//        {type:'result', id, value}               generate / version (typed arrays transferred)
+//        {type:'error', id, code, message}        the call failed outside the core's own checks
+//        {type:'fatal', message}                  the core aborted (e.g. out of memory): the owner
+//                                                 terminates this worker and starts a fresh one
+// Cancel is not a message: the owner terminates the worker (three.js DRACOLoader's pattern).
+import createToricutCore from './wasm/toricut_core.js';
+
+let corePromise = null;
+const queue = [];
+
+function loadCore(wasmUrl) {
+  const settings = {};
+  if (wasmUrl) settings.locateFile = (file) => (file.endsWith('.wasm') ? wasmUrl : file);
+  return createToricutCore(settings);
+}
+
+function progressReporter(id) {
+  let lastStage = '';
+  let lastTime = 0;
+  return (stage, fraction) => {
+    const now = performance.now();
+    if (stage === lastStage && now - lastTime < 40 && fraction < 1) return;
+    lastStage = stage;
+    lastTime = now;
+    postMessage({ type: 'progress', id, stage: String(stage), fraction: Number(fraction) });
+  };
+}
+
+function typedTransfers(value) {
+  const list = [];
+  if (value && typeof value === 'object') {
+    for (const key of Object.keys(value)) {
+      const v = value[key];
+      if (ArrayBuffer.isView(v) && v.byteOffset === 0 && v.byteLength === v.buffer.byteLength) list.push(v.buffer);
+    }
+  }
+  return list;
+}
+
+function run(core, msg) {
+  switch (msg.type) {
+    case 'info':
+      postMessage({ type: 'result', id: msg.id, reply: core.info(msg.bytes, msg.name, msg.options) });
+      break;
+    case 'decompose':
+      postMessage({ type: 'result', id: msg.id,
+        reply: core.decompose(msg.bytes, msg.name, msg.options, progressReporter(msg.id)) });
+      break;
+    case 'generate': {
+      let value = core.generate(msg.kind, msg.params);
+      if (typeof value === 'string') value = JSON.parse(value);
+      postMessage({ type: 'result', id: msg.id, value }, typedTransfers(value));
+      break;
+    }
+    case 'version':
+      postMessage({ type: 'result', id: msg.id, value: core.version() });
+      break;
+    default:
+      postMessage({ type: 'error', id: msg.id, code: 'invalid_argument', message: 'Unknown request ' + msg.type });
+  }
+}
+
+async function handle(msg) {
+  let core;
+  try {
+    core = await corePromise;
+  } catch (e) {
+    postMessage({ type: 'error', id: msg.id, code: 'load_failed',
+      message: 'The decomposition engine (WebAssembly) could not be loaded: ' + (e && e.message ? e.message : e) });
+    return;
+  }
+  try {
+    run(core, msg);
+  } catch (e) {
+    // A C++ exception never crosses the binding (it returns {ok:false}); anything thrown
+    // here is an abort of the module (out of memory, a trap), which leaves it unusable.
+    postMessage({ type: 'fatal', message: String(e && e.message ? e.message : e) });
+  }
+}
+
+self.onmessage = (event) => {
+  const msg = event.data || {};
+  if (msg.type === 'init') {
+    corePromise = loadCore(msg.wasmUrl);
+    corePromise.catch(() => {}); // reported per request
+    while (queue.length) handle(queue.shift());
+    return;
+  }
+  if (!corePromise) queue.push(msg);
+  else handle(msg);
+};
