@@ -87,6 +87,7 @@ else()
   file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/cli/*.cpp)
   add_executable(toricut ${cli_srcs})
   target_link_libraries(toricut PRIVATE toricut_core)
+  target_compile_definitions(toricut PRIVATE TORICUT_VERSION="${PROJECT_VERSION}")
 
   include(CTest)
   if(BUILD_TESTING)

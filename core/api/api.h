@@ -17,6 +17,9 @@ using ProgressFn = std::function<void(const std::string& stage, double fraction)
 // Diagnosis report (README "info JSON schema"). options: {"weldTolerance": T}.
 std::string infoJson(const uint8_t* data, size_t size, const std::string& fileName, const std::string& optionsJson,
                      bool allowExternalFiles = false);
+// The same document for a file on disk, read with readMeshFile (glTF side-car
+// files allowed): what `toricut info --json` prints.
+std::string infoJsonFromFile(const std::string& path, const std::string& optionsJson);
 
 // Decomposition result (README "decompose JSON schema"). options:
 // {"alpha":1,"beta":0.5,"disjoint":false,"weldTolerance":0}.

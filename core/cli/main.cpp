@@ -1,1 +1,57 @@
-int main(){return 0;}
+// toricut: command-line front end. One file per subcommand (core/cli/*_cmd.cpp);
+// adding a subcommand is one line in kCommands.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "cli/commands.h"
+
+#ifndef TORICUT_VERSION
+#define TORICUT_VERSION "unknown"
+#endif
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int argc, char** argv);
+  const char* synopsis;
+};
+
+constexpr Command kCommands[] = {
+    {"info", toricut::runInfo, "info FILE [--json] [--weld-tolerance T]        diagnose a mesh file"},
+    {"generate", toricut::runGenerate, "generate KIND [--PARAM VALUE ...] -o FILE    write a procedural mesh (--list: kinds)"},
+    {"decompose", toricut::runDecompose, "decompose FILE [options]                      cut into genus-1 parts (--help)"},
+};
+
+void printHelp(std::FILE* out) {
+  std::fprintf(out, "toricut %s: cut a mesh of genus g into g parts of genus 1 (Chen & Gopi)\n\nusage:\n",
+               TORICUT_VERSION);
+  for (const Command& c : kCommands) std::fprintf(out, "  toricut %s\n", c.synopsis);
+  std::fprintf(out,
+               "  toricut --help | --version\n\n"
+               "Formats: .obj .off .ply .stl .gltf .glb (read); .obj .off .ply .stl (generate).\n"
+               "Exit codes: 0 success, 1 bad input, 2 usage error.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    printHelp(stderr);
+    return 2;
+  }
+  const std::string first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") {
+    printHelp(stdout);
+    return 0;
+  }
+  if (first == "--version") {
+    std::printf("toricut %s\n", TORICUT_VERSION);
+    return 0;
+  }
+  for (const Command& c : kCommands)
+    if (first == c.name) return c.run(argc - 2, argv + 2);
+  std::fprintf(stderr, "toricut: unknown command '%s' (see toricut --help)\n", first.c_str());
+  return 2;
+}
