@@ -2,26 +2,32 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
-#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
+#include <boost/property_map/property_map.hpp>
 
 namespace toricut {
 
 namespace {
-using EdgeProps = boost::property<boost::edge_weight_t, double, boost::property<boost::edge_index_t, int32_t>>;
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property, EdgeProps>;
+// Directed CSR graphs: the primal has both arcs of every edge (Dijkstra), the
+// dual one arc per interior edge (Kruskal only reads the edge list).
+using Csr = boost::compressed_sparse_row_graph<boost::directedS>;
 }  // namespace
 
-
+struct TreeCotree::Graphs {
+  Csr primal, dual;
+  std::vector<int32_t> primalArcEdge, dualArcEdge;  // CSR arc index -> mesh edge
+};
 
 int32_t findEdge(const Mesh& mesh, const Halfedges& he, int32_t a, int32_t b) {
   int32_t found = -1;
   forEachOutgoing(he, a, [&](int32_t h) {
     if (found < 0 && headVertex(mesh, h) == b) found = he.edge[h];
   });
-  if (found < 0) {  // boundary vertex: the incoming boundary halfedge is not an outgoing one's twin
+  if (found < 0) {  // on a boundary the edge may only be an outgoing halfedge of b
     forEachOutgoing(he, b, [&](int32_t h) {
       if (found < 0 && headVertex(mesh, h) == a) found = he.edge[h];
     });
@@ -36,8 +42,48 @@ std::vector<int32_t> cycleEdges(const Mesh& mesh, const Halfedges& he, const Cyc
 }
 
 TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex)
-    : mesh_(mesh), he_(he), virtual_(virtualVertex) {
+    : mesh_(mesh), he_(he), virtual_(virtualVertex), graphs_(std::make_unique<Graphs>()) {
   if (virtual_.size() < mesh.numVertices()) virtual_.resize(mesh.numVertices(), 0);
+  const int32_t ne = he.numEdges();
+  std::vector<std::pair<size_t, size_t>> arcs;
+  arcs.reserve(2 * static_cast<size_t>(ne));
+  for (int32_t e = 0; e < ne; ++e) {
+    const size_t a = edgeTail(mesh, he, e), b = edgeHead(mesh, he, e);
+    arcs.push_back({a, b});
+    arcs.push_back({b, a});
+  }
+  // Sorted construction keeps arc order = input order within each source, so
+  // sort arcs by source ourselves and remember which edge each came from.
+  std::vector<uint32_t> order(arcs.size());
+  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return arcs[x].first < arcs[y].first; });
+  std::vector<std::pair<size_t, size_t>> sorted(arcs.size());
+  graphs_->primalArcEdge.resize(arcs.size());
+  for (size_t i = 0; i < order.size(); ++i) {
+    sorted[i] = arcs[order[i]];
+    graphs_->primalArcEdge[i] = static_cast<int32_t>(order[i] / 2);
+  }
+  graphs_->primal = Csr(boost::edges_are_sorted, sorted.begin(), sorted.end(), mesh.numVertices());
+
+  std::vector<std::pair<size_t, size_t>> dualArcs;
+  for (int32_t e = 0; e < ne; ++e) {
+    const int32_t h = he.edgeHalfedge[e];
+    if (he.twin[h] < 0) continue;
+    dualArcs.push_back({static_cast<size_t>(faceOf(h)), static_cast<size_t>(faceOf(he.twin[h]))});
+    graphs_->dualArcEdge.push_back(e);
+  }
+  std::vector<uint32_t> dorder(dualArcs.size());
+  for (uint32_t i = 0; i < dorder.size(); ++i) dorder[i] = i;
+  std::stable_sort(dorder.begin(), dorder.end(),
+                   [&](uint32_t x, uint32_t y) { return dualArcs[x].first < dualArcs[y].first; });
+  std::vector<std::pair<size_t, size_t>> dsorted(dualArcs.size());
+  std::vector<int32_t> dEdge(dualArcs.size());
+  for (size_t i = 0; i < dorder.size(); ++i) {
+    dsorted[i] = dualArcs[dorder[i]];
+    dEdge[i] = graphs_->dualArcEdge[dorder[i]];
+  }
+  graphs_->dualArcEdge = std::move(dEdge);
+  graphs_->dual = Csr(boost::edges_are_sorted, dsorted.begin(), dsorted.end(), mesh.numTriangles());
 }
 
 TreeCotree::~TreeCotree() = default;
@@ -46,38 +92,35 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
                                      const std::vector<uint8_t>& forcedGenerator) {
   const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
   const int32_t ne = he_.numEdges();
-  const int32_t nf = static_cast<int32_t>(mesh_.numTriangles());
+  Graphs& g = *graphs_;
 
   // 1. Primal shortest-path tree. Spokes of cone apexes cost far more than any
   //    path, so an apex is a leaf and no tree path crosses a filled hole.
   double maxW = 0;
   for (int32_t e = 0; e < ne; ++e) maxW = std::max(maxW, weight[e]);
   const double spokeW = 1e6 * (maxW > 0 ? maxW : 1.0);
-  Graph primal(nv);
-  for (int32_t e = 0; e < ne; ++e) {
-    const int32_t a = edgeTail(mesh_, he_, e), b = edgeHead(mesh_, he_, e);
-    const bool spoke = virtual_[a] || virtual_[b];
-    boost::add_edge(a, b, EdgeProps(spoke ? spokeW : std::max(weight[e], 1e-300), EdgeProps::next_type(e)), primal);
+  std::vector<double> arcW(g.primalArcEdge.size());
+  for (size_t i = 0; i < arcW.size(); ++i) {
+    const int32_t e = g.primalArcEdge[i];
+    const bool spoke = virtual_[edgeTail(mesh_, he_, e)] || virtual_[edgeHead(mesh_, he_, e)];
+    arcW[i] = spoke ? spokeW : std::max(weight[e], 1e-300);
   }
-  std::vector<Graph::vertex_descriptor> pred(nv);
+  std::vector<size_t> pred(nv);
   dist_.assign(nv, std::numeric_limits<double>::infinity());
-  boost::dijkstra_shortest_paths(primal, root,
-                                 boost::predecessor_map(pred.data()).distance_map(dist_.data()));
+  auto primalIndex = boost::get(boost::edge_index, g.primal);
+  auto vertexIndex = boost::get(boost::vertex_index, g.primal);
+  boost::dijkstra_shortest_paths(
+      g.primal, static_cast<size_t>(root),
+      boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), vertexIndex))
+          .distance_map(boost::make_iterator_property_map(dist_.begin(), vertexIndex))
+          .weight_map(boost::make_iterator_property_map(arcW.begin(), primalIndex)));
   parentVertex_.assign(nv, -1);
   parentEdge_.assign(nv, -1);
-  depth_.assign(nv, 0);
   std::vector<uint8_t> inTree(ne, 0);
-  std::vector<int32_t> order(nv);
-  for (int32_t v = 0; v < nv; ++v) order[v] = v;
-  std::sort(order.begin(), order.end(), [&](int32_t x, int32_t y) {
-    return dist_[x] != dist_[y] ? dist_[x] < dist_[y] : x < y;
-  });
-  for (int32_t v : order) {
+  for (int32_t v = 0; v < nv; ++v) {
     if (v == root || static_cast<int32_t>(pred[v]) == v) continue;  // root or unreachable
-    const int32_t p = static_cast<int32_t>(pred[v]);
-    parentVertex_[v] = p;
-    parentEdge_[v] = findEdge(mesh_, he_, v, p);
-    depth_[v] = depth_[p] + 1;
+    parentVertex_[v] = static_cast<int32_t>(pred[v]);
+    parentEdge_[v] = findEdge(mesh_, he_, v, parentVertex_[v]);
     inTree[parentEdge_[v]] = 1;
   }
 
@@ -85,31 +128,26 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   //    -sigma). Spokes go first (never generators), forced edges last, tree
   //    edges after everything (a spanning cotree exists without them, so they
   //    are always rejected).
-  Graph dual(nf);
-  std::vector<int32_t> dualToPrimal;
-  std::vector<double> sigma(ne, 0);
-  for (int32_t e = 0; e < ne; ++e) {
-    const int32_t h = he_.edgeHalfedge[e];
-    if (he_.twin[h] < 0) continue;
+  std::vector<double> sigma(ne, 0), key(g.dualArcEdge.size());
+  for (size_t i = 0; i < key.size(); ++i) {
+    const int32_t e = g.dualArcEdge[i];
     const int32_t a = edgeTail(mesh_, he_, e), b = edgeHead(mesh_, he_, e);
     sigma[e] = dist_[a] + weight[e] + dist_[b];
-    double key;
-    if (inTree[e]) key = 1e300;
-    else if (virtual_[a] || virtual_[b]) key = -1e300;
-    else if (!forcedGenerator.empty() && forcedGenerator[e]) key = 1e299;
-    else key = -sigma[e];
-    boost::add_edge(faceOf(h), faceOf(he_.twin[h]), EdgeProps(key, EdgeProps::next_type(static_cast<int32_t>(dualToPrimal.size()))), dual);
-    dualToPrimal.push_back(e);
+    if (inTree[e]) key[i] = 1e300;
+    else if (virtual_[a] || virtual_[b]) key[i] = -1e300;
+    else if (!forcedGenerator.empty() && forcedGenerator[e]) key[i] = 1e299;
+    else key[i] = -sigma[e];
   }
-  std::vector<Graph::edge_descriptor> cotree;
-  boost::kruskal_minimum_spanning_tree(dual, std::back_inserter(cotree));
+  std::vector<boost::graph_traits<Csr>::edge_descriptor> cotree;
+  cotree.reserve(mesh_.numTriangles());
+  boost::kruskal_minimum_spanning_tree(g.dual, std::back_inserter(cotree),
+                                       boost::weight_map(boost::make_iterator_property_map(key.begin(), boost::get(boost::edge_index, g.dual))));
   std::vector<uint8_t> inCotree(ne, 0);
-  auto index = boost::get(boost::edge_index, dual);
-  for (const auto& d : cotree) inCotree[dualToPrimal[index[d]]] = 1;
+  for (const auto& d : cotree) inCotree[g.dualArcEdge[d.idx]] = 1;  // CSR edge descriptors carry their index
 
   std::vector<int32_t> generators;
-  for (int32_t e = 0; e < ne; ++e)
-    if (!inTree[e] && !inCotree[e] && he_.twin[he_.edgeHalfedge[e]] >= 0) generators.push_back(e);
+  for (int32_t e : g.dualArcEdge)
+    if (!inTree[e] && !inCotree[e]) generators.push_back(e);
   std::sort(generators.begin(), generators.end(), [&](int32_t x, int32_t y) {
     return sigma[x] != sigma[y] ? sigma[x] < sigma[y] : x < y;
   });

@@ -40,11 +40,13 @@ class TreeCotree {
   const std::vector<int32_t>& parentEdge() const { return parentEdge_; }
 
  private:
+  struct Graphs;  // Boost CSR graphs, built once (kept out of this header)
   const Mesh& mesh_;
   const Halfedges& he_;
   std::vector<uint8_t> virtual_;
+  std::unique_ptr<Graphs> graphs_;
   std::vector<double> dist_;
-  std::vector<int32_t> parentEdge_, parentVertex_, depth_;
+  std::vector<int32_t> parentEdge_, parentVertex_;
   mutable std::vector<int32_t> stamp_;
   mutable int32_t stampId_ = 0;
 };
