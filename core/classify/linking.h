@@ -18,6 +18,18 @@ using Polyline = std::vector<Vec3>;  // closed: the last point connects to the f
 // (Klenin & Langowski 2000), not rounded. Disjoint bounding boxes give 0.
 double linkingNumber(const Polyline& a, const Polyline& b);
 
+// One term of that sum: the Gauss double integral over segment p1->p2 and
+// segment p3->p4 (signed solid angle / 4 pi). Convention: lk = (1/4 pi) * the
+// double integral of (r1 - r2) . (dr1 x dr2) / |r1 - r2|^3, which gives -1 for
+// the Hopf pair (unit circle ccw about +z; circle (1 + cos t, 0, sin t)).
+double segmentPairLinking(const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& p4);
+
+// The same linking number as an exact integer, from the signed crossings of a
+// projection along a pseudo-random direction (fixed by `seed`): only segment
+// pairs whose projections overlap are examined (a sweep), so long cycles are
+// cheap. Returns false when every direction tried was degenerate.
+bool crossingLinkingNumber(const Polyline& a, const Polyline& b, uint32_t seed, int64_t& result);
+
 // Push-offs of a closed vertex cycle along the given unit vertex normals, by a
 // small fraction of the shortest incident edge (validated so that the offset
 // copy does not cross the surface near the cycle).
@@ -28,7 +40,10 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
                  const std::vector<int32_t>& cycle);
 
 // L[i][j] = round(lk(c_i+, c_j-)) for the cycles given (vertex lists). Bounding
-// boxes prune far pairs. `maxRoundingError` receives the largest |lk - round(lk)|.
+// boxes prune far pairs. Short pairs use the Gauss sum; long pairs (more than
+// 4096 segment pairs) the crossing count, confirmed by a second direction.
+// `maxRoundingError` receives the largest |lk - round(lk)| over the Gauss sums
+// (crossing counts are exact integers and contribute 0).
 std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
                                                 const std::vector<Vec3>& normals,
                                                 const std::vector<std::vector<int32_t>>& cycles,

@@ -1,0 +1,352 @@
+// Linking numbers of closed polylines, push-offs of surface cycles, the
+// linking matrix and the handle / tunnel classification.
+//
+// This work is based on:
+//   K. Klenin, J. Langowski, "Computation of writhe in modeling of supercoiled
+//   DNA", Biopolymers 2000 (exact Gauss integral of two straight segments as a
+//   signed solid angle / 4 pi); spec §4.3 (a).
+//   Projection crossing count (the diagram definition of the linking number),
+//   spec §4.3 (b), used for long cycles because only segment pairs whose
+//   projections overlap contribute, so a sweep prunes almost all pairs.
+//   T. K. Dey, F. Fan, Y. Wang 2013 / Dey, Li, Sun 2007: tunnel = zero row,
+//   handle = zero column of L_ij = lk(c_i+, c_j-); spec §4.2, §4.4, §4.5.
+//   E. H. Bareiss, "Sylvester's identity and multistep integer-preserving
+//   Gaussian elimination", 1968 (fraction-free rank).
+#include "classify/linking.h"
+
+#include <boost/multiprecision/cpp_int.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace toricut {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Box {
+  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::infinity()};
+  Vec3 hi{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()};
+};
+
+Box boxOf(const Polyline& p) {
+  Box b;
+  for (const Vec3& x : p)
+    for (int k = 0; k < 3; ++k) b.lo[k] = std::min(b.lo[k], x[k]), b.hi[k] = std::max(b.hi[k], x[k]);
+  return b;
+}
+
+bool disjoint(const Box& a, const Box& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return true;
+  return false;
+}
+
+// asin of a dot product of unit vectors, clamped against round-off just past +-1.
+double clampedAsin(double x) { return std::asin(std::clamp(x, -1.0, 1.0)); }
+
+// Unit normal of a x b, or zero when a and b are (nearly) parallel: that case is
+// a segment collinear with a point of the other one and contributes nothing.
+Vec3 unitCross(const Vec3& a, const Vec3& b) {
+  const Vec3 c = cross(a, b);
+  const double n = norm(c);
+  return n > 1e-300 ? (1.0 / n) * c : Vec3{0, 0, 0};
+}
+
+double gaussSum(const Polyline& a, const Polyline& b) {
+  double sum = 0;
+  const size_t na = a.size(), nb = b.size();
+  for (size_t i = 0; i < na; ++i)
+    for (size_t j = 0; j < nb; ++j) sum += segmentPairLinking(a[i], a[(i + 1) % na], b[j], b[(j + 1) % nb]);
+  return sum;
+}
+
+// --- Projection crossing count (spec §4.3 b) --------------------------------
+
+struct Projected {
+  long double u, v, depth;
+};
+
+long double orient2d(const Projected& a, const Projected& b, const Projected& c) {
+  return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
+}
+
+// Returns false when the projection is degenerate (a vertex on a segment, a
+// depth tie) and another direction must be drawn.
+bool crossingCount(const Polyline& a, const Polyline& b, const Vec3& d, long long& result) {
+  const Vec3 axis = std::fabs(d[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 u = normalized(cross(d, axis));
+  const Vec3 v = cross(d, u);
+  auto project = [&](const Polyline& p) {
+    std::vector<Projected> q(p.size());
+    for (size_t i = 0; i < p.size(); ++i) q[i] = {dot(p[i], u), dot(p[i], v), dot(p[i], d)};
+    return q;
+  };
+  const std::vector<Projected> pa = project(a), pb = project(b);
+  double scale = 0;
+  for (const auto* q : {&pa, &pb})
+    for (const Projected& x : *q) scale = std::max({scale, std::fabs(double(x.u)), std::fabs(double(x.v))});
+  // Orientation values below this are treated as zero (degenerate).
+  const long double tiny = 1e-14L * scale * scale;
+  const long double depthTiny = 1e-12L * scale;
+
+  struct Seg {
+    long double lo, hi;
+    int32_t index;
+    bool ofA;
+  };
+  std::vector<Seg> segs;
+  segs.reserve(pa.size() + pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) {
+    const Projected &p = pa[i], &q = pa[(i + 1) % pa.size()];
+    segs.push_back({std::min(p.u, q.u), std::max(p.u, q.u), static_cast<int32_t>(i), true});
+  }
+  for (size_t i = 0; i < pb.size(); ++i) {
+    const Projected &p = pb[i], &q = pb[(i + 1) % pb.size()];
+    segs.push_back({std::min(p.u, q.u), std::max(p.u, q.u), static_cast<int32_t>(i), false});
+  }
+  std::sort(segs.begin(), segs.end(), [](const Seg& x, const Seg& y) {
+    return x.lo != y.lo ? x.lo < y.lo : x.ofA != y.ofA ? x.ofA : x.index < y.index;
+  });
+
+  long long sum = 0;
+  bool degenerate = false;
+  auto test = [&](int32_t ia, int32_t ib) {
+    const Projected &a0 = pa[ia], &a1 = pa[(ia + 1) % pa.size()];
+    const Projected &b0 = pb[ib], &b1 = pb[(ib + 1) % pb.size()];
+    if (std::max(a0.v, a1.v) < std::min(b0.v, b1.v) || std::max(b0.v, b1.v) < std::min(a0.v, a1.v)) return;
+    const long double o1 = orient2d(a0, a1, b0), o2 = orient2d(a0, a1, b1);
+    const long double o3 = orient2d(b0, b1, a0), o4 = orient2d(b0, b1, a1);
+    if ((o1 > tiny && o2 > tiny) || (o1 < -tiny && o2 < -tiny)) return;
+    if ((o3 > tiny && o4 > tiny) || (o3 < -tiny && o4 < -tiny)) return;
+    if (std::fabs(o1) <= tiny || std::fabs(o2) <= tiny || std::fabs(o3) <= tiny || std::fabs(o4) <= tiny) {
+      degenerate = true;
+      return;
+    }
+    const long double s = o3 / (o3 - o4), t = o1 / (o1 - o2);
+    const long double depthA = a0.depth + s * (a1.depth - a0.depth);
+    const long double depthB = b0.depth + t * (b1.depth - b0.depth);
+    if (std::fabs(depthA - depthB) <= depthTiny) {
+      degenerate = true;
+      return;
+    }
+    if (depthA < depthB) {
+      const long double cr = (a1.u - a0.u) * (b1.v - b0.v) - (a1.v - a0.v) * (b1.u - b0.u);
+      sum += cr > 0 ? 1 : -1;
+    }
+  };
+  // Sweep along u: active segments of each curve whose u-interval is still open.
+  std::vector<Seg> activeA, activeB;
+  for (const Seg& s : segs) {
+    auto expire = [&](std::vector<Seg>& act) {
+      act.erase(std::remove_if(act.begin(), act.end(), [&](const Seg& x) { return x.hi < s.lo; }), act.end());
+    };
+    expire(activeA);
+    expire(activeB);
+    if (s.ofA) {
+      for (const Seg& o : activeB) test(s.index, o.index);
+      activeA.push_back(s);
+    } else {
+      for (const Seg& o : activeA) test(o.index, s.index);
+      activeB.push_back(s);
+    }
+    if (degenerate) return false;
+  }
+  result = -sum;
+  return true;
+}
+
+template <class Int>
+int bareissRank(std::vector<std::vector<Int>> a, bool* overflow) {
+  const size_t rows = a.size(), cols = rows ? a[0].size() : 0;
+  Int prev = 1;
+  size_t rank = 0;
+  for (size_t c = 0; c < cols && rank < rows; ++c) {
+    size_t p = rank;
+    while (p < rows && a[p][c] == 0) ++p;
+    if (p == rows) continue;
+    std::swap(a[p], a[rank]);
+    for (size_t i = rank + 1; i < rows; ++i) {
+      for (size_t j = c + 1; j < cols; ++j) {
+        // (pivot * a_ij - a_ic * a_rj) / prev is exact (Sylvester's identity).
+        if constexpr (std::is_same<Int, int64_t>::value) {
+          int64_t x, y, z;
+          if (__builtin_mul_overflow(a[rank][c], a[i][j], &x) || __builtin_mul_overflow(a[i][c], a[rank][j], &y) ||
+              __builtin_sub_overflow(x, y, &z)) {
+            *overflow = true;
+            return 0;
+          }
+          a[i][j] = z / prev;
+        } else {
+          a[i][j] = (a[rank][c] * a[i][j] - a[i][c] * a[rank][j]) / prev;
+        }
+      }
+      a[i][c] = 0;
+    }
+    prev = a[rank][c];
+    ++rank;
+  }
+  return static_cast<int>(rank);
+}
+
+}  // namespace
+
+double segmentPairLinking(const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& p4) {
+  const Vec3 r13 = p3 - p1, r14 = p4 - p1, r23 = p3 - p2, r24 = p4 - p2;
+  const Vec3 n1 = unitCross(r13, r14), n2 = unitCross(r14, r24), n3 = unitCross(r24, r23), n4 = unitCross(r23, r13);
+  const double omega = clampedAsin(dot(n1, n2)) + clampedAsin(dot(n2, n3)) + clampedAsin(dot(n3, n4)) +
+                       clampedAsin(dot(n4, n1));
+  const double s = dot(cross(p4 - p3, p2 - p1), r13);
+  if (s == 0) return 0;
+  return (s > 0 ? omega : -omega) / (4 * kPi);
+}
+
+double linkingNumber(const Polyline& a, const Polyline& b) {
+  if (a.size() < 2 || b.size() < 2) return 0;
+  if (disjoint(boxOf(a), boxOf(b))) return 0;  // a separating plane exists
+  return gaussSum(a, b);
+}
+
+bool crossingLinkingNumber(const Polyline& a, const Polyline& b, uint32_t seed, int64_t& result) {
+  result = 0;
+  if (a.size() < 2 || b.size() < 2 || disjoint(boxOf(a), boxOf(b))) return true;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    Vec3 d{gauss(rng), gauss(rng), gauss(rng)};
+    d = normalized(d);
+    if (norm(d) < 0.5) continue;
+    long long r = 0;
+    if (crossingCount(a, b, d, r)) {
+      result = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
+                 const std::vector<int32_t>& cycle) {
+  PushOffs out;
+  out.outward.reserve(cycle.size());
+  out.inward.reserve(cycle.size());
+  for (int32_t v : cycle) {
+    const Vec3 p = mesh.position(v);
+    Vec3 n = v < static_cast<int32_t>(normals.size()) ? normals[v] : Vec3{0, 0, 0};
+    double minEdge = std::numeric_limits<double>::infinity();
+    bool folded = false;
+    double bestDot = -std::numeric_limits<double>::infinity();
+    int32_t bestFace = -1;
+    Vec3 bestNormal{0, 0, 0};
+    if (v < static_cast<int32_t>(he.vertexHalfedge.size()))
+      forEachOutgoing(he, v, [&](int32_t h) {
+        const int32_t f = faceOf(h);
+        const Vec3 a = mesh.position(mesh.corner(f, 0)), b = mesh.position(mesh.corner(f, 1)),
+                   c = mesh.position(mesh.corner(f, 2));
+        // Both edges of this face at v (the incoming one covers a boundary fan's last edge).
+        for (double l : {norm(mesh.position(headVertex(mesh, h)) - p),
+                         norm(mesh.position(tailVertex(mesh, prevHalfedge(h))) - p)})
+          if (l > 0) minEdge = std::min(minEdge, l);
+        const Vec3 nf = normalized(cross(b - a, c - a));
+        if (norm(nf) == 0) return;  // a zero-area face has no plane to be on the side of
+        const double dd = dot(nf, n);
+        if (!(dd > 0)) folded = true;
+        if (dd > bestDot) bestDot = dd, bestFace = f, bestNormal = nf;
+      });
+    if (!std::isfinite(minEdge)) minEdge = 0;
+    const double eps = 0.2 * minEdge;
+    Vec3 base = p;
+    // Folded vertex (spec §4.2 step 1): the offset ray would enter some incident
+    // face; use the best-aligned incident face's normal, from a point inside
+    // that face (its centroid moved 10% towards v), so the ray leaves cleanly.
+    if (folded && bestFace >= 0) {
+      n = bestNormal;
+      const Vec3 centroid = (1.0 / 3.0) * (mesh.position(mesh.corner(bestFace, 0)) +
+                                           mesh.position(mesh.corner(bestFace, 1)) +
+                                           mesh.position(mesh.corner(bestFace, 2)));
+      base = centroid + 0.1 * (p - centroid);
+    }
+    out.outward.push_back(base + eps * n);
+    out.inward.push_back(base - eps * n);
+  }
+  return out;
+}
+
+std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
+                                                const std::vector<Vec3>& normals,
+                                                const std::vector<std::vector<int32_t>>& cycles,
+                                                double* maxRoundingError) {
+  const size_t k = cycles.size();
+  std::vector<std::vector<int32_t>> L(k, std::vector<int32_t>(k, 0));
+  if (maxRoundingError) *maxRoundingError = 0;
+  std::vector<PushOffs> offs(k);
+  std::vector<Box> outBox(k), inBox(k);
+  for (size_t i = 0; i < k; ++i) {
+    offs[i] = pushOff(mesh, he, normals, cycles[i]);
+    outBox[i] = boxOf(offs[i].outward);
+    inBox[i] = boxOf(offs[i].inward);
+  }
+  // Short pairs: the exact Gauss sum (its distance to an integer is a
+  // diagnostic). Long pairs: the crossing count, O((n + m) log(n + m) + overlaps),
+  // confirmed by a second projection direction; the Gauss sum settles a disagreement.
+  constexpr size_t kDirectPairs = 4096;
+  for (size_t i = 0; i < k; ++i)
+    for (size_t j = 0; j < k; ++j) {
+      const Polyline &a = offs[i].outward, &b = offs[j].inward;
+      if (a.size() < 2 || b.size() < 2 || disjoint(outBox[i], inBox[j])) continue;
+      const uint32_t seed = static_cast<uint32_t>(1 + i * k + j);
+      if (a.size() * b.size() > kDirectPairs) {
+        int64_t x = 0, y = 0;
+        if (crossingLinkingNumber(a, b, seed, x) && crossingLinkingNumber(a, b, seed + 0x9e3779b9u, y) && x == y) {
+          L[i][j] = static_cast<int32_t>(x);
+          continue;
+        }
+      }
+      const double lk = gaussSum(a, b);
+      const double rounded = std::round(lk);
+      double err = std::fabs(lk - rounded);
+      int64_t value = static_cast<int64_t>(rounded);
+      if (err > 0.05) {
+        int64_t x = 0;
+        if (crossingLinkingNumber(a, b, seed, x)) value = x;
+      }
+      if (!std::isfinite(err)) err = 1.0;
+      if (maxRoundingError) *maxRoundingError = std::max(*maxRoundingError, err);
+      L[i][j] = static_cast<int32_t>(value);
+    }
+  return L;
+}
+
+std::vector<CycleKind> classifyCycles(const std::vector<std::vector<int32_t>>& linking) {
+  const size_t k = linking.size();
+  std::vector<CycleKind> kinds(k, CycleKind::Neither);
+  for (size_t i = 0; i < k; ++i) {
+    bool zeroRow = true, zeroColumn = true;
+    for (size_t j = 0; j < k; ++j) {
+      if (j < linking[i].size() && linking[i][j] != 0) zeroRow = false;
+      if (i < linking[j].size() && linking[j][i] != 0) zeroColumn = false;
+    }
+    // Zero row and zero column at once means null-homologous: not a basis cycle.
+    if (zeroRow && !zeroColumn) kinds[i] = CycleKind::Tunnel;
+    if (zeroColumn && !zeroRow) kinds[i] = CycleKind::Handle;
+  }
+  return kinds;
+}
+
+int integerRank(const std::vector<std::vector<int64_t>>& m) {
+  if (m.empty()) return 0;
+  bool overflow = false;
+  const int r = bareissRank<int64_t>(m, &overflow);
+  if (!overflow) return r;
+  // Minors of a 128 x 128 matrix outgrow 64 bits: redo with arbitrary precision.
+  using Big = boost::multiprecision::cpp_int;
+  std::vector<std::vector<Big>> big(m.size());
+  for (size_t i = 0; i < m.size(); ++i) big[i].assign(m[i].begin(), m[i].end());
+  return bareissRank<Big>(big, &overflow);
+}
+
+}  // namespace toricut

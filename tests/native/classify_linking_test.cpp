@@ -1,0 +1,254 @@
+// Linking numbers (exact segment formula and crossing count), push-offs, the
+// linking matrix on a torus mesh, handle / tunnel classification, integer rank.
+//
+// Sign convention found and pinned here: lk = (1/4 pi) double integral of
+// (r1 - r2) . (dr1 x dr2) / |r1 - r2|^3 gives -1 for the Hopf pair
+// A = unit circle in the xy plane (ccw about +z), B = (1 + cos t, 0, sin t).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "classify/linking.h"
+#include "mesh/halfedges.h"
+
+namespace toricut {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Polyline sample(int n, const std::function<Vec3(double)>& f) {
+  Polyline p;
+  for (int i = 0; i < n; ++i) p.push_back(f(2 * kPi * i / n));
+  return p;
+}
+
+Polyline hopfA(int n = 64) {
+  return sample(n, [](double t) { return Vec3{std::cos(t), std::sin(t), 0}; });
+}
+Polyline hopfB(int n = 64) {
+  return sample(n, [](double t) { return Vec3{1 + std::cos(t), 0, std::sin(t)}; });
+}
+
+TEST(Linking, HopfPairHasLinkingNumberMinusOne) {
+  const double lk = linkingNumber(hopfA(), hopfB());
+  EXPECT_NEAR(lk, -1.0, 1e-9);  // exact for the polygons, which are linked
+  int64_t crossings = 0;
+  ASSERT_TRUE(crossingLinkingNumber(hopfA(), hopfB(), 7, crossings));
+  EXPECT_EQ(crossings, -1);
+  // Reversing one curve flips the sign; the number is symmetric.
+  Polyline reversed = hopfB();
+  std::reverse(reversed.begin(), reversed.end());
+  EXPECT_NEAR(linkingNumber(hopfA(), reversed), 1.0, 1e-9);
+  EXPECT_NEAR(linkingNumber(hopfB(), hopfA()), -1.0, 1e-9);
+}
+
+TEST(Linking, UnlinkedCirclesWithOverlappingBoxesHaveLinkingNumberZero) {
+  // B passes through A's disk twice in opposite directions.
+  const Polyline b = sample(48, [](double t) { return Vec3{0.5 * std::cos(t), 0, 0.5 * std::sin(t)}; });
+  EXPECT_NEAR(linkingNumber(hopfA(), b), 0.0, 1e-9);
+  int64_t crossings = 5;
+  ASSERT_TRUE(crossingLinkingNumber(hopfA(), b, 3, crossings));
+  EXPECT_EQ(crossings, 0);
+  // Far apart (disjoint boxes): exactly zero.
+  const Polyline far = sample(48, [](double t) { return Vec3{5 + std::cos(t), 0, std::sin(t)}; });
+  EXPECT_EQ(linkingNumber(hopfA(), far), 0.0);
+}
+
+TEST(Linking, TorusLinkT24HasLinkingNumberTwo) {
+  // T(2,4): two (1,2) curves on a torus (R = 2, r = 1), shifted by half a tube turn.
+  auto component = [](double shift) {
+    return sample(400, [shift](double t) {
+      const double theta = 2 * t + shift;
+      return Vec3{(2 + std::cos(theta)) * std::cos(t), (2 + std::cos(theta)) * std::sin(t), std::sin(theta)};
+    });
+  };
+  const double lk = linkingNumber(component(0), component(kPi));
+  EXPECT_NEAR(std::fabs(lk), 2.0, 1e-6);
+  int64_t crossings = 0;
+  ASSERT_TRUE(crossingLinkingNumber(component(0), component(kPi), 11, crossings));
+  EXPECT_EQ(static_cast<double>(crossings), std::round(lk));
+}
+
+TEST(Linking, SegmentPairFormulaMatchesRiemannSumOfTheGaussIntegral) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> coord(-1.0, 1.0);
+  for (int trial = 0; trial < 6; ++trial) {
+    Vec3 p[4];
+    for (auto& x : p) x = {coord(rng), coord(rng), coord(rng)};
+    p[2] = p[2] + Vec3{0, 0, 1.5};  // keep the segments apart so the sum converges fast
+    p[3] = p[3] + Vec3{0, 0, 1.5};
+    const int n = 400;
+    double sum = 0;
+    const Vec3 d1 = (1.0 / n) * (p[1] - p[0]), d2 = (1.0 / n) * (p[3] - p[2]);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const Vec3 r1 = p[0] + (i + 0.5) * d1, r2 = p[2] + (j + 0.5) * d2;
+        const Vec3 r = r1 - r2;
+        const double len = norm(r);
+        sum += dot(r, cross(d1, d2)) / (len * len * len);
+      }
+    sum /= 4 * kPi;
+    EXPECT_NEAR(segmentPairLinking(p[0], p[1], p[2], p[3]), sum, 1e-5 + 1e-4 * std::fabs(sum)) << "trial " << trial;
+  }
+}
+
+// Torus with vertex (i, j) = i * nv + j: longitude angle 2 pi i / nu, tube angle 2 pi j / nv.
+struct TorusMesh {
+  Mesh mesh;
+  Halfedges he;
+  std::vector<Vec3> normals;
+  int nu, nv;
+  std::vector<int32_t> meridian(int i) const {
+    std::vector<int32_t> c;
+    for (int j = 0; j < nv; ++j) c.push_back(i * nv + j);
+    return c;
+  }
+  std::vector<int32_t> longitude(int j) const {
+    std::vector<int32_t> c;
+    for (int i = 0; i < nu; ++i) c.push_back(i * nv + j);
+    return c;
+  }
+};
+
+TorusMesh torus(double R, double r, int nu, int nv) {
+  TorusMesh t;
+  t.nu = nu;
+  t.nv = nv;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = 2 * kPi * i / nu, v = 2 * kPi * j / nv;
+      t.mesh.positions.insert(t.mesh.positions.end(), {(R + r * std::cos(v)) * std::cos(u),
+                                                       (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+      t.normals.push_back({std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)});
+    }
+  auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      t.mesh.triangles.insert(t.mesh.triangles.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      t.mesh.triangles.insert(t.mesh.triangles.end(), {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  EXPECT_TRUE(buildHalfedges(t.mesh, t.he).ok());
+  return t;
+}
+
+void expectAntisymmetricPartIsOmega(const std::vector<std::vector<int32_t>>& L) {
+  ASSERT_EQ(L.size(), 2u);
+  const int d01 = L[0][1] - L[1][0];
+  EXPECT_EQ(std::abs(d01), 1) << "L - L^T must be +-[[0,1],[-1,0]]";
+}
+
+TEST(LinkingMatrix, TorusMeridianIsHandleAndOuterLongitudeIsTunnel) {
+  for (int scale : {1, 6}) {  // scale 6: long cycles take the crossing-count path
+    const TorusMesh t = torus(2.0, 0.6, 48 * scale, scale == 1 ? 16 : 48);
+    const std::vector<std::vector<int32_t>> cycles = {t.meridian(0), t.longitude(0)};
+    double err = -1;
+    const auto L = linkingMatrix(t.mesh, t.he, t.normals, cycles, &err);
+    EXPECT_EQ(L[0][0], 0);
+    EXPECT_EQ(L[1][0], 0);  // meridian: zero column
+    EXPECT_EQ(L[1][1], 0);  // longitude: zero row
+    EXPECT_EQ(std::abs(L[0][1]), 1);
+    expectAntisymmetricPartIsOmega(L);
+    EXPECT_GE(err, 0.0);
+    EXPECT_LT(err, 0.05);
+    const auto kinds = classifyCycles(L);
+    EXPECT_EQ(kinds[0], CycleKind::Handle) << "scale " << scale;
+    EXPECT_EQ(kinds[1], CycleKind::Tunnel) << "scale " << scale;
+    std::vector<std::vector<int64_t>> L64 = {{L[0][0], L[0][1]}, {L[1][0], L[1][1]}};
+    EXPECT_EQ(integerRank(L64), 1);  // rank L = g
+  }
+}
+
+TEST(LinkingMatrix, InnerLongitudeIsTunnelAndTiltedCycleIsNeither) {
+  const TorusMesh t = torus(2.0, 0.6, 48, 16);
+  // (i, i mod nv) walks the triangulation's diagonals: one turn around the axis
+  // and three around the tube, homologous to longitude + 3 meridians.
+  std::vector<int32_t> tilted;
+  for (int i = 0; i < t.nu; ++i) tilted.push_back(i * t.nv + i % t.nv);
+  const auto L = linkingMatrix(t.mesh, t.he, t.normals, {t.meridian(5), t.longitude(8), tilted});
+  const auto kinds = classifyCycles(L);
+  EXPECT_EQ(kinds[0], CycleKind::Handle);
+  EXPECT_EQ(kinds[1], CycleKind::Tunnel);
+  EXPECT_EQ(kinds[2], CycleKind::Neither);
+  EXPECT_EQ(std::abs(L[2][1]), 3) << "tilted+ winds three times around the core";
+  // L - L^T = +-Omega for the pair (meridian, tilted), which cross once.
+  EXPECT_EQ(std::abs(L[0][2] - L[2][0]), 1);
+  EXPECT_EQ(L[0][1] - L[1][0], L[0][2] - L[2][0]);  // same sign: both cross the meridian once the same way
+}
+
+TEST(PushOff, OffsetIsAFifthOfTheShortestIncidentEdgeAlongTheNormal) {
+  const TorusMesh t = torus(2.0, 0.6, 48, 16);
+  const std::vector<int32_t> cycle = t.meridian(0);
+  const PushOffs p = pushOff(t.mesh, t.he, t.normals, cycle);
+  ASSERT_EQ(p.outward.size(), cycle.size());
+  for (size_t k = 0; k < cycle.size(); ++k) {
+    const int32_t v = cycle[k];
+    double minEdge = 1e300;
+    forEachOutgoing(t.he, v, [&](int32_t h) {
+      minEdge = std::min(minEdge, norm(t.mesh.position(headVertex(t.mesh, h)) - t.mesh.position(v)));
+    });
+    const Vec3 expectedOut = t.mesh.position(v) + 0.2 * minEdge * t.normals[v];
+    const Vec3 expectedIn = t.mesh.position(v) - 0.2 * minEdge * t.normals[v];
+    EXPECT_LT(norm(p.outward[k] - expectedOut), 1e-12);
+    EXPECT_LT(norm(p.inward[k] - expectedIn), 1e-12);
+  }
+}
+
+TEST(PushOff, FoldedVertexNormalIsReplacedByBestIncidentFaceNormal) {
+  // A flat hexagonal fan around vertex 0 in the z = 0 plane (faces ccw from +z),
+  // with a given normal tilted below the plane of some faces.
+  Mesh m;
+  m.positions = {0, 0, 0};
+  for (int k = 0; k < 6; ++k) m.positions.insert(m.positions.end(), {std::cos(k * kPi / 3), std::sin(k * kPi / 3), 0});
+  for (int k = 0; k < 6; ++k) m.triangles.insert(m.triangles.end(), {0, 1 + k, 1 + (k + 1) % 6});
+  Halfedges he;
+  ASSERT_TRUE(buildHalfedges(m, he).ok());
+  std::vector<Vec3> normals(m.numVertices(), Vec3{0, 0, 1});
+  normals[0] = normalized(Vec3{0.3, 0.1, -0.2});  // points below the fan: folded
+  const PushOffs p = pushOff(m, he, normals, {0});
+  EXPECT_GT(p.outward[0][2], 0.0);
+  EXPECT_LT(p.inward[0][2], 0.0);
+  EXPECT_NEAR(std::fabs(p.outward[0][2]), 0.2, 1e-12);  // 0.2 * edge length 1, along +z
+  // The base point lies inside the chosen face (not at the vertex), so the rung leaves through it.
+  EXPECT_GT(std::hypot(p.outward[0][0], p.outward[0][1]), 0.1);
+  EXPECT_LT(std::hypot(p.outward[0][0], p.outward[0][1]), 0.7);
+}
+
+TEST(Classify, ZeroRowIsTunnelZeroColumnIsHandleBothZeroIsNeither) {
+  const std::vector<std::vector<int32_t>> L = {{0, 1, 0}, {0, 0, 0}, {0, 0, 0}};
+  const auto kinds = classifyCycles(L);
+  EXPECT_EQ(kinds[0], CycleKind::Handle);   // column 0 zero, row 0 not
+  EXPECT_EQ(kinds[1], CycleKind::Tunnel);   // row 1 zero, column 1 not
+  EXPECT_EQ(kinds[2], CycleKind::Neither);  // null-homologous
+}
+
+TEST(IntegerRank, SmallMatricesAndRankDeficiency) {
+  EXPECT_EQ(integerRank({}), 0);
+  EXPECT_EQ(integerRank({{0, 0}, {0, 0}}), 0);
+  EXPECT_EQ(integerRank({{0, 1}, {-1, 0}}), 2);
+  EXPECT_EQ(integerRank({{1, 2, 3}, {2, 4, 6}, {1, 0, 1}}), 2);
+  EXPECT_EQ(integerRank({{0, 0, 1}, {0, 0, 2}}), 1);
+  EXPECT_EQ(integerRank({{2, 4}, {1, 2}, {3, 7}}), 2);
+}
+
+TEST(IntegerRank, ExactBeyondSixtyFourBitMinors) {
+  // B (40 x 20) * C (20 x 40) has rank 20 exactly; Bareiss minors reach ~1e60.
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> digit(-9, 9);
+  std::vector<std::vector<int64_t>> B(40, std::vector<int64_t>(20)), C(20, std::vector<int64_t>(40));
+  for (auto& row : B)
+    for (auto& x : row) x = digit(rng);
+  for (auto& row : C)
+    for (auto& x : row) x = digit(rng);
+  std::vector<std::vector<int64_t>> P(40, std::vector<int64_t>(40, 0));
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j)
+      for (int k = 0; k < 20; ++k) P[i][j] += B[i][k] * C[k][j];
+  EXPECT_EQ(integerRank(P), 20);
+  EXPECT_EQ(integerRank(B), 20);
+}
+
+}  // namespace
+}  // namespace toricut
