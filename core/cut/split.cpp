@@ -1,0 +1,704 @@
+// Splitting a genus-g surface into g tori by min-cuts on the dual graph:
+// the paper's Algorithm 2 (§5.2) and the recursion over all g-1 cuts (§5.3),
+// as corrected in shared/design/algorithm.md §6:
+//   * source seed = star(t_i) plus a genus-1 "strip" (a shortest dual path
+//     joining the two sides of t_i's band), so P_s has genus 1 from the start;
+//   * exact acceptance test by genus bookkeeping (§6.4) with the cut-open
+//     ("wedge") topology of every side component;
+//   * on rejection, growth of T (or of S when P_s has genus 0) by the whole side
+//     components next to the non-separating cut pieces plus a ring (§6.5);
+//   * each max-flow runs on a geodesic-Voronoi window around t_i (§6.5, §9.3 S3),
+//     everything outside collapsed into the sink; margins grow on retry;
+//   * touching mode restricts the graph to the region (the paper's weight 0 at
+//     old cut boundaries), disjoint mode makes edges at old cuts expensive (§6.6);
+//   * int64 capacities, so cuts are exact and identical native and in WASM (§14).
+#include "cut/split.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <memory>
+#include <new>
+#include <numeric>
+#include <string>
+
+#include "cut/dual_dijkstra.h"
+#include "cut/face_topology.h"
+#include "cut/min_cut.h"
+
+namespace toricut {
+
+namespace {
+
+// Capacities are quantised to this many steps of the largest capacity. With
+// <= 2^21 edges and the disjoint penalty (<= 2^10), sums stay far below 2^63.
+constexpr double kCapacityScale = 16777216.0;  // 2^24
+constexpr int kUnboundedMargin = -1;
+
+struct Region {
+  int32_t id = 0;
+  std::vector<int32_t> faces;      // ascending
+  std::vector<int32_t> terminals;  // ascending
+};
+
+// One accepted split of a region.
+struct SplitOutcome {
+  std::vector<int32_t> sourceFaces;             // P_s
+  std::vector<std::vector<int32_t>> sinkParts;  // components of P_t (face lists, ascending)
+  std::vector<std::vector<int32_t>> sinkTerminals;
+  std::vector<int32_t> cutEdges;                // ascending
+};
+
+class Splitter {
+ public:
+  Splitter(const SplitInput& in, SplitResult& out)
+      : in_(in),
+        mesh_(*in.mesh),
+        he_(*in.halfedges),
+        numFaces_(static_cast<int32_t>(mesh_.numTriangles())),
+        out_(out),
+        dijkstra_(he_),
+        minCut_(mesh_, he_) {}
+
+  Status run();
+
+ private:
+  Status validate();
+  void prepare();
+  Status splitRegion(const Region& region, SplitOutcome& outcome);
+  bool trySplit(const Region& region, int32_t i, int margin, SplitOutcome& outcome, std::string& why);
+  bool findStrip(const Region& region, int32_t i, bool insideCell, std::vector<int32_t>& strip);
+  void buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces);
+  void starOfVertices(const std::vector<int32_t>& vertices, int32_t regionId, std::vector<int32_t>& faces);
+  void appendCutChains(const std::vector<int32_t>& cutEdges);
+
+  const SplitInput& in_;
+  const Mesh& mesh_;
+  const Halfedges& he_;
+  const int32_t numFaces_;
+  SplitResult& out_;
+
+  FaceTopologyContext topoCtx_;
+  std::unique_ptr<FaceSetAnalyzer> analyzer_;
+  DualDijkstra dijkstra_;
+  DualMinCut minCut_;
+
+  std::vector<int64_t> quantCap_;                 // per edge, -1 = uncuttable
+  std::vector<std::vector<int32_t>> starFaces_;   // per terminal, ascending
+  std::vector<std::vector<int32_t>> cellFaces_;   // per terminal: faces of its Voronoi cell, ascending
+  std::vector<int32_t> voronoi_;                  // per face: nearest terminal
+  std::vector<int32_t> regionOf_;                 // per face: current region id, -1 once emitted
+  std::vector<uint8_t> onOldCut_;                 // per vertex: lies on an accepted cut (disjoint mode)
+
+  // Per-face scratch, cleared through the lists that set them.
+  std::vector<uint8_t> isS_, isT_, inPs_, inStrip_;
+  std::vector<int32_t> windowLevel_;              // -1 outside the current window
+  std::vector<int32_t> windowFaces_;              // window plus its outer ring (the flow nodes)
+  std::vector<uint8_t> vertexMark_;               // per vertex scratch
+  int32_t nextRegionId_ = 1;
+};
+
+Status Splitter::validate() {
+  if (he_.twin.size() != mesh_.triangles.size())
+    return fail(Code::InvalidArgument, "splitIntoTori: halfedges do not belong to the mesh");
+  const size_t ne = static_cast<size_t>(he_.numEdges());
+  if (in_.capacity.size() != ne)
+    return fail(Code::InvalidArgument, "splitIntoTori: " + std::to_string(in_.capacity.size()) +
+                                           " capacities for " + std::to_string(ne) + " edges");
+  if (!in_.uncuttable.empty() && in_.uncuttable.size() != ne)
+    return fail(Code::InvalidArgument, "splitIntoTori: uncuttable flags do not match the edge count");
+  for (size_t e = 0; e < ne; ++e)
+    if (!(in_.capacity[e] > 0.0) || !std::isfinite(in_.capacity[e]))
+      return fail(Code::InvalidArgument, "splitIntoTori: capacity of edge " + std::to_string(e) +
+                                             " is not positive and finite");
+  if (in_.terminals.empty()) return fail(Code::InvalidArgument, "splitIntoTori: no terminal cycles");
+  if (in_.windowMargin < 0 || in_.maxRounds < 1 || !(in_.disjointPenalty >= 1.0) || in_.disjointPenalty > 1024.0)
+    return fail(Code::InvalidArgument, "splitIntoTori: windowMargin >= 0, maxRounds >= 1 and "
+                                       "1 <= disjointPenalty <= 1024 required");
+  const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
+  for (size_t k = 0; k < in_.terminals.size(); ++k) {
+    const auto& cycle = in_.terminals[k];
+    if (cycle.size() < 3)
+      return fail(Code::InvalidArgument, "terminal " + std::to_string(k) + " has fewer than 3 vertices");
+    for (size_t j = 0; j < cycle.size(); ++j) {
+      const int32_t a = cycle[j], b = cycle[(j + 1) % cycle.size()];
+      if (a < 0 || a >= nv)
+        return fail(Code::InvalidArgument, "terminal " + std::to_string(k) + " has vertex " + std::to_string(a) +
+                                               " out of range");
+      bool joined = false;
+      forEachOutgoing(he_, a, [&](int32_t h) { joined = joined || headVertex(mesh_, h) == b; });
+      if (!joined && b >= 0 && b < nv)
+        forEachOutgoing(he_, b, [&](int32_t h) { joined = joined || headVertex(mesh_, h) == a; });
+      if (!joined)
+        return fail(Code::InvalidArgument, "terminal " + std::to_string(k) + ": vertices " + std::to_string(a) +
+                                               " and " + std::to_string(b) + " are not joined by an edge");
+    }
+  }
+  return Status::success();
+}
+
+void Splitter::prepare() {
+  buildFaceTopologyContext(mesh_, he_, topoCtx_);
+  analyzer_ = std::make_unique<FaceSetAnalyzer>(topoCtx_);
+  const int32_t ne = he_.numEdges();
+  const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
+  const int32_t g = static_cast<int32_t>(in_.terminals.size());
+
+  double maxCap = 0.0;
+  for (int32_t e = 0; e < ne; ++e)
+    if (in_.uncuttable.empty() || !in_.uncuttable[e]) maxCap = std::max(maxCap, in_.capacity[e]);
+  quantCap_.assign(ne, -1);
+  for (int32_t e = 0; e < ne; ++e) {
+    if (!in_.uncuttable.empty() && in_.uncuttable[e]) continue;
+    quantCap_[e] = std::max<int64_t>(1, std::llround(in_.capacity[e] / maxCap * kCapacityScale));
+  }
+
+  // Terminal stars (faces touching a terminal vertex).
+  vertexMark_.assign(nv, 0);
+  starFaces_.assign(g, {});
+  for (int32_t k = 0; k < g; ++k) {
+    std::vector<int32_t>& star = starFaces_[k];
+    for (int32_t v : in_.terminals[k]) forEachOutgoing(he_, v, [&](int32_t h) { star.push_back(faceOf(h)); });
+    std::sort(star.begin(), star.end());
+    star.erase(std::unique(star.begin(), star.end()), star.end());
+  }
+
+  // Geodesic-Voronoi cells of the terminal bands: dual Dijkstra over centroid distances.
+  std::vector<Vec3> centroid(numFaces_);
+  for (int32_t f = 0; f < numFaces_; ++f)
+    centroid[f] = (1.0 / 3.0) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
+                                 mesh_.position(mesh_.corner(f, 2)));
+  std::vector<int32_t> sources, labels;
+  for (int32_t k = 0; k < g; ++k)
+    for (int32_t f : starFaces_[k]) {
+      sources.push_back(f);
+      labels.push_back(k);
+    }
+  dijkstra_.run(
+      sources, labels, [](int32_t) { return true; },
+      [&](int32_t h) { return norm(centroid[faceOf(he_.twin[h])] - centroid[faceOf(h)]); },
+      [](int32_t) { return false; });
+  voronoi_.assign(numFaces_, -1);
+  cellFaces_.assign(g, {});
+  for (int32_t f = 0; f < numFaces_; ++f) {
+    voronoi_[f] = dijkstra_.label(f);
+    if (voronoi_[f] >= 0) cellFaces_[voronoi_[f]].push_back(f);
+  }
+
+  regionOf_.assign(numFaces_, 0);
+  onOldCut_.assign(nv, 0);
+  isS_.assign(numFaces_, 0);
+  isT_.assign(numFaces_, 0);
+  inPs_.assign(numFaces_, 0);
+  inStrip_.assign(numFaces_, 0);
+  windowLevel_.assign(numFaces_, -1);
+}
+
+Status Splitter::run() {
+  Status st = validate();
+  if (!st.ok()) return st;
+  prepare();
+  const int32_t g = static_cast<int32_t>(in_.terminals.size());
+
+  // Terminal stars must be pairwise disjoint, or the flow would be infinite (§5).
+  {
+    std::vector<int32_t> owner(numFaces_, -1);
+    for (int32_t k = 0; k < g; ++k)
+      for (int32_t f : starFaces_[k]) {
+        if (owner[f] >= 0)
+          return fail(Code::InvalidArgument, "terminals " + std::to_string(owner[f]) + " and " + std::to_string(k) +
+                                                 " are too close: face " + std::to_string(f) +
+                                                 " touches both (stars must be disjoint)");
+        owner[f] = k;
+      }
+  }
+
+  Region whole;
+  whole.id = 0;
+  whole.faces.resize(numFaces_);
+  std::iota(whole.faces.begin(), whole.faces.end(), 0);
+  whole.terminals.resize(g);
+  std::iota(whole.terminals.begin(), whole.terminals.end(), 0);
+  {
+    const FaceSetComponents comps = analyzer_->analyze(whole.faces, [](int32_t) { return true; });
+    if (comps.components.size() != 1)
+      return fail(Code::InvalidArgument, "splitIntoTori: the surface has " +
+                                             std::to_string(comps.components.size()) + " components, not 1");
+    if (comps.components[0].genus() != g)
+      return fail(Code::InvalidArgument, "splitIntoTori: the surface has genus " +
+                                             std::to_string(comps.components[0].genus()) + " but " +
+                                             std::to_string(g) + " terminal cycles were given");
+  }
+
+  out_.faceLabel.assign(numFaces_, -1);
+  out_.cuts.clear();
+  out_.stats = SplitStats{};
+
+  std::deque<Region> work;
+  work.push_back(std::move(whole));
+  while (!work.empty()) {
+    Region region = std::move(work.front());
+    work.pop_front();
+    if (region.terminals.size() == 1) {
+      for (int32_t f : region.faces) {
+        out_.faceLabel[f] = region.terminals[0];
+        regionOf_[f] = -1;
+      }
+      continue;
+    }
+    SplitOutcome outcome;
+    st = splitRegion(region, outcome);
+    if (!st.ok()) return st;
+    // P_s is a finished torus; the P_t components are new regions.
+    for (int32_t f : outcome.sourceFaces) regionOf_[f] = -1;
+    for (size_t c = 0; c < outcome.sinkParts.size(); ++c) {
+      Region next;
+      next.id = nextRegionId_++;
+      next.faces = std::move(outcome.sinkParts[c]);
+      next.terminals = std::move(outcome.sinkTerminals[c]);
+      for (int32_t f : next.faces) regionOf_[f] = next.id;
+      work.push_back(std::move(next));
+    }
+    for (int32_t e : outcome.cutEdges) {
+      onOldCut_[edgeTail(mesh_, he_, e)] = 1;
+      onOldCut_[edgeHead(mesh_, he_, e)] = 1;
+    }
+    appendCutChains(outcome.cutEdges);
+  }
+  return Status::success();
+}
+
+Status Splitter::splitRegion(const Region& region, SplitOutcome& outcome) {
+  // Retry order of §6.5: margins m, 2m, unbounded; every source terminal per margin.
+  const int margins[3] = {in_.windowMargin, 2 * in_.windowMargin, kUnboundedMargin};
+  std::string lastWhy;
+  bool first = true;
+  for (int margin : margins) {
+    for (int32_t i : region.terminals) {
+      if (!first) ++out_.stats.retries;
+      first = false;
+      std::string why;
+      if (trySplit(region, i, margin, outcome, why)) {
+        for (int32_t f : outcome.sourceFaces) out_.faceLabel[f] = i;
+        return Status::success();
+      }
+      lastWhy = "terminal " + std::to_string(i) + " (window margin " +
+                (margin < 0 ? std::string("unbounded") : std::to_string(margin)) + "): " + why;
+    }
+  }
+  return fail(Code::SplitFailed, "no valid split of the region with terminals {" + [&] {
+    std::string s;
+    for (size_t k = 0; k < region.terminals.size(); ++k) s += (k ? "," : "") + std::to_string(region.terminals[k]);
+    return s;
+  }() + "} after all retries; last attempt, " + lastWhy);
+}
+
+void Splitter::starOfVertices(const std::vector<int32_t>& vertices, int32_t regionId, std::vector<int32_t>& faces) {
+  faces.clear();
+  for (int32_t v : vertices)
+    forEachOutgoing(he_, v, [&](int32_t h) {
+      if (regionOf_[faceOf(h)] == regionId) faces.push_back(faceOf(h));
+    });
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+}
+
+bool Splitter::findStrip(const Region& region, int32_t i, bool insideCell, std::vector<int32_t>& strip) {
+  strip.clear();
+  const int32_t rid = region.id;
+  // The two sides of the band: faces across the boundary loops of star(t_i).
+  std::vector<std::vector<int32_t>> sides;
+  {
+    std::vector<int32_t> loopOf;  // per halfedge of the star faces, by position
+    std::vector<uint8_t> visited(starFaces_[i].size() * 3, 0);
+    auto position = [&](int32_t h) {
+      return static_cast<size_t>(std::lower_bound(starFaces_[i].begin(), starFaces_[i].end(), faceOf(h)) -
+                                 starFaces_[i].begin()) * 3 + h % 3;
+    };
+    auto isBoundary = [&](int32_t h) { return he_.twin[h] < 0 || !isS_[faceOf(he_.twin[h])]; };
+    for (int32_t f : starFaces_[i])
+      for (int k = 0; k < 3; ++k) {
+        const int32_t h0 = 3 * f + k;
+        if (!isBoundary(h0) || visited[position(h0)]) continue;
+        std::vector<int32_t> across;
+        int32_t h = h0;
+        do {
+          visited[position(h)] = 1;
+          const int32_t t = he_.twin[h];
+          if (t >= 0 && regionOf_[faceOf(t)] == rid) across.push_back(faceOf(t));
+          int32_t n = nextHalfedge(h);
+          while (!isBoundary(n)) n = nextHalfedge(he_.twin[n]);
+          h = n;
+        } while (h != h0);
+        if (!across.empty()) sides.push_back(std::move(across));
+      }
+  }
+  if (sides.size() < 2) return false;
+  // Faces touching a vertex of a T face are off limits, so S + strip never touches T.
+  std::vector<int32_t> blocked;
+  for (int32_t k : region.terminals) {
+    if (k == i) continue;
+    for (int32_t f : starFaces_[k])
+      for (int c = 0; c < 3; ++c) {
+        const int32_t v = mesh_.corner(f, c);
+        if (!vertexMark_[v]) {
+          vertexMark_[v] = 1;
+          blocked.push_back(v);
+        }
+      }
+  }
+  auto allowed = [&](int32_t f) {
+    if (regionOf_[f] != rid || isS_[f] || isT_[f]) return false;
+    if (insideCell && voronoi_[f] != i) return false;
+    for (int c = 0; c < 3; ++c)
+      if (vertexMark_[mesh_.corner(f, c)]) return false;
+    return true;
+  };
+  std::vector<int32_t> sources;
+  for (int32_t f : sides[0])
+    if (allowed(f)) sources.push_back(f);
+  std::sort(sources.begin(), sources.end());
+  sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
+  for (size_t s = 1; s < sides.size(); ++s)
+    for (int32_t f : sides[s]) inStrip_[f] = 2;  // target marker (cleared below)
+  const int32_t reached = dijkstra_.run(
+      sources, {}, allowed, [&](int32_t h) { return in_.capacity[he_.edge[h]]; },
+      [&](int32_t f) { return inStrip_[f] == 2; });
+  for (size_t s = 1; s < sides.size(); ++s)
+    for (int32_t f : sides[s]) inStrip_[f] = 0;
+  for (int32_t v : blocked) vertexMark_[v] = 0;
+  if (reached < 0) return false;
+  for (int32_t f = reached; f >= 0; f = dijkstra_.pred(f)) strip.push_back(f);
+  std::sort(strip.begin(), strip.end());
+  return true;
+}
+
+void Splitter::buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces) {
+  for (int32_t f : windowFaces_) windowLevel_[f] = -1;
+  windowFaces_.clear();
+  const int32_t rid = region.id;
+  if (margin == kUnboundedMargin) {
+    windowFaces_ = region.faces;
+    for (int32_t f : windowFaces_) windowLevel_[f] = 0;
+    return;
+  }
+  auto seed = [&](int32_t f) {
+    if (regionOf_[f] == rid && windowLevel_[f] < 0) {
+      windowLevel_[f] = 0;
+      windowFaces_.push_back(f);
+    }
+  };
+  for (int32_t f : cellFaces_[i]) seed(f);
+  for (int32_t f : sFaces) seed(f);
+  // Grow by `margin` face rings; ring margin+1 (just outside) becomes sink.
+  for (size_t q = 0; q < windowFaces_.size(); ++q) {
+    const int32_t f = windowFaces_[q];
+    const int32_t level = windowLevel_[f];
+    if (level > margin) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int32_t t = he_.twin[3 * f + k];
+      if (t < 0) continue;
+      const int32_t g = faceOf(t);
+      if (regionOf_[g] == rid && windowLevel_[g] < 0) {
+        windowLevel_[g] = level + 1;
+        windowFaces_.push_back(g);
+      }
+    }
+  }
+}
+
+bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcome& outcome, std::string& why) {
+  const int32_t rid = region.id;
+  const int32_t genusR = static_cast<int32_t>(region.terminals.size());
+  std::vector<int32_t> sFaces = starFaces_[i], tFaces;
+  for (int32_t f : sFaces) isS_[f] = 1;
+  for (int32_t k : region.terminals)
+    if (k != i)
+      for (int32_t f : starFaces_[k]) {
+        isT_[f] = 1;
+        tFaces.push_back(f);
+      }
+  std::vector<int32_t> psFaces;
+  auto cleanup = [&] {
+    for (int32_t f : sFaces) isS_[f] = 0;
+    for (int32_t f : tFaces) isT_[f] = 0;
+    for (int32_t f : psFaces) inPs_[f] = 0;
+  };
+
+  FaceSetAnalyzer& analyzer = *analyzer_;
+  // 1. Strip seed: a shortest dual path joining the two sides of t_i's band,
+  //    first inside t_i's Voronoi cell, then anywhere in the region.
+  for (bool insideCell : {true, false}) {
+    std::vector<int32_t> strip;
+    if (!findStrip(region, i, insideCell, strip)) continue;
+    std::vector<int32_t> seed = sFaces;
+    seed.insert(seed.end(), strip.begin(), strip.end());
+    for (int32_t f : strip) inStrip_[f] = 1;
+    const FaceSetComponents comps = analyzer.analyze(seed, [&](int32_t f) { return isS_[f] || inStrip_[f]; });
+    for (int32_t f : strip) inStrip_[f] = 0;
+    if (comps.components.size() == 1 && comps.components[0].genus() == 1) {
+      for (int32_t f : strip) isS_[f] = 1;
+      sFaces = std::move(seed);
+      break;
+    }
+  }
+
+  std::vector<FlowRole> role;
+  MinCutResult cut;
+  std::vector<int32_t> ptFaces, grow, vertices;
+  for (int round = 0; round < in_.maxRounds; ++round) {
+    // 2. Max-flow on the window; its outer ring is sink.
+    buildWindow(region, i, margin, sFaces);
+    role.assign(windowFaces_.size(), FlowRole::Free);
+    for (size_t k = 0; k < windowFaces_.size(); ++k) {
+      const int32_t f = windowFaces_[k];
+      if (isS_[f]) role[k] = FlowRole::Source;
+      else if (isT_[f] || (margin != kUnboundedMargin && windowLevel_[f] > margin)) role[k] = FlowRole::Sink;
+    }
+    const int64_t penalty = std::llround(in_.disjointPenalty);
+    minCut_.solve(
+        windowFaces_, role,
+        [&](int32_t e) -> int64_t {
+          const int64_t c = quantCap_[e];
+          if (c < 0 || !in_.disjoint) return c;
+          const bool touchesOldCut = onOldCut_[edgeTail(mesh_, he_, e)] || onOldCut_[edgeHead(mesh_, he_, e)];
+          return touchesOldCut ? c * penalty : c;
+        },
+        cut);
+    ++out_.stats.maxFlows;
+    out_.stats.flowNodes += static_cast<long long>(windowFaces_.size());
+    if (!cut.finite) {
+      why = "source and sink are joined by uncuttable edges";
+      cleanup();
+      return false;
+    }
+
+    // 3. Read the cut: P_s, the components of P_t = R \ P_s, their genera.
+    for (int32_t f : psFaces) inPs_[f] = 0;
+    psFaces = cut.sourceSide;
+    std::sort(psFaces.begin(), psFaces.end());
+    for (int32_t f : psFaces) inPs_[f] = 1;
+    const FaceSetComponents sComps = analyzer.analyze(psFaces, [&](int32_t f) { return inPs_[f] != 0; });
+    std::vector<int32_t> psComp(psFaces.size());
+    for (size_t k = 0; k < psFaces.size(); ++k) psComp[k] = analyzer.componentOf()[psFaces[k]];
+    int32_t genusPs = 0;
+    for (const PartTopology& c : sComps.components) genusPs += c.genus();
+
+    ptFaces.clear();
+    for (int32_t f : region.faces)
+      if (!inPs_[f]) ptFaces.push_back(f);
+    const FaceSetComponents tComps =
+        analyzer.analyze(ptFaces, [&](int32_t f) { return regionOf_[f] == rid && !inPs_[f]; });
+    const std::vector<int32_t>& tCompOf = analyzer.componentOf();
+    const int32_t numT = static_cast<int32_t>(tComps.components.size());
+    std::vector<int32_t> terminalsIn(numT, 0);
+    for (int32_t k : region.terminals)
+      if (k != i) ++terminalsIn[tCompOf[starFaces_[k][0]]];
+    int32_t genusPt = 0;
+    bool sinkOk = true;
+    for (int32_t c = 0; c < numT; ++c) {
+      genusPt += tComps.components[c].genus();
+      sinkOk = sinkOk && terminalsIn[c] >= 1 && tComps.components[c].genus() == terminalsIn[c];
+    }
+    // 4. Acceptance (§6.4).
+    const bool accepted = sComps.components.size() == 1 && genusPs == 1 && inPs_[starFaces_[i][0]] && sinkOk &&
+                          genusPs + genusPt == genusR;
+
+    // Cut edges (between P_s and P_t inside R) and their pieces (components through shared vertices).
+    std::vector<int32_t> cutEdges;
+    std::vector<int32_t> cutPs, cutPt;  // per cut edge: adjacent side components
+    for (size_t k = 0; k < psFaces.size(); ++k) {
+      const int32_t f = psFaces[k];
+      for (int j = 0; j < 3; ++j) {
+        const int32_t t = he_.twin[3 * f + j];
+        if (t < 0 || regionOf_[faceOf(t)] != rid || inPs_[faceOf(t)]) continue;
+        cutEdges.push_back(he_.edge[3 * f + j]);
+        cutPs.push_back(psComp[k]);
+        cutPt.push_back(tCompOf[faceOf(t)]);
+      }
+    }
+    if (accepted) {
+      outcome.sourceFaces = psFaces;
+      outcome.sinkParts.assign(numT, {});
+      outcome.sinkTerminals.assign(numT, {});
+      for (int32_t f : ptFaces) outcome.sinkParts[tCompOf[f]].push_back(f);
+      for (int32_t k : region.terminals)
+        if (k != i) outcome.sinkTerminals[tCompOf[starFaces_[k][0]]].push_back(k);
+      outcome.cutEdges = cutEdges;
+      std::sort(outcome.cutEdges.begin(), outcome.cutEdges.end());
+      cleanup();
+      return true;
+    }
+    // 5. Non-separating pieces: bridges of the hypergraph (side components, pieces).
+    const int32_t numS = static_cast<int32_t>(sComps.components.size());
+    std::vector<int32_t> pieceOfCut(cutEdges.size());
+    int32_t numPieces = 0;
+    {
+      // Union-find over the cut edges through shared vertices (sorted vertex-edge pairs).
+      std::vector<std::pair<int32_t, int32_t>> ve;
+      for (size_t c = 0; c < cutEdges.size(); ++c) {
+        ve.emplace_back(edgeTail(mesh_, he_, cutEdges[c]), static_cast<int32_t>(c));
+        ve.emplace_back(edgeHead(mesh_, he_, cutEdges[c]), static_cast<int32_t>(c));
+      }
+      std::sort(ve.begin(), ve.end());
+      std::vector<int32_t> parent(cutEdges.size());
+      std::iota(parent.begin(), parent.end(), 0);
+      auto find = [&](int32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      for (size_t k = 1; k < ve.size(); ++k)
+        if (ve[k].first == ve[k - 1].first) {
+          const int32_t a = find(ve[k].second), b = find(ve[k - 1].second);
+          if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+      std::vector<int32_t> pieceId(cutEdges.size(), -1);
+      for (size_t c = 0; c < cutEdges.size(); ++c) {
+        const int32_t r = find(static_cast<int32_t>(c));
+        if (pieceId[r] < 0) pieceId[r] = numPieces++;
+        pieceOfCut[c] = pieceId[r];
+      }
+    }
+    std::vector<std::vector<int32_t>> pieceNodes(numPieces);  // side components next to each piece
+    for (size_t c = 0; c < cutEdges.size(); ++c) {
+      pieceNodes[pieceOfCut[c]].push_back(cutPs[c]);
+      pieceNodes[pieceOfCut[c]].push_back(numS + cutPt[c]);
+    }
+    for (auto& nodes : pieceNodes) {
+      std::sort(nodes.begin(), nodes.end());
+      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    }
+    std::vector<int32_t> nonSeparating;
+    for (int32_t p = 0; p < numPieces; ++p) {
+      std::vector<int32_t> parent(numS + numT);
+      std::iota(parent.begin(), parent.end(), 0);
+      auto find = [&](int32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      int32_t groups = numS + numT;
+      for (int32_t q = 0; q < numPieces; ++q) {
+        if (q == p) continue;
+        for (size_t k = 1; k < pieceNodes[q].size(); ++k) {
+          const int32_t a = find(pieceNodes[q][0]), b = find(pieceNodes[q][k]);
+          if (a != b) {
+            parent[a] = b;
+            --groups;
+          }
+        }
+      }
+      if (groups == 1) nonSeparating.push_back(p);
+    }
+    if (nonSeparating.empty()) {
+      why = "genus lost without a non-separating cut piece (genus(P_s)=" + std::to_string(genusPs) +
+            ", genus(P_t)=" + std::to_string(genusPt) + ", region genus " + std::to_string(genusR) + ")";
+      cleanup();
+      return false;
+    }
+
+    // 6. Growth (§6.5): genus(P_s) = 0 grows S, otherwise T, by the whole side
+    //    components next to each non-separating piece plus the star of its vertices.
+    const bool growSource = genusPs == 0;
+    std::vector<uint8_t> takeS(numS, 0), takeT(numT, 0);
+    vertices.clear();
+    for (int32_t p : nonSeparating)
+      for (int32_t node : pieceNodes[p]) {
+        if (node < numS) takeS[node] = 1;
+        else takeT[node - numS] = 1;
+      }
+    for (size_t c = 0; c < cutEdges.size(); ++c)
+      if (std::binary_search(nonSeparating.begin(), nonSeparating.end(), pieceOfCut[c])) {
+        vertices.push_back(edgeTail(mesh_, he_, cutEdges[c]));
+        vertices.push_back(edgeHead(mesh_, he_, cutEdges[c]));
+      }
+    starOfVertices(vertices, rid, grow);
+    if (growSource) {
+      for (size_t k = 0; k < psFaces.size(); ++k)
+        if (takeS[psComp[k]]) grow.push_back(psFaces[k]);
+    } else {
+      for (int32_t f : ptFaces)
+        if (takeT[tCompOf[f]]) grow.push_back(f);
+    }
+    bool added = false;
+    for (int32_t f : grow) {
+      if (isS_[f] || isT_[f]) continue;
+      added = true;
+      if (growSource) {
+        isS_[f] = 1;
+        sFaces.push_back(f);
+      } else {
+        isT_[f] = 1;
+        tFaces.push_back(f);
+      }
+    }
+    ++out_.stats.growthRounds;
+    if (!added) {
+      why = std::string("stalled: growing ") + (growSource ? "S" : "T") + " added no face (round " +
+            std::to_string(round + 1) + ")";
+      cleanup();
+      return false;
+    }
+  }
+  why = "no acceptable cut after " + std::to_string(in_.maxRounds) + " rounds";
+  cleanup();
+  return false;
+}
+
+void Splitter::appendCutChains(const std::vector<int32_t>& cutEdges) {
+  // Group the cut edges into chains: arcs between vertices of degree != 2, then closed loops.
+  std::vector<std::pair<int32_t, int32_t>> ve;  // (vertex, cut edge index)
+  for (size_t c = 0; c < cutEdges.size(); ++c) {
+    ve.emplace_back(edgeTail(mesh_, he_, cutEdges[c]), static_cast<int32_t>(c));
+    ve.emplace_back(edgeHead(mesh_, he_, cutEdges[c]), static_cast<int32_t>(c));
+  }
+  std::sort(ve.begin(), ve.end());
+  auto incident = [&](int32_t v) {
+    const auto lo = std::lower_bound(ve.begin(), ve.end(), std::make_pair(v, std::numeric_limits<int32_t>::min()));
+    auto hi = lo;
+    while (hi != ve.end() && hi->first == v) ++hi;
+    return std::make_pair(lo, hi);
+  };
+  auto degree = [&](int32_t v) {
+    const auto [lo, hi] = incident(v);
+    return static_cast<int32_t>(hi - lo);
+  };
+  std::vector<uint8_t> used(cutEdges.size(), 0);
+  auto walk = [&](int32_t start, int32_t firstEdge) {
+    std::vector<int32_t> chain{start};
+    int32_t v = start, c = firstEdge;
+    while (c >= 0 && !used[c]) {
+      used[c] = 1;
+      const int32_t a = edgeTail(mesh_, he_, cutEdges[c]), b = edgeHead(mesh_, he_, cutEdges[c]);
+      v = a == v ? b : a;
+      chain.push_back(v);
+      if (degree(v) != 2) break;
+      c = -1;
+      const auto [lo, hi] = incident(v);
+      for (auto it = lo; it != hi; ++it)
+        if (!used[it->second]) c = it->second;
+    }
+    if (chain.size() > 1 && chain.front() == chain.back()) chain.pop_back();  // closed loop
+    out_.cuts.push_back(std::move(chain));
+  };
+  for (size_t k = 0; k < ve.size(); ++k)
+    if (degree(ve[k].first) != 2 && !used[ve[k].second]) walk(ve[k].first, ve[k].second);
+  for (size_t k = 0; k < ve.size(); ++k)
+    if (!used[ve[k].second]) walk(ve[k].first, ve[k].second);
+}
+
+}  // namespace
+
+Status splitIntoTori(const SplitInput& input, SplitResult& out) {
+  if (!input.mesh || !input.halfedges) return fail(Code::InvalidArgument, "splitIntoTori: mesh or halfedges missing");
+  try {
+    Splitter splitter(input, out);
+    return splitter.run();
+  } catch (const std::bad_alloc&) {
+    return fail(Code::OutOfMemory, "splitIntoTori: out of memory");
+  } catch (const std::exception& e) {
+    return fail(Code::SplitFailed, std::string("splitIntoTori: ") + e.what());
+  }
+}
+
+}  // namespace toricut
