@@ -39,7 +39,9 @@ void printTable(const std::string& file, const Json& j) {
   std::printf("non-manifold    %s edges, %s vertices\n", num(j["nonManifoldEdges"]["count"]).c_str(),
               num(j["nonManifoldVertices"]["count"]).c_str());
   std::printf("orientation     %s, %s (%s faces re-oriented)\n",
-              j["orientable"].get<bool>() ? "orientable" : "NOT orientable",
+              j["orientable"].is_null() ? "orientability undefined (not a manifold)"
+              : j["orientable"].get<bool>() ? "orientable"
+                                            : "NOT orientable",
               j["consistentlyOriented"].get<bool>() ? "consistent" : "inconsistent",
               num(j["flippedFaces"]).c_str());
   if (!j["boundingBox"].is_null())

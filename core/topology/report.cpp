@@ -97,7 +97,9 @@ void fillComponents(const Mesh& mesh, const FaceFilter& filter, const EdgeTable&
     }
     if (!out.genusDefined) r.genusDefined = false;
     if (!out.orientable) r.orientable = false;
+    if (!out.manifold) r.orientabilityDefined = false;
   }
+  if (!r.orientable) r.orientabilityDefined = true;  // one conflict decides it
   if (!r.genusDefined) r.genus = 0;
 }
 

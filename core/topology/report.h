@@ -21,7 +21,10 @@ struct ReportComponent {
   int32_t boundaryEdges = 0, boundaryLoops = 0;
   int64_t euler = 0;
   bool manifold = true;        // no edge with more than two faces, no opposite duplicate face pair
-  bool orientable = true;      // (over its edges with exactly two faces)
+  // No orientation conflict over its two-face edges. For a non-manifold
+  // component without a conflict orientability is undefined (JSON null): an
+  // edge with more than two faces has no "other side" to agree with.
+  bool orientable = true;
   bool genusDefined = true;
   int32_t genus = 0;           // valid when genusDefined
   std::string genusUndefinedReason;
@@ -46,7 +49,8 @@ struct Report {
   int64_t nonManifoldVertices = 0;   // more than one fan, or on a non-manifold edge
   std::vector<int32_t> firstNonManifoldVertices;              // up to kListed, ascending
   int64_t splitVertices = 0;         // extra copies made for vertices with several fans
-  bool orientable = true;
+  bool orientable = true;            // no component has an orientation conflict
+  bool orientabilityDefined = true;  // false when orientable but some component is not a manifold
   bool consistentlyOriented = true;  // every two-face edge is traversed oppositely by its faces
   int64_t inconsistentEdges = 0;     // two-face edges traversed the same way by both faces
   bool flippedFacesDefined = false;  // only when prepare() succeeds

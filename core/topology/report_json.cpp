@@ -32,7 +32,7 @@ std::string reportToJson(const Report& r, const ReadInfo& info) {
   j["splitVertices"] = r.splitVertices;
   j["boundaryEdges"] = r.boundaryEdges;
   j["boundaryLoops"] = r.boundaryLoops;
-  j["orientable"] = r.orientable;
+  j["orientable"] = r.orientabilityDefined ? Json(r.orientable) : Json(nullptr);
   j["consistentlyOriented"] = r.consistentlyOriented;
   j["inconsistentEdges"] = r.inconsistentEdges;
   j["flippedFaces"] = r.flippedFacesDefined ? Json(r.flippedFaces) : Json(nullptr);
@@ -45,7 +45,7 @@ std::string reportToJson(const Report& r, const ReadInfo& info) {
                {"boundaryLoops", c.boundaryLoops},
                {"euler", c.euler},
                {"manifold", c.manifold},
-               {"orientable", c.orientable},
+               {"orientable", c.manifold || !c.orientable ? Json(c.orientable) : Json(nullptr)},
                {"genus", c.genusDefined ? Json(c.genus) : Json(nullptr)}};
     if (!c.genusDefined) jc["genusUndefinedReason"] = c.genusUndefinedReason;
     components.push_back(std::move(jc));
