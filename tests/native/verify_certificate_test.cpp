@@ -89,6 +89,49 @@ Loops cutLoops(const Mesh& m, const std::vector<int32_t>& labels) {
   return loops;
 }
 
+// The label boundary split into pieces at junctions (cut vertices of degree
+// != 2): arcs between junctions, then the remaining closed loops.
+Loops cutPiecesForTest(const Mesh& m, const std::vector<int32_t>& labels) {
+  std::map<std::pair<int32_t, int32_t>, std::vector<int32_t>> edgeFaces;
+  for (size_t t = 0; t < m.numTriangles(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      const int32_t a = m.corner(t, i), b = m.corner(t, (i + 1) % 3);
+      edgeFaces[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int32_t>(t));
+    }
+  std::map<int32_t, std::vector<int32_t>> nbr;
+  for (const auto& ef : edgeFaces)
+    if (ef.second.size() == 2 && labels[ef.second[0]] != labels[ef.second[1]]) {
+      nbr[ef.first.first].push_back(ef.first.second);
+      nbr[ef.first.second].push_back(ef.first.first);
+    }
+  std::map<std::pair<int32_t, int32_t>, bool> used;
+  auto key = [](int32_t a, int32_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  Loops pieces;
+  auto walk = [&](int32_t from, int32_t to) {
+    std::vector<int32_t> piece = {from};
+    used[key(from, to)] = true;
+    int32_t prev = from, cur = to;
+    while (nbr[cur].size() == 2 && cur != from) {
+      piece.push_back(cur);
+      const int32_t next = nbr[cur][0] != prev ? nbr[cur][0] : nbr[cur][1];
+      if (used[key(cur, next)]) break;
+      used[key(cur, next)] = true;
+      prev = cur;
+      cur = next;
+    }
+    if (nbr[cur].size() != 2) piece.push_back(cur);  // ends on a junction
+    pieces.push_back(piece);
+  };
+  for (const auto& vn : nbr)
+    if (vn.second.size() != 2)
+      for (int32_t w : vn.second)
+        if (!used[key(vn.first, w)]) walk(vn.first, w);
+  for (const auto& vn : nbr)
+    for (int32_t w : vn.second)
+      if (!used[key(vn.first, w)]) walk(vn.first, w);
+  return pieces;
+}
+
 // Vertices selected by `keep`, ordered by angle around `axisPoint` in the plane
 // spanned by coordinates (c0, c1): a closed lattice loop on the plate.
 std::vector<int32_t> angularLoop(const Mesh& m, const std::function<bool(const Vec3&)>& keep, int c0, int c1,
@@ -246,6 +289,84 @@ TEST(Certificate, AcceptsDroppedDegenerateFacesLabelledMinusTwo) {
   labels.back() = -2;
   labels[0] = -2;  // a real face cannot be dropped
   EXPECT_TRUE(hasFailure(check(m, labels), "neither degenerate nor a duplicate"));
+}
+
+TEST(Certificate, AcceptsTouchingCutsOfATwoByTwoPlateAsArcsBetweenJunctions) {
+  const Mesh m = makeGridPlate(2, 2, 4, 2);
+  const auto labels = labelBy(m, [](const Vec3& p) { return (p[0] < 0 ? 0 : 1) + (p[1] < 0 ? 0 : 2); });
+  const Loops arcs = cutPiecesForTest(m, labels);
+  EXPECT_EQ(arcs.size(), 4u);  // x = 0 and y = 0 loops meet at the top and bottom centres
+  const Certificate c = check(m, labels, &arcs, nullptr, /*arcs=*/true);
+  EXPECT_TRUE(c.ok) << allFailures(c);
+  EXPECT_EQ(c.inputGenus, 4);
+  ASSERT_EQ(c.partList.size(), 4u);
+  for (const CertificatePart& p : c.partList) {
+    EXPECT_EQ(p.genus, 1);
+    EXPECT_EQ(p.boundaryLoops, 1);
+  }
+  // Closed loops only: arcs are rejected.
+  const Certificate strict = check(m, labels, &arcs, nullptr, /*arcs=*/false);
+  EXPECT_FALSE(strict.ok);
+  EXPECT_TRUE(hasFailure(strict, "is not closed")) << allFailures(strict);
+}
+
+TEST(Certificate, ConesBoundaryLoopsOfAPlateWithAPunchedHole) {
+  // Remove the top-skin faces over part of the rim bar y in [1, 1.5], x in [-2, -1.75]:
+  // genus stays 2, one boundary loop, and the decomposition and cycles stay valid.
+  const Mesh full = makeHolePlate(2);
+  Mesh m = full;
+  m.triangles.clear();
+  for (size_t t = 0; t < full.numTriangles(); ++t) {
+    const Vec3 c = centroid(full, t);
+    if (c[2] > 0.49 && c[0] > -2.0 && c[0] < -1.75 && c[1] > 1.0) continue;
+    m.triangles.insert(m.triangles.end(), full.triangles.begin() + 3 * t, full.triangles.begin() + 3 * t + 3);
+  }
+  ASSERT_LT(m.numTriangles(), full.numTriangles());
+  const auto labels = labelBy(m, [](const Vec3& p) { return p[0] < 0 ? 0 : 1; });
+  const Loops cuts = cutLoops(m, labels);
+  const Loops cycles = plateCycles(m, false);
+  const Certificate c = check(m, labels, &cuts, &cycles);
+  EXPECT_TRUE(c.ok) << allFailures(c);
+  EXPECT_EQ(c.inputGenus, 2);
+  EXPECT_EQ(c.cycleRank, 4);
+  ASSERT_EQ(c.partList.size(), 2u);
+  EXPECT_EQ(c.partList[0].boundaryLoops, 2);  // the cut and the punched hole
+  EXPECT_EQ(c.partList[0].genus, 1);
+  // A loop around the punched hole is null-homologous on the coned surface.
+  Loops withHoleLoop = cycles;
+  withHoleLoop[3] = angularLoop(m, [](const Vec3& p) {
+    return p[2] == 0.5 && p[0] >= -2.0 && p[0] <= -1.75 && p[1] >= 1.0 && p[1] <= 1.5 &&
+           (p[0] == -2.0 || p[0] == -1.75 || p[1] == 1.0 || p[1] == 1.5);
+  }, 0, 1, -1.875, 1.25);
+  const Certificate d = check(m, labels, nullptr, &withHoleLoop);
+  EXPECT_TRUE(hasFailure(d, "GF(2) rank 3 < 2g = 4")) << allFailures(d);
+}
+
+TEST(Certificate, SplitsAVertexSharedByTwoToriIntoTwoComponents) {
+  // Two tori welded at one vertex (a bow-tie): two components of genus 1.
+  Mesh m = makeTorus(2.0, 0.6, 16, 8), b = makeTorus(2.0, 0.6, 16, 8);
+  const Vec3 p0 = m.position(0);  // (2.6, 0, 0); mirror b so its vertex 0 lands there too
+  for (size_t v = 0; v < b.numVertices(); ++v) b.positions[3 * v] = 2 * p0[0] - b.positions[3 * v];
+  for (size_t t = 0; t < b.numTriangles(); ++t) std::swap(b.triangles[3 * t + 1], b.triangles[3 * t + 2]);
+  const int32_t off = static_cast<int32_t>(m.numVertices());
+  m.positions.insert(m.positions.end(), b.positions.begin(), b.positions.end());
+  for (int32_t i : b.triangles) m.triangles.push_back(i + off);  // vertex off+0 welds onto vertex 0
+  std::vector<int32_t> labels(m.numTriangles(), 0);
+  std::fill(labels.begin() + labels.size() / 2, labels.end(), 1);
+  const Certificate c = check(m, labels);
+  EXPECT_TRUE(c.ok) << allFailures(c);
+  EXPECT_EQ(c.inputGenus, 2);
+  EXPECT_EQ(c.parts, 2);
+  // A cycle through the pinch vertex from one torus into the other is no closed loop of one surface.
+  Loops cycles(4);
+  for (int j = 0; j < 8; ++j) cycles[0].push_back(j);
+  for (int i = 0; i < 16; ++i) cycles[1].push_back(i * 8);
+  for (int j = 0; j < 8; ++j) cycles[2].push_back(j == 0 ? 0 : off + j);
+  for (int i = 0; i < 16; ++i) cycles[3].push_back(i == 0 ? 0 : off + i * 8);
+  EXPECT_TRUE(check(m, labels, nullptr, &cycles).ok) << allFailures(check(m, labels, nullptr, &cycles));
+  Loops crossing = cycles;
+  crossing[3] = {0, 1, 9, 8, 0, off + 1, off + 9, off + 8};  // a square on A, then one on B, through vertex 0
+  EXPECT_TRUE(hasFailure(check(m, labels, nullptr, &crossing), "pinched vertex"));
 }
 
 // ---------------------------------------------------------------- rejected (§7.11)
