@@ -197,7 +197,8 @@ struct ElementReader {
   bool value(Scalar t, double& out, std::string& error) {
     if (encoding != Encoding::Ascii) {
       if (!binary.read(t, out)) {
-        error = "binary PLY is truncated at byte " + std::to_string(binary.pos) + " of " + std::to_string(binary.size);
+        error = "binary PLY ends at byte " + std::to_string(binary.size) + ", inside a " +
+                std::to_string(scalarSize(t)) + "-byte value starting at byte " + std::to_string(binary.pos);
         return false;
       }
       return true;

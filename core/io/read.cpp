@@ -96,14 +96,11 @@ Status readMeshImpl(const uint8_t* data, size_t size, const std::string& fileNam
   Format format = detectByContent(data, size);
   if (format == Format::Unknown) {
     // The extension only helps where content tests cannot be sure: a binary STL
-    // whose size does not match its count (truncated or padded) and an OBJ whose
-    // first statements are unusual. Anything else named .ply/.off/.glb/.gltf
+    // whose size does not match its count (truncated or padded) and a text file
+    // named .obj without recognisable statements (comments only, say). Anything else named .ply/.off/.glb/.gltf
     // failed the content test, so it is not that format.
-    if (ext == "stl" && !io::looksLikeText(data, size, 1024)) format = Format::StlBinary;
-    else if (ext == "obj" && io::looksLikeText(data, size)) {
-      const std::string_view all(reinterpret_cast<const char*>(data), size);
-      if (all.find("\nv ") != std::string_view::npos || all.rfind("v ", 0) == 0) format = Format::Obj;
-    }
+    if (ext == "stl" && (size < 84 || !io::looksLikeText(data, size, 1024))) format = Format::StlBinary;
+    else if (ext == "obj" && io::looksLikeText(data, size)) format = Format::Obj;  // then EmptyInput if no v / f
   }
   if (format == Format::Unknown) {
     const std::string named = fileName.empty() ? std::string("the input") : "'" + fileName + "'";

@@ -1,6 +1,8 @@
 // Binary STL and binary PLY (both byte orders, assorted scalar types), built in the test.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -118,6 +120,134 @@ TEST(IoPly, BinaryQuadFacesAreFanTriangulated) {
   ASSERT_TRUE(readMesh(b.data.data(), b.data.size(), "q.ply", {}, m, info).ok());
   ASSERT_EQ(m.numTriangles(), 2u);
   EXPECT_EQ(tri(m, 1), (std::vector<int32_t>{0, 2, 3}));
+}
+
+}  // namespace
+}  // namespace toricut
+
+namespace toricut {
+namespace {
+
+void expectFailure(const Status& s, Code code, const std::vector<std::string>& mentions) {
+  EXPECT_EQ(s.code, code) << codeName(s.code) << ": " << s.message;
+  std::printf("  [%s] %s\n", codeName(s.code), s.message.c_str());
+  for (const std::string& word : mentions) EXPECT_NE(s.message.find(word), std::string::npos) << s.message;
+}
+
+Status readBytes(const std::vector<uint8_t>& data, const std::string& name) {
+  Mesh m;
+  ReadInfo info;
+  return readMesh(data.data(), data.size(), name, {}, m, info);
+}
+
+TEST(IoStlBadInput, TruncatedBinaryStlIsRejectedWithOffset) {
+  std::vector<uint8_t> stl = tetraStl("t");
+  stl.resize(150);
+  expectFailure(readBytes(stl, "t.stl"), Code::Truncated, {"4 triangles", "byte 150", "triangle 1"});
+  stl.resize(60);
+  expectFailure(readBytes(stl, "t.stl"), Code::Truncated, {"84-byte header"});
+}
+
+TEST(IoStlBadInput, HeaderClaimingTwoToThe31TrianglesIsTooLarge) {
+  std::vector<uint8_t> stl = tetraStl("t");
+  const uint32_t huge = 1u << 31;
+  std::memcpy(stl.data() + 80, &huge, 4);
+  expectFailure(readBytes(stl, "t.stl"), Code::TooLarge, {"2147483648"});
+}
+
+TEST(IoStlBadInput, NanCoordinateIsNonFiniteNamingTriangleAndOffset) {
+  std::vector<uint8_t> stl = tetraStl("t");
+  const float nan = std::nanf("");
+  std::memcpy(stl.data() + 84 + 50 * 2 + 12 + 4 * 4, &nan, 4);  // triangle 2, vertex 1, y
+  expectFailure(readBytes(stl, "t.stl"), Code::NonFinite, {"triangle 2", "vertex 1", "byte 212"});
+}
+
+TEST(IoStlBadInput, TrailingBytesAfterTheLastTriangleOnlyWarn) {
+  std::vector<uint8_t> stl = tetraStl("t");
+  stl.resize(stl.size() + 7, 0);
+  Mesh m;
+  ReadInfo info;
+  ASSERT_TRUE(readMesh(stl.data(), stl.size(), "t.stl", {}, m, info).ok());
+  EXPECT_EQ(m.numTriangles(), 4u);
+  ASSERT_EQ(info.warnings.size(), 1u);
+  EXPECT_NE(info.warnings[0].find("7 bytes"), std::string::npos);
+}
+
+TEST(IoPlyBadInput, TruncatedBinaryPlyIsRejectedWithOffset) {
+  for (bool bigEndian : {false, true}) {
+    std::vector<uint8_t> ply = tetraPly(bigEndian);
+    const size_t full = ply.size();
+    ply.resize(full - 10);  // inside the material element
+    expectFailure(readBytes(ply, "t.ply"), Code::Truncated, {"byte " + std::to_string(full - 10)});
+    const std::string text(ply.begin(), ply.end());
+    ply.resize(text.find("end_header\n") + 11 + 20);  // fewer bytes than the fixed-size parts need
+    expectFailure(readBytes(ply, "t.ply"), Code::Truncated, {"bytes of data"});
+  }
+}
+
+TEST(IoPlyBadInput, BinaryDefectsNameTheElementItem) {
+  std::vector<uint8_t> ply = tetraPly(false);
+  const std::string text(ply.begin(), ply.end());
+  const size_t data = text.find("end_header\n") + 11;
+  const size_t vertexBytes = 8 + 4 + 2 + 1, faceBytes = 1 + 2 + 12 + 1 + 8;
+  std::vector<uint8_t> badIndex = ply;
+  const uint32_t nine = 9;
+  std::memcpy(badIndex.data() + data + 4 * vertexBytes + faceBytes + 3 + 4, &nine, 4);  // face 1, corner 1
+  expectFailure(readBytes(badIndex, "i.ply"), Code::IndexOutOfRange, {"face 1", "vertex 9"});
+  std::vector<uint8_t> badCount = ply;
+  const uint16_t two = 2;
+  std::memcpy(badCount.data() + data + 4 * vertexBytes + 2 * faceBytes + 1, &two, 2);  // face 2 has 2 corners
+  expectFailure(readBytes(badCount, "b.ply"), Code::BadFace, {"face 2"});
+  std::vector<uint8_t> badCoordinate = ply;
+  const double inf = INFINITY;
+  std::memcpy(badCoordinate.data() + data + 3 * vertexBytes, &inf, 8);  // vertex 3 x
+  expectFailure(readBytes(badCoordinate, "n.ply"), Code::NonFinite, {"vertex 3", "inf"});
+}
+
+TEST(IoPlyBadInput, BinaryHeaderClaimingHugeCountsIsRefusedBeforeAllocating) {
+  Bytes b;
+  b.text("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 2147483648\nproperty list uchar int vertex_indices\nend_header\n");
+  for (int i = 0; i < 9; ++i) b.put(0.f);
+  expectFailure(readBytes(b.data, "h.ply"), Code::TooLarge, {"2147483648"});
+  Bytes c;
+  c.text("ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
+         "property float z\nend_header\n");
+  expectFailure(readBytes(c.data, "h.ply"), Code::Truncated, {"2000000000"});
+}
+
+TEST(IoDetectBinary, EveryPrefixOfBinarySamplesIsReadOrRefusedCleanly) {
+  for (const std::vector<uint8_t>& sample : {tetraStl("t"), tetraPly(false), tetraPly(true)}) {
+    for (size_t n = 0; n <= sample.size(); ++n) {
+      Mesh m;
+      ReadInfo info;
+      const Status s = readMesh(sample.data(), n, n % 2 ? "x.stl" : "x.ply", {}, m, info);
+      if (s.ok()) {
+        for (int32_t v : m.triangles) EXPECT_LT(size_t(v), m.numVertices());
+      } else {
+        EXPECT_FALSE(s.message.empty());
+      }
+    }
+  }
+}
+
+TEST(IoDetectBinary, RandomByteFlipsNeverCrash) {
+  uint32_t state = 12345;  // fixed-seed LCG: deterministic
+  for (const std::vector<uint8_t>& sample : {tetraStl("t"), tetraPly(false), tetraPly(true)}) {
+    for (int trial = 0; trial < 300; ++trial) {
+      std::vector<uint8_t> mutated = sample;
+      for (int k = 0; k < 4; ++k) {
+        state = state * 1664525u + 1013904223u;
+        mutated[(state >> 8) % mutated.size()] = uint8_t(state >> 24);
+      }
+      Mesh m;
+      ReadInfo info;
+      const Status s = readMesh(mutated.data(), mutated.size(), "x.ply", {}, m, info);
+      if (s.ok()) {
+        for (int32_t v : m.triangles) EXPECT_LT(size_t(v), m.numVertices());
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // with nlohmann::json; node transforms, strips, fans, index types, mirroring.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -265,6 +266,135 @@ TEST(IoGltf, InterleavedStrideIsHonoured) {
   ReadInfo info;
   ASSERT_TRUE(readGlb(b.glb(), m, info).ok());
   EXPECT_EQ(m.position(2), (Vec3{0, 1, 0}));
+}
+
+}  // namespace
+}  // namespace toricut
+
+namespace toricut {
+namespace {
+
+void expectFailure(const Status& s, Code code, const std::vector<std::string>& mentions) {
+  EXPECT_EQ(s.code, code) << codeName(s.code) << ": " << s.message;
+  for (const std::string& word : mentions) EXPECT_NE(s.message.find(word), std::string::npos) << s.message;
+}
+
+GltfBuilder oneTriangle() {
+  GltfBuilder b;
+  b.node({{"mesh", b.mesh(b.positions(kTriangle), b.indices({0, 1, 2}, 5125))}});
+  b.scene({0});
+  return b;
+}
+
+TEST(IoGltfBadInput, TruncatedGlbIsRejectedWithOffset) {
+  const std::vector<uint8_t> glb = oneTriangle().glb();
+  Mesh m;
+  ReadInfo info;
+  for (size_t cut : {size_t(8), glb.size() / 2, glb.size() - 4}) {
+    const Status s = readMesh(glb.data(), cut, "t.glb", {}, m, info);
+    expectFailure(s, Code::Truncated, {std::to_string(cut)});
+  }
+}
+
+TEST(IoGltfBadInput, GlbVersionOneIsBadHeader) {
+  std::vector<uint8_t> glb = oneTriangle().glb();
+  glb[4] = 1;
+  Mesh m;
+  ReadInfo info;
+  expectFailure(readMesh(glb.data(), glb.size(), "t.glb", {}, m, info), Code::BadHeader, {"version 1"});
+}
+
+TEST(IoGltfBadInput, PointsAndLinesOnlyGiveNoTriangles) {
+  for (int mode : {0, 1, 3}) {
+    GltfBuilder b;
+    b.node({{"mesh", b.mesh(b.positions(kTriangle), -1, mode)}});
+    b.scene({0});
+    Mesh m;
+    ReadInfo info;
+    expectFailure(readGlb(b.glb(), m, info), Code::NoTriangles, {"no triangle"});
+  }
+}
+
+TEST(IoGltfBadInput, IndexPastThePositionsIsOutOfRangeNamingThePrimitive) {
+  GltfBuilder b;
+  b.node({{"mesh", b.mesh(b.positions(kTriangle), b.indices({0, 1, 3}, 5123))}});
+  b.scene({0});
+  Mesh m;
+  ReadInfo info;
+  expectFailure(readGlb(b.glb(), m, info), Code::IndexOutOfRange, {"mesh 0 primitive 0", "index 2", "3"});
+}
+
+TEST(IoGltfBadInput, AccessorBeyondItsBufferViewIsRefusedWithoutReadingOutOfRange) {
+  GltfBuilder b = oneTriangle();
+  b.doc["accessors"][0]["count"] = 1000;  // 12000 bytes claimed from a 36-byte view
+  Mesh m;
+  ReadInfo info;
+  expectFailure(readGlb(b.glb(), m, info), Code::Truncated, {"accessor 0", "1000"});
+  GltfBuilder c = oneTriangle();
+  c.doc["bufferViews"][0]["byteLength"] = 100000;  // view larger than the buffer
+  const Status s = readGlb(c.glb(), m, info);
+  EXPECT_FALSE(s.ok());
+  GltfBuilder d = oneTriangle();
+  d.doc["accessors"][0]["byteOffset"] = 30;  // last element runs past the view
+  expectFailure(readGlb(d.glb(), m, info), Code::Truncated, {"accessor 0"});
+}
+
+TEST(IoGltfBadInput, NanPositionIsNonFinite) {
+  GltfBuilder b;
+  b.node({{"mesh", b.mesh(b.positions({0, 0, 0, 1, NAN, 0, 0, 1, 0}))}});
+  b.scene({0});
+  Mesh m;
+  ReadInfo info;
+  expectFailure(readGlb(b.glb(), m, info), Code::NonFinite, {"vertex 1", "nan"});
+}
+
+TEST(IoGltfBadInput, NodeCycleIsRefused) {
+  GltfBuilder b;
+  const int mesh = b.mesh(b.positions(kTriangle));
+  b.node({{"mesh", mesh}, {"children", {1}}});
+  b.node({{"children", {0}}});
+  b.scene({0});
+  Mesh m;
+  ReadInfo info;
+  const Status s = readGlb(b.glb(), m, info);
+  EXPECT_FALSE(s.ok());
+  EXPECT_FALSE(s.message.empty());
+}
+
+TEST(IoGltfBadInput, MalformedJsonIsParseError) {
+  const std::string text = "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [";
+  Mesh m;
+  ReadInfo info;
+  expectFailure(readMesh(reinterpret_cast<const uint8_t*>(text.data()), text.size(), "a.gltf", {}, m, info),
+                Code::ParseError, {"JSON"});
+}
+
+TEST(IoGltfBadInput, EveryPrefixOfAGlbIsRefusedCleanly) {
+  const std::vector<uint8_t> glb = oneTriangle().glb();
+  for (size_t n = 0; n < glb.size(); ++n) {
+    Mesh m;
+    ReadInfo info;
+    const Status s = readMesh(glb.data(), n, "t.glb", {}, m, info);
+    EXPECT_FALSE(s.ok()) << n;
+  }
+}
+
+TEST(IoGltfBadInput, RandomByteFlipsInAGlbNeverCrash) {
+  const std::vector<uint8_t> glb = oneTriangle().glb();
+  uint32_t state = 777;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<uint8_t> mutated = glb;
+    for (int k = 0; k < 3; ++k) {
+      state = state * 1664525u + 1013904223u;
+      mutated[(state >> 8) % mutated.size()] = uint8_t(state >> 24);
+    }
+    Mesh m;
+    ReadInfo info;
+    const Status s = readMesh(mutated.data(), mutated.size(), "t.glb", {}, m, info);
+    if (s.ok()) {
+      for (int32_t v : m.triangles) EXPECT_LT(size_t(v), m.numVertices());
+    }
+  }
 }
 
 }  // namespace

@@ -230,3 +230,162 @@ TEST(IoStl, AsciiTetrahedronInTwoSolidsWeldsToFourVertices) {
 
 }  // namespace
 }  // namespace toricut
+
+namespace toricut {
+namespace {
+
+// ---- bad input: each defect gives its code and names where it is ----
+
+Status readBad(const std::string& text, const std::string& name, const ReadOptions& options = {}) {
+  Mesh m;
+  ReadInfo info;
+  return readText(text, name, m, info, options);
+}
+
+void expectFailure(const Status& s, Code code, const std::vector<std::string>& mentions) {
+  EXPECT_EQ(s.code, code) << codeName(s.code) << ": " << s.message;
+  for (const std::string& word : mentions) EXPECT_NE(s.message.find(word), std::string::npos) << s.message;
+}
+
+TEST(IoObjBadInput, IndexZeroIsOutOfRangeNamingTheLine) {
+  expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "z.obj"), Code::IndexOutOfRange, {"line 4", "0"});
+}
+
+TEST(IoObjBadInput, IndexPastTheLastVertexIsOutOfRangeNamingTheLine) {
+  expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1 0\n# c\nf 1 2 3\nf 1 2 4\n", "o.obj"), Code::IndexOutOfRange,
+                {"line 6", "4"});
+  expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", "r.obj"), Code::IndexOutOfRange, {"line 4", "-4"});
+}
+
+TEST(IoObjBadInput, FaceWithTwoVerticesIsBadFaceNamingTheLine) {
+  expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n", "b.obj"), Code::BadFace, {"line 5", "2 vertices"});
+}
+
+TEST(IoObjBadInput, NanOrInfCoordinateIsNonFiniteNamingVertexAndLine) {
+  expectFailure(readBad("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "n.obj"), Code::NonFinite, {"line 2", "vertex 1", "nan"});
+  expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1e999 0\nf 1 2 3\n", "i.obj"), Code::NonFinite, {"line 3", "vertex 2"});
+}
+
+TEST(IoObjBadInput, MalformedNumberIsParseErrorNamingTheLine) {
+  expectFailure(readBad("v 0 0 0\nv 1 zero 0\n", "p.obj"), Code::ParseError, {"line 2"});
+  expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", "p.obj"), Code::ParseError, {"line 4"});
+}
+
+TEST(IoObjBadInput, CommentOnlyObjIsEmptyAndVerticesOnlyHaveNoTriangles) {
+  expectFailure(readBad("# nothing here\n", "e.obj"), Code::EmptyInput, {});
+  expectFailure(readBad("v 0 0 0\nv 1 0 0\n", "v.obj"), Code::NoTriangles, {"2 vertices"});
+}
+
+TEST(IoObjBadInput, MaxTrianglesIsEnforced) {
+  ReadOptions options;
+  options.maxTriangles = 3;
+  expectFailure(readBad(kTetraObj, "t.obj", options), Code::TooLarge, {"maxTriangles"});
+}
+
+TEST(IoOffBadInput, HeaderClaimingHugeCountsIsRefusedBeforeAllocating) {
+  expectFailure(readBad("OFF\n3 2147483648 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "h.off"), Code::TooLarge, {"2147483648"});
+  expectFailure(readBad("OFF\n2000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "h.off"), Code::BadHeader,
+                {"2000000000", "bytes"});
+}
+
+TEST(IoOffBadInput, EachDefectNamesTheFaceOrVertexAndLine) {
+  expectFailure(readBad("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "i.off"), Code::IndexOutOfRange,
+                {"face 0", "vertex 3", "line 6"});
+  expectFailure(readBad("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "i.off"), Code::IndexOutOfRange, {"face 0"});
+  expectFailure(readBad("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "b.off"), Code::BadFace, {"face 0", "line 6"});
+  expectFailure(readBad("OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n", "n.off"), Code::NonFinite,
+                {"vertex 1", "line 4"});
+  expectFailure(readBad("OFF\n3 2 0\n0.0 0.0 0.0\n1.0 0.0 0.0\n0.0 1.0 0.0\n3 0 1 2\n", "t.off"), Code::Truncated, {"1 of 2 faces"});
+  expectFailure(readBad("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "t.off"), Code::NoTriangles, {});
+}
+
+TEST(IoPlyBadInput, AsciiDefectsNameTheFaceOrVertex) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  expectFailure(readBad(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "i.ply"), Code::IndexOutOfRange, {"face 0", "7"});
+  expectFailure(readBad(header + "0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "b.ply"), Code::BadFace, {"face 0"});
+  expectFailure(readBad(header + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "n.ply"), Code::NonFinite, {"vertex 1", "line 11"});
+  expectFailure(readBad(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "t.ply"), Code::Truncated, {"face"});
+}
+
+TEST(IoPlyBadInput, HeaderClaimingHugeCountsIsRefusedBeforeAllocating) {
+  const std::string huge =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 2147483648\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  expectFailure(readBad(huge, "h.ply"), Code::TooLarge, {"2147483648"});
+  const std::string many =
+      "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\nproperty float z\n"
+      "end_header\n0 0 0\n";
+  expectFailure(readBad(many, "m.ply"), Code::BadHeader, {"1000000000", "bytes"});
+  expectFailure(readBad("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n", "x.ply"),
+                Code::BadHeader, {"x, y and z"});
+  expectFailure(readBad("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", "x.ply"), Code::BadHeader,
+                {"end_header"});
+}
+
+TEST(IoStlBadInput, AsciiLoopWithTwoVerticesIsBadFace) {
+  expectFailure(readBad("solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n"
+                        "endsolid s\n",
+                        "b.stl"),
+                Code::BadFace, {"facet 0", "line 6"});
+  expectFailure(readBad("solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 nan 0\nendloop\n"
+                        "endfacet\nendsolid s\n",
+                        "n.stl"),
+                Code::NonFinite, {"vertex 2", "line 6"});
+}
+
+TEST(IoDetect, EmptyBufferIsEmptyInput) {
+  Mesh m;
+  ReadInfo info;
+  EXPECT_EQ(readMesh(nullptr, 0, "a.obj", {}, m, info).code, Code::EmptyInput);
+  const uint8_t byte = 0;
+  EXPECT_EQ(readMesh(&byte, 0, "a.stl", {}, m, info).code, Code::EmptyInput);
+}
+
+TEST(IoDetect, PngNamedObjIsUnknownFormat) {
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png.append(std::string("\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x06\0\0\0", 21));
+  png.append(200, '\x7f');
+  for (const char* name : {"image.obj", "image.ply", "image.off", "image.gltf", "image.glb", "image"})
+    expectFailure(readBad(png, name), Code::UnknownFormat, {"not an OBJ"});
+}
+
+TEST(IoDetect, ContentWinsOverAMisleadingExtensionWithAWarning) {
+  Mesh m;
+  ReadInfo info;
+  ASSERT_TRUE(readText("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "really.obj", m, info).ok());
+  EXPECT_EQ(info.format, "off");
+  ASSERT_EQ(info.warnings.size(), 1u);
+  EXPECT_NE(info.warnings[0].find(".obj"), std::string::npos);
+}
+
+TEST(IoDetect, InputOverMaxBytesIsTooLarge) {
+  ReadOptions options;
+  options.maxBytes = 10;
+  expectFailure(readBad(kTetraObj, "t.obj", options), Code::TooLarge, {"maxBytes"});
+}
+
+TEST(IoDetect, EveryPrefixOfEveryTextSampleIsReadOrRefusedCleanly) {
+  const std::string samples[] = {kTetraObj, kTetraAsciiStl,
+                                 "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
+                                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                 "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"};
+  for (const std::string& sample : samples) {
+    for (size_t n = 0; n <= sample.size(); ++n) {
+      Mesh m;
+      ReadInfo info;
+      const Status s = readText(sample.substr(0, n), "", m, info);
+      if (s.ok()) {
+        EXPECT_GT(m.numTriangles(), 0u);
+        for (int32_t v : m.triangles) EXPECT_LT(size_t(v), m.numVertices());
+      } else {
+        EXPECT_FALSE(s.message.empty()) << "prefix " << n;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace toricut
