@@ -11,7 +11,8 @@
 //
 // Both operators share one sparsity pattern, so the AMD ordering is computed
 // once and both matrices are factorised in that ordering (SimplicialLDLT with
-// the natural ordering on the pre-permuted matrices).
+// the natural ordering on the pre-permuted matrices), concurrently when the
+// platform has threads.
 #include "geodesics/heat.h"
 
 #include <Eigen/Sparse>
@@ -21,6 +22,8 @@
 #include <cmath>
 #include <new>
 #include <numeric>
+#include <system_error>
+#include <thread>
 
 namespace toricut {
 
@@ -183,8 +186,39 @@ Status HeatGeodesics::build(const Mesh& mesh, const Halfedges& he, double timeSc
     solver.compute(permuted);
     return solver.info() == Eigen::Success;
   };
-  if (!factor(heatM, impl->heat)) return fail(Code::InvalidArgument, "heat operator factorisation failed");
-  if (!factor(poissonM, impl->poisson)) return fail(Code::InvalidArgument, "Poisson operator factorisation failed");
+  // The two factorisations are independent: run the Poisson one on a second
+  // thread where threads exist (halves the wall time of build()).
+  enum class Outcome { Ok, Failed, NoMemory };
+  Outcome poissonOutcome = Outcome::Failed;
+  auto factorPoisson = [&]() noexcept {
+    try {
+      poissonOutcome = factor(poissonM, impl->poisson) ? Outcome::Ok : Outcome::Failed;
+    } catch (const std::bad_alloc&) {
+      poissonOutcome = Outcome::NoMemory;
+    }
+  };
+  bool heatOk = false;
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+  factorPoisson();
+  heatOk = factor(heatM, impl->heat);
+#else
+  std::thread worker;
+  try {
+    worker = std::thread(factorPoisson);
+  } catch (const std::system_error&) {
+    factorPoisson();  // no thread available: sequentially
+  }
+  try {
+    heatOk = factor(heatM, impl->heat);
+  } catch (...) {
+    if (worker.joinable()) worker.join();
+    throw;
+  }
+  if (worker.joinable()) worker.join();
+#endif
+  if (poissonOutcome == Outcome::NoMemory) throw std::bad_alloc();
+  if (!heatOk) return fail(Code::InvalidArgument, "heat operator factorisation failed");
+  if (poissonOutcome != Outcome::Ok) return fail(Code::InvalidArgument, "Poisson operator factorisation failed");
   impl_ = std::move(impl);
   return Status::success();
 } catch (const std::bad_alloc&) {
