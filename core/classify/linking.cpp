@@ -67,57 +67,79 @@ double gaussSum(const Polyline& a, const Polyline& b) {
 
 // --- Projection crossing count (spec §4.3 b) --------------------------------
 
+// A projection direction d with the right-handed frame (u, v, d); points are
+// taken relative to `center` so that the degeneracy tolerances see extents,
+// not absolute coordinates.
+struct Frame {
+  Vec3 u, v, d, center;
+};
+
+Frame makeFrame(const Vec3& d, const Vec3& center) {
+  const Vec3 axis = std::fabs(d[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 u = normalized(cross(d, axis));
+  return {u, cross(d, u), d, center};
+}
+
 struct Projected {
   long double u, v, depth;
 };
+
+struct Seg {
+  long double lo, hi;  // u-interval
+  int32_t index;
+};
+
+// A polyline projected once per frame, its segments sorted by u-interval start,
+// reused for every pair it takes part in.
+struct ProjectedPolyline {
+  std::vector<Projected> p;
+  std::vector<Seg> segs;
+  long double ulo = 0, uhi = 0, vlo = 0, vhi = 0;
+  long double extent = 0;
+};
+
+ProjectedPolyline projectPolyline(const Polyline& poly, const Frame& f) {
+  ProjectedPolyline out;
+  out.p.resize(poly.size());
+  out.ulo = out.vlo = std::numeric_limits<long double>::infinity();
+  out.uhi = out.vhi = -std::numeric_limits<long double>::infinity();
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec3 x = poly[i] - f.center;
+    out.p[i] = {dot(x, f.u), dot(x, f.v), dot(x, f.d)};
+    out.ulo = std::min(out.ulo, out.p[i].u), out.uhi = std::max(out.uhi, out.p[i].u);
+    out.vlo = std::min(out.vlo, out.p[i].v), out.vhi = std::max(out.vhi, out.p[i].v);
+    out.extent = std::max({out.extent, std::fabs(out.p[i].u), std::fabs(out.p[i].v), std::fabs(out.p[i].depth)});
+  }
+  out.segs.resize(poly.size());
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Projected &a = out.p[i], &b = out.p[(i + 1) % poly.size()];
+    out.segs[i] = {std::min(a.u, b.u), std::max(a.u, b.u), static_cast<int32_t>(i)};
+  }
+  std::sort(out.segs.begin(), out.segs.end(),
+            [](const Seg& x, const Seg& y) { return x.lo != y.lo ? x.lo < y.lo : x.index < y.index; });
+  return out;
+}
 
 long double orient2d(const Projected& a, const Projected& b, const Projected& c) {
   return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
 }
 
-// Returns false when the projection is degenerate (a vertex on a segment, a
-// depth tie) and another direction must be drawn.
-bool crossingCount(const Polyline& a, const Polyline& b, const Vec3& d, long long& result) {
-  const Vec3 axis = std::fabs(d[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  const Vec3 u = normalized(cross(d, axis));
-  const Vec3 v = cross(d, u);
-  auto project = [&](const Polyline& p) {
-    std::vector<Projected> q(p.size());
-    for (size_t i = 0; i < p.size(); ++i) q[i] = {dot(p[i], u), dot(p[i], v), dot(p[i], d)};
-    return q;
-  };
-  const std::vector<Projected> pa = project(a), pb = project(b);
-  double scale = 0;
-  for (const auto* q : {&pa, &pb})
-    for (const Projected& x : *q) scale = std::max({scale, std::fabs(double(x.u)), std::fabs(double(x.v))});
+// lk(A, B) = -(sum of crossing signs where A passes in front of B). Returns
+// false when the projection is degenerate (a vertex on a segment, a depth tie)
+// and another direction must be used.
+bool countCrossings(const ProjectedPolyline& A, const ProjectedPolyline& B, long long& result) {
+  result = 0;
+  if (A.p.size() < 2 || B.p.size() < 2) return true;
+  if (A.uhi < B.ulo || B.uhi < A.ulo || A.vhi < B.vlo || B.vhi < A.vlo) return true;  // no crossing at all
+  const long double scale = std::max(A.extent, B.extent);
   // Orientation values below this are treated as zero (degenerate).
   const long double tiny = 1e-14L * scale * scale;
   const long double depthTiny = 1e-12L * scale;
-
-  struct Seg {
-    long double lo, hi;
-    int32_t index;
-    bool ofA;
-  };
-  std::vector<Seg> segs;
-  segs.reserve(pa.size() + pb.size());
-  for (size_t i = 0; i < pa.size(); ++i) {
-    const Projected &p = pa[i], &q = pa[(i + 1) % pa.size()];
-    segs.push_back({std::min(p.u, q.u), std::max(p.u, q.u), static_cast<int32_t>(i), true});
-  }
-  for (size_t i = 0; i < pb.size(); ++i) {
-    const Projected &p = pb[i], &q = pb[(i + 1) % pb.size()];
-    segs.push_back({std::min(p.u, q.u), std::max(p.u, q.u), static_cast<int32_t>(i), false});
-  }
-  std::sort(segs.begin(), segs.end(), [](const Seg& x, const Seg& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.ofA != y.ofA ? x.ofA : x.index < y.index;
-  });
-
   long long sum = 0;
   bool degenerate = false;
   auto test = [&](int32_t ia, int32_t ib) {
-    const Projected &a0 = pa[ia], &a1 = pa[(ia + 1) % pa.size()];
-    const Projected &b0 = pb[ib], &b1 = pb[(ib + 1) % pb.size()];
+    const Projected &a0 = A.p[ia], &a1 = A.p[(ia + 1) % A.p.size()];
+    const Projected &b0 = B.p[ib], &b1 = B.p[(ib + 1) % B.p.size()];
     if (std::max(a0.v, a1.v) < std::min(b0.v, b1.v) || std::max(b0.v, b1.v) < std::min(a0.v, a1.v)) return;
     const long double o1 = orient2d(a0, a1, b0), o2 = orient2d(a0, a1, b1);
     const long double o3 = orient2d(b0, b1, a0), o4 = orient2d(b0, b1, a1);
@@ -139,26 +161,40 @@ bool crossingCount(const Polyline& a, const Polyline& b, const Vec3& d, long lon
       sum += cr > 0 ? 1 : -1;
     }
   };
-  // Sweep along u: active segments of each curve whose u-interval is still open.
+  // Sweep along u over the merged, presorted segment lists: each new segment is
+  // tested against the other curve's segments whose u-interval is still open.
   std::vector<Seg> activeA, activeB;
-  for (const Seg& s : segs) {
+  size_t ia = 0, ib = 0;
+  while ((ia < A.segs.size() || ib < B.segs.size()) && !degenerate) {
+    const bool takeA = ib == B.segs.size() || (ia < A.segs.size() && A.segs[ia].lo <= B.segs[ib].lo);
+    const Seg& s = takeA ? A.segs[ia++] : B.segs[ib++];
     auto expire = [&](std::vector<Seg>& act) {
       act.erase(std::remove_if(act.begin(), act.end(), [&](const Seg& x) { return x.hi < s.lo; }), act.end());
     };
-    expire(activeA);
-    expire(activeB);
-    if (s.ofA) {
+    if (takeA) {
+      expire(activeB);
       for (const Seg& o : activeB) test(s.index, o.index);
       activeA.push_back(s);
     } else {
+      expire(activeA);
       for (const Seg& o : activeA) test(o.index, s.index);
       activeB.push_back(s);
     }
-    if (degenerate) return false;
   }
+  if (degenerate) return false;
   result = -sum;
   return true;
 }
+
+Vec3 randomDirection(std::mt19937& rng) {
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (;;) {
+    const Vec3 d{gauss(rng), gauss(rng), gauss(rng)};
+    if (norm(d) > 1e-3) return normalized(d);
+  }
+}
+
+Vec3 boxCenter(const Box& b) { return 0.5 * (b.lo + b.hi); }
 
 template <class Int>
 int bareissRank(std::vector<std::vector<Int>> a, bool* overflow) {
@@ -213,15 +249,15 @@ double linkingNumber(const Polyline& a, const Polyline& b) {
 
 bool crossingLinkingNumber(const Polyline& a, const Polyline& b, uint32_t seed, int64_t& result) {
   result = 0;
-  if (a.size() < 2 || b.size() < 2 || disjoint(boxOf(a), boxOf(b))) return true;
+  if (a.size() < 2 || b.size() < 2) return true;
+  const Box ba = boxOf(a), bb = boxOf(b);
+  if (disjoint(ba, bb)) return true;
   std::mt19937 rng(seed);
-  std::normal_distribution<double> gauss(0.0, 1.0);
+  const Vec3 center = boxCenter(ba);
   for (int attempt = 0; attempt < 16; ++attempt) {
-    Vec3 d{gauss(rng), gauss(rng), gauss(rng)};
-    d = normalized(d);
-    if (norm(d) < 0.5) continue;
+    const Frame f = makeFrame(randomDirection(rng), center);
     long long r = 0;
-    if (crossingCount(a, b, d, r)) {
+    if (countCrossings(projectPolyline(a, f), projectPolyline(b, f), r)) {
       result = r;
       return true;
     }
@@ -290,18 +326,35 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
     outBox[i] = boxOf(offs[i].outward);
     inBox[i] = boxOf(offs[i].inward);
   }
-  // Short pairs: the exact Gauss sum (its distance to an integer is a
-  // diagnostic). Long pairs: the crossing count, O((n + m) log(n + m) + overlaps),
-  // confirmed by a second projection direction; the Gauss sum settles a disagreement.
-  constexpr size_t kDirectPairs = 4096;
+  // Each pair: the crossing count in two fixed projections (each polyline is
+  // projected and sorted once per projection), accepted when both agree; else,
+  // and for tiny pairs, the exact Gauss sum, whose distance to an integer is the
+  // rounding diagnostic (with a fresh-direction crossing count when it is far).
+  constexpr size_t kDirectPairs = 256;
+  Box all;
+  for (size_t i = 0; i < k; ++i)
+    for (const Box& bx : {outBox[i], inBox[i]})
+      for (int c = 0; c < 3; ++c) all.lo[c] = std::min(all.lo[c], bx.lo[c]), all.hi[c] = std::max(all.hi[c], bx.hi[c]);
+  std::mt19937 rng(20130721u);
+  const Frame frames[2] = {makeFrame(randomDirection(rng), boxCenter(all)),
+                           makeFrame(randomDirection(rng), boxCenter(all))};
+  std::vector<ProjectedPolyline> projOut[2], projIn[2];
+  for (int f = 0; f < 2; ++f) {
+    projOut[f].resize(k);
+    projIn[f].resize(k);
+    for (size_t i = 0; i < k; ++i) {
+      projOut[f][i] = projectPolyline(offs[i].outward, frames[f]);
+      projIn[f][i] = projectPolyline(offs[i].inward, frames[f]);
+    }
+  }
   for (size_t i = 0; i < k; ++i)
     for (size_t j = 0; j < k; ++j) {
       const Polyline &a = offs[i].outward, &b = offs[j].inward;
       if (a.size() < 2 || b.size() < 2 || disjoint(outBox[i], inBox[j])) continue;
-      const uint32_t seed = static_cast<uint32_t>(1 + i * k + j);
       if (a.size() * b.size() > kDirectPairs) {
-        int64_t x = 0, y = 0;
-        if (crossingLinkingNumber(a, b, seed, x) && crossingLinkingNumber(a, b, seed + 0x9e3779b9u, y) && x == y) {
+        long long x = 0, y = 0;
+        if (countCrossings(projOut[0][i], projIn[0][j], x) && countCrossings(projOut[1][i], projIn[1][j], y) &&
+            x == y) {
           L[i][j] = static_cast<int32_t>(x);
           continue;
         }
@@ -312,7 +365,7 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
       int64_t value = static_cast<int64_t>(rounded);
       if (err > 0.05) {
         int64_t x = 0;
-        if (crossingLinkingNumber(a, b, seed, x)) value = x;
+        if (crossingLinkingNumber(a, b, static_cast<uint32_t>(1 + i * k + j), x)) value = x;
       }
       if (!std::isfinite(err)) err = 1.0;
       if (maxRoundingError) *maxRoundingError = std::max(*maxRoundingError, err);

@@ -40,10 +40,10 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
                  const std::vector<int32_t>& cycle);
 
 // L[i][j] = round(lk(c_i+, c_j-)) for the cycles given (vertex lists). Bounding
-// boxes prune far pairs. Short pairs use the Gauss sum; long pairs (more than
-// 4096 segment pairs) the crossing count, confirmed by a second direction.
-// `maxRoundingError` receives the largest |lk - round(lk)| over the Gauss sums
-// (crossing counts are exact integers and contribute 0).
+// boxes prune far pairs. Pairs use the crossing count in two fixed projections
+// (must agree); tiny pairs (<= 256 segment pairs) and disagreements use the
+// Gauss sum. `maxRoundingError` receives the largest |lk - round(lk)| over the
+// Gauss sums (crossing counts are exact integers and contribute 0).
 std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
                                                 const std::vector<Vec3>& normals,
                                                 const std::vector<std::vector<int32_t>>& cycles,

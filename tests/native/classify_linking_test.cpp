@@ -95,6 +95,29 @@ TEST(Linking, SegmentPairFormulaMatchesRiemannSumOfTheGaussIntegral) {
   }
 }
 
+TEST(Linking, CrossingCountAgreesWithGaussSumOnRandomTangledPolygons) {
+  std::mt19937 rng(9);
+  std::normal_distribution<double> step(0.0, 0.4);
+  int nonzero = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Polyline a, b;
+    Vec3 x{0, 0, 0}, y{0.3, 0, 0};
+    for (int i = 0; i < 30; ++i) {
+      a.push_back(x);
+      b.push_back(y);
+      x = x + Vec3{step(rng), step(rng), step(rng)};
+      y = y + Vec3{step(rng), step(rng), step(rng)};
+    }
+    const double lk = linkingNumber(a, b);
+    EXPECT_LT(std::fabs(lk - std::round(lk)), 1e-6) << "trial " << trial;
+    int64_t crossings = 0;
+    ASSERT_TRUE(crossingLinkingNumber(a, b, 100 + trial, crossings));
+    EXPECT_EQ(crossings, static_cast<int64_t>(std::round(lk))) << "trial " << trial;
+    nonzero += crossings != 0;
+  }
+  EXPECT_GT(nonzero, 3);  // the sample really contains linked pairs
+}
+
 // Torus with vertex (i, j) = i * nv + j: longitude angle 2 pi i / nu, tube angle 2 pi j / nv.
 struct TorusMesh {
   Mesh mesh;
