@@ -98,6 +98,21 @@ TEST(Prepare, InconsistentlyOrientedCubeIsReorientedConsistentlyAndOutward) {
   EXPECT_EQ(p.components[0].genus, 0);
 }
 
+TEST(Prepare, InwardOpenBoxIsFlippedOutwardUsingTheConedHole) {
+  Mesh m = cube();
+  m.triangles.resize(m.triangles.size() - 6);  // drop the x = 0 side: one boundary loop
+  for (size_t t = 0; t < m.numTriangles(); ++t) flipFace(m, t);
+  PreparedMesh p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  EXPECT_EQ(p.flippedFaces, 10);
+  EXPECT_EQ(p.components[0].boundaryLoops, 1);
+  EXPECT_EQ(p.components[0].genus, 0);
+  // Outward: the bottom face (z = 0) now points down.
+  const Vec3 a = p.mesh.position(p.mesh.corner(0, 0)), b = p.mesh.position(p.mesh.corner(0, 1)),
+             c = p.mesh.position(p.mesh.corner(0, 2));
+  EXPECT_LT(cross(b - a, c - a)[2], 0);
+}
+
 TEST(Prepare, FarFromOriginTheOutwardTestStillWorks) {
   Mesh m = cube();
   for (size_t i = 0; i < m.positions.size(); ++i) m.positions[i] += 1e8;
