@@ -12,6 +12,7 @@
 #include <random>
 
 #include "classify/linking.h"
+#include "generate/generate.h"
 #include "mesh/halfedges.h"
 
 namespace toricut {
@@ -182,6 +183,36 @@ TEST(LinkingMatrix, TorusMeridianIsHandleAndOuterLongitudeIsTunnel) {
     std::vector<std::vector<int64_t>> L64 = {{L[0][0], L[0][1]}, {L[1][0], L[1][1]}};
     EXPECT_EQ(integerRank(L64), 1);  // rank L = g
   }
+}
+
+TEST(LinkingMatrix, GeneratorTorusLoopsFoundFromPositionsClassifyCorrectly) {
+  // makeTorus's own mesh; loops and normals derived from positions only.
+  const double R = 2.0, r = 0.6;
+  const Mesh m = makeTorus(R, r, 48, 16);
+  Halfedges he;
+  ASSERT_TRUE(buildHalfedges(m, he).ok());
+  std::vector<Vec3> normals;
+  std::vector<std::pair<double, int32_t>> meridian, longitude;  // (sort angle, vertex)
+  for (size_t v = 0; v < m.numVertices(); ++v) {
+    const Vec3 p = m.position(v);
+    const double u = std::atan2(p[1], p[0]);
+    const Vec3 core{R * std::cos(u), R * std::sin(u), 0};
+    normals.push_back(normalized(p - core));
+    if (std::fabs(u) < 1e-9) meridian.push_back({std::atan2(p[2], std::hypot(p[0], p[1]) - R), int32_t(v)});
+    if (std::fabs(p[2]) < 1e-9 && std::hypot(p[0], p[1]) > R) longitude.push_back({u, int32_t(v)});
+  }
+  ASSERT_EQ(meridian.size(), 16u);
+  ASSERT_EQ(longitude.size(), 48u);
+  std::sort(meridian.begin(), meridian.end());
+  std::sort(longitude.begin(), longitude.end());
+  std::vector<int32_t> mc, lc;
+  for (const auto& x : meridian) mc.push_back(x.second);
+  for (const auto& x : longitude) lc.push_back(x.second);
+  const auto L = linkingMatrix(m, he, normals, {mc, lc});
+  const auto kinds = classifyCycles(L);
+  EXPECT_EQ(kinds[0], CycleKind::Handle);
+  EXPECT_EQ(kinds[1], CycleKind::Tunnel);
+  EXPECT_EQ(std::abs(L[0][1] - L[1][0]), 1);
 }
 
 TEST(LinkingMatrix, InnerLongitudeIsTunnelAndTiltedCycleIsNeither) {

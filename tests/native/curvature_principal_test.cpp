@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "curvature/curvature.h"
+#include "generate/generate.h"
 #include "mesh/halfedges.h"
 
 namespace toricut {
@@ -130,6 +131,34 @@ TEST(Curvature, TorusCurvaturesMatchAnalyticValuesWithOutwardSigns) {
     EXPECT_LT(c.kMin[nv / 2], 0);
     EXPECT_GT(c.confidence[nv / 2], 0.9);
   }
+}
+
+TEST(Curvature, GeneratorTorusMinDirectionFollowsTheLongitude) {
+  // The project's default torus (R = 2, r = 0.6, 48 x 16): coarse, so only
+  // directions and signs are checked, with the layout read from the positions.
+  const double R = 2.0, r = 0.6;
+  const Mesh m = makeTorus(R, r, 48, 16);
+  // Values without smoothing (a 1-ring average over 22.5 degrees of tube biases
+  // them on this coarse mesh), directions with the default smoothing.
+  const Curvature c0 = curvatureOf(m, 0);
+  const Curvature c = curvatureOf(m, 1);
+  ASSERT_TRUE(allFinite(c0));
+  ASSERT_TRUE(allFinite(c));
+  size_t aligned = 0;
+  for (size_t v = 0; v < m.numVertices(); ++v) {
+    const Vec3 p = m.position(v);
+    const Vec3 longitude = normalized(Vec3{-p[1], p[0], 0});
+    if (std::fabs(dot(c.dMin[v], longitude)) > std::cos(10 * kPi / 180)) ++aligned;
+    const double rho = std::hypot(p[0], p[1]);
+    EXPECT_NEAR(c0.kMax[v], 1 / r, 0.05 / r);
+    if (rho > R + 0.99 * r) {
+      EXPECT_NEAR(c0.kMin[v], 1 / (R + r), 0.03);  // outer equator
+    }
+    if (rho < R - 0.99 * r) {
+      EXPECT_NEAR(c0.kMin[v], -1 / (R - r), 0.05);  // inner equator
+    }
+  }
+  EXPECT_GE(aligned, 0.95 * m.numVertices());
 }
 
 TEST(Curvature, FlatPlateHasZeroCurvatureAndZeroConfidence) {
