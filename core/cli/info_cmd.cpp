@@ -38,15 +38,19 @@ void printTable(const std::string& file, const Json& j) {
               num(j["boundaryEdges"]).c_str());
   std::printf("non-manifold    %s edges, %s vertices\n", num(j["nonManifoldEdges"]["count"]).c_str(),
               num(j["nonManifoldVertices"]["count"]).c_str());
-  std::printf("orientation     %s, %s (%s faces re-oriented)\n",
+  const std::string flipped = j["flippedFaces"].is_null() ? std::string("cannot be re-oriented")
+                                                           : num(j["flippedFaces"]) + " faces re-oriented";
+  std::printf("orientation     %s, %s (%s)\n",
               j["orientable"].is_null() ? "orientability undefined (not a manifold)"
               : j["orientable"].get<bool>() ? "orientable"
                                             : "NOT orientable",
-              j["consistentlyOriented"].get<bool>() ? "consistent" : "inconsistent",
-              num(j["flippedFaces"]).c_str());
-  if (!j["boundingBox"].is_null())
-    std::printf("bounding box    %s .. %s\n", j["boundingBox"]["min"].dump().c_str(),
-                j["boundingBox"]["max"].dump().c_str());
+              j["consistentlyOriented"].get<bool>() ? "consistent" : "inconsistent", flipped.c_str());
+  if (!j["boundingBox"].is_null()) {
+    const Json& lo = j["boundingBox"]["min"];
+    const Json& hi = j["boundingBox"]["max"];
+    std::printf("bounding box    [%g, %g, %g] .. [%g, %g, %g]\n", lo[0].get<double>(), lo[1].get<double>(),
+                lo[2].get<double>(), hi[0].get<double>(), hi[1].get<double>(), hi[2].get<double>());
+  }
   std::printf("genus           %s\n", num(j["genus"]).c_str());
   std::printf("\n%-9s %9s %9s %9s %6s %8s %7s\n", "component", "faces", "vertices", "edges", "loops", "euler", "genus");
   int index = 0;
