@@ -60,11 +60,10 @@ export async function sha256Hex(bytes) {
   return [...new Uint8Array(digest)].map((b) => b.toString(16).padStart(2, '0')).join('');
 }
 
-/** The decompose JSON (the CLI's schema) with the input file's name, size and SHA-256 added when absent. */
+/** The decompose JSON (the CLI's schema) with the input file's name, size and SHA-256 added to `input`. */
 export async function exportJson(result, bytes, name) {
-  const out = { ...result };
-  if (!out.input) out.input = { name, bytes: bytes.byteLength, sha256: await sha256Hex(bytes) };
-  return JSON.stringify(out, null, 1);
+  const input = { ...(result.input || {}), name, bytes: bytes.byteLength, sha256: await sha256Hex(bytes) };
+  return JSON.stringify({ ...result, input });
 }
 
 /** Saves a Blob / ArrayBuffer / string / data URL as a download. */

@@ -437,7 +437,7 @@ function renderLegend(parts, resultParts) {
       }
     });
     const row = el('li', { class: 'torus', dataset: { label: String(part.label), colour: part.colour } },
-      el('span', { class: 'swatch', style: '' }),
+      el('span', { class: 'swatch' }),
       el('span', { class: 'name' }, name),
       el('span', { class: 'meta' }, `${fmt(faces)} faces${area}`),
       hide, isolate);
@@ -546,7 +546,9 @@ async function main() {
   wireControls();
   wireDropZone();
   state.tc = await createToricut();
-  state.tc.version().then((v) => { if (typeof v === 'string') $('version').textContent = v; });
+  const version = await state.tc.version();
+  if (typeof version === 'string') $('version').textContent = version;
+  else showFailure(version);
   document.body.dataset.ready = 'true';
   const model = new URLSearchParams(location.search).get('model');
   if (model) await loadUrl(model);

@@ -130,11 +130,14 @@ function createWithWorker({ workerUrl, wasmUrl } = {}) {
     worker.postMessage({ type: 'init', wasmUrl: wasmUrl ? String(new URL(wasmUrl, location.href)) : null });
   };
 
-  const restart = (reply) => {
+  // After a crash the next call starts a fresh worker (a worker that cannot even
+  // load is then not respawned in a loop); cancel starts one at once, so the next
+  // job does not wait for the core to compile.
+  const restart = (reply, { respawn = false } = {}) => {
     if (worker) worker.terminate();
     worker = null;
     settleAll(reply);
-    if (!disposed) spawn();
+    if (respawn && !disposed) spawn();
   };
 
   const call = (type, payload, transfer, onProgress) => {
@@ -142,6 +145,7 @@ function createWithWorker({ workerUrl, wasmUrl } = {}) {
     const id = nextId++;
     return new Promise((resolve) => {
       pending.set(id, { resolve, onProgress });
+      if (!worker) spawn();
       worker.postMessage({ type, id, ...payload }, transfer);
     });
   };
@@ -166,7 +170,7 @@ function createWithWorker({ workerUrl, wasmUrl } = {}) {
       return call('version', {}, []);
     },
     cancel() {
-      restart({ ok: false, code: 'cancelled', message: 'Cancelled.' });
+      restart({ ok: false, code: 'cancelled', message: 'Cancelled.' }, { respawn: true });
     },
     dispose() {
       disposed = true;

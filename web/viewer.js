@@ -40,6 +40,46 @@ function buildVertexGrid(positions, cell) {
   };
 }
 
+// Per-corner normals, smooth across edges whose faces differ by less than the
+// crease angle and sharp across the others (CAD plates keep flat faces, scans look
+// smooth). Face normals are area-weighted (unnormalised cross products).
+function creasedCornerNormals(positions, triangles, creaseDegrees = 35) {
+  const nt = triangles.length / 3, nv = positions.length / 3;
+  const faceN = new Float64Array(3 * nt);
+  const unit = new Float64Array(3 * nt);
+  for (let t = 0; t < nt; t++) {
+    const a = 3 * triangles[3 * t], b = 3 * triangles[3 * t + 1], c = 3 * triangles[3 * t + 2];
+    const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
+    const vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1], vz = positions[c + 2] - positions[a + 2];
+    const x = uy * vz - uz * vy, y = uz * vx - ux * vz, z = ux * vy - uy * vx;
+    const len = Math.hypot(x, y, z) || 1;
+    faceN[3 * t] = x; faceN[3 * t + 1] = y; faceN[3 * t + 2] = z;
+    unit[3 * t] = x / len; unit[3 * t + 1] = y / len; unit[3 * t + 2] = z / len;
+  }
+  const start = new Int32Array(nv + 1);
+  for (let i = 0; i < triangles.length; i++) start[triangles[i] + 1]++;
+  for (let v = 0; v < nv; v++) start[v + 1] += start[v];
+  const fill = start.slice(0, nv);
+  const around = new Int32Array(triangles.length);
+  for (let t = 0; t < nt; t++) for (let i = 0; i < 3; i++) around[fill[triangles[3 * t + i]]++] = t;
+  const cosCrease = Math.cos((creaseDegrees * Math.PI) / 180);
+  const out = new Float32Array(9 * nt);
+  for (let t = 0; t < nt; t++) {
+    for (let i = 0; i < 3; i++) {
+      const v = triangles[3 * t + i];
+      let x = 0, y = 0, z = 0;
+      for (let k = start[v]; k < start[v + 1]; k++) {
+        const f = around[k];
+        if (unit[3 * f] * unit[3 * t] + unit[3 * f + 1] * unit[3 * t + 1] + unit[3 * f + 2] * unit[3 * t + 2] < cosCrease) continue;
+        x += faceN[3 * f]; y += faceN[3 * f + 1]; z += faceN[3 * f + 2];
+      }
+      const len = Math.hypot(x, y, z) || 1;
+      out[9 * t + 3 * i] = x / len; out[9 * t + 3 * i + 1] = y / len; out[9 * t + 3 * i + 2] = z / len;
+    }
+  }
+  return out;
+}
+
 function polylinesToSegments(polylines, closed) {
   const out = [];
   for (const line of polylines) {
@@ -53,6 +93,13 @@ function polylinesToSegments(polylines, closed) {
     }
   }
   return out;
+}
+
+function boundingPoints(positions) {
+  const box = new THREE.Box3();
+  const p = new THREE.Vector3();
+  for (let i = 0; i < positions.length; i += 3) box.expandByPoint(p.fromArray(positions, i));
+  return [box.min, box.max];
 }
 
 export function createViewer(container) {
@@ -79,8 +126,8 @@ export function createViewer(container) {
 
   const state = {
     mesh: null,          // {positions, triangles}
-    positionAttr: null,
-    normalAttr: null,
+    labels: null,        // per displayed triangle, once coloured
+    cornerNormals: null, // 9 floats per triangle
     parts: [],           // [{label, object, colour, offsetDir, faces}]
     loopObjects: {},     // kind -> [{object, label}]
     loopVisible: { cuts: true, tunnels: true, handles: true, defects: true },
@@ -115,7 +162,7 @@ export function createViewer(container) {
     for (const child of [...root.children]) {
       root.remove(child);
       child.traverse((o) => {
-        if (o.geometry && o.geometry !== state.sharedGeometry) o.geometry.dispose();
+        if (o.geometry) o.geometry.dispose();
         if (o.material) o.material.dispose();
       });
     }
@@ -124,11 +171,24 @@ export function createViewer(container) {
     state.lineMaterials = [];
   }
 
-  function makePartMesh(index, colour) {
+  // A part's triangles (ids into the displayed mesh) as unindexed geometry with creased normals.
+  function makePartMesh(tris, colour) {
+    const mesh = state.mesh;
+    const pos = new Float32Array(9 * tris.length);
+    const nor = new Float32Array(9 * tris.length);
+    for (let k = 0; k < tris.length; k++) {
+      const t = tris[k];
+      for (let i = 0; i < 3; i++) {
+        const v = mesh.triangles[3 * t + i];
+        pos[9 * k + 3 * i] = mesh.positions[3 * v];
+        pos[9 * k + 3 * i + 1] = mesh.positions[3 * v + 1];
+        pos[9 * k + 3 * i + 2] = mesh.positions[3 * v + 2];
+      }
+      nor.set(state.cornerNormals.subarray(9 * t, 9 * t + 9), 9 * k);
+    }
     const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', state.positionAttr);
-    geometry.setAttribute('normal', state.normalAttr);
-    geometry.setIndex(new THREE.BufferAttribute(index, 1));
+    geometry.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+    geometry.setAttribute('normal', new THREE.BufferAttribute(nor, 3));
     geometry.computeBoundingSphere();
     const material = new THREE.MeshStandardMaterial({
       color: colour, roughness: 0.62, metalness: 0, side: THREE.DoubleSide,
@@ -148,17 +208,15 @@ export function createViewer(container) {
   function setMesh(mesh) {
     clear();
     state.mesh = mesh;
-    const full = new THREE.BufferGeometry();
-    state.positionAttr = new THREE.BufferAttribute(mesh.positions, 3);
-    full.setAttribute('position', state.positionAttr);
-    full.setIndex(new THREE.BufferAttribute(mesh.triangles, 1));
-    full.computeVertexNormals();
-    state.normalAttr = full.getAttribute('normal');
-    full.computeBoundingSphere();
-    state.radius = full.boundingSphere.radius || 1;
-    state.centre.copy(full.boundingSphere.center);
+    state.labels = null;
+    state.cornerNormals = creasedCornerNormals(mesh.positions, mesh.triangles);
+    const sphere = new THREE.Sphere();
+    sphere.setFromPoints(boundingPoints(mesh.positions));
+    state.radius = sphere.radius || 1;
+    state.centre.copy(sphere.center);
     state.vertexGrid = null;
-    state.parts = [{ label: -1, object: makePartMesh(mesh.triangles, '#c8c8c8'), colour: '#c8c8c8', faces: mesh.triangles.length / 3 }];
+    const all = Array.from({ length: mesh.triangles.length / 3 }, (_, t) => t);
+    state.parts = [{ label: -1, object: makePartMesh(all, '#c8c8c8'), colour: '#c8c8c8', faces: all.length }];
     fit();
   }
 
@@ -169,7 +227,10 @@ export function createViewer(container) {
   function setLabels(labels) {
     const mesh = state.mesh;
     if (!mesh || labels.length * 3 !== mesh.triangles.length) throw new Error('labels do not match the displayed mesh');
-    for (const p of state.parts) { root.remove(p.object); p.object.material.dispose(); }
+    for (const old of state.parts) {
+      root.remove(old.object);
+      old.object.traverse((o) => { o.geometry.dispose(); o.material.dispose(); });
+    }
     const byLabel = new Map();
     for (let t = 0; t < labels.length; t++) {
       const l = labels[t] >= 0 ? labels[t] : -1;
@@ -179,20 +240,16 @@ export function createViewer(container) {
     const colourIndex = colourParts(partAdjacency(mesh.triangles, labels, mesh.positions.length / 3));
     const order = [...byLabel.keys()].sort((a, b) => (a < 0) - (b < 0) || a - b);
     const centroid = new THREE.Vector3(), p = new THREE.Vector3();
+    state.labels = labels;
     state.parts = order.map((label) => {
       const tris = byLabel.get(label);
-      const index = new Uint32Array(tris.length * 3);
       centroid.set(0, 0, 0);
-      tris.forEach((t, k) => {
-        for (let i = 0; i < 3; i++) {
-          const v = mesh.triangles[3 * t + i];
-          index[3 * k + i] = v;
-          centroid.add(p.fromArray(mesh.positions, 3 * v));
-        }
-      });
-      centroid.divideScalar(Math.max(1, index.length));
+      for (const t of tris) {
+        for (let i = 0; i < 3; i++) centroid.add(p.fromArray(mesh.positions, 3 * mesh.triangles[3 * t + i]));
+      }
+      centroid.divideScalar(Math.max(1, 3 * tris.length));
       const colour = label < 0 ? unassignedColour : torusPalette[colourIndex.get(label) % torusPalette.length];
-      return { label, colour, faces: tris.length, object: makePartMesh(index, colour),
+      return { label, colour, faces: tris.length, object: makePartMesh(tris, colour),
         offsetDir: centroid.clone().sub(state.centre) };
     });
     applyExplode();
@@ -201,9 +258,9 @@ export function createViewer(container) {
 
   function vertexLabels() {
     const labelsOfVertex = new Int32Array(state.mesh.positions.length / 3).fill(-1);
-    for (const part of state.parts) {
-      const idx = part.object.geometry.index.array;
-      for (let i = 0; i < idx.length; i++) if (labelsOfVertex[idx[i]] < 0) labelsOfVertex[idx[i]] = part.label;
+    const tri = state.mesh.triangles;
+    for (let t = 0; t < state.labels.length; t++) {
+      for (let i = 0; i < 3; i++) if (labelsOfVertex[tri[3 * t + i]] < 0) labelsOfVertex[tri[3 * t + i]] = state.labels[t];
     }
     return labelsOfVertex;
   }
@@ -221,7 +278,7 @@ export function createViewer(container) {
     if (!state.mesh || !polylines || !polylines.length) { requestRender(); return; }
     const style = loopStyles[kind] || loopStyles.cuts;
     if (!state.vertexGrid) state.vertexGrid = buildVertexGrid(state.mesh.positions, state.radius / 40);
-    const vl = state.parts.length > 1 ? vertexLabels() : null;
+    const vl = state.labels && state.parts.length > 1 ? vertexLabels() : null;
     for (let n = 0; n < polylines.length; n++) {
       const line = polylines[n];
       const segments = polylinesToSegments([line], Array.isArray(closed) ? closed[n] !== false : closed);
@@ -306,12 +363,15 @@ export function createViewer(container) {
 
   function fit() {
     const r = state.radius;
-    const distance = r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.1;
-    const dir = new THREE.Vector3(0.55, -0.75, 0.65).normalize();
+    // r is half the bounding-box diagonal, so the mesh fills the view without touching it.
+    const distance = (r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2))) * 0.9;
+    // Mostly along +z with y up: the generators' plates and tori (in the xy plane)
+    // are seen face-on with their holes visible; y-up models (glTF, most scans) upright.
+    const dir = new THREE.Vector3(0.3, 0.35, 1).normalize();
     camera.near = distance / 100;
     camera.far = distance * 10;
     camera.position.copy(state.centre).addScaledVector(dir, distance);
-    camera.up.set(0, 0, 1);
+    camera.up.set(0, 1, 0);
     camera.updateProjectionMatrix();
     controls.target.copy(state.centre);
     controls.update();
