@@ -14,6 +14,8 @@
 //   Gaussian elimination", 1968 (fraction-free rank).
 #include "classify/linking.h"
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
 #include <boost/multiprecision/cpp_int.hpp>
 
 #include <algorithm>
@@ -265,14 +267,78 @@ bool crossingLinkingNumber(const Polyline& a, const Polyline& b, uint32_t seed, 
   return false;
 }
 
+struct SurfaceIndex::Impl {
+  using Point = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
+  using Box3 = boost::geometry::model::box<Point>;
+  using Value = std::pair<Box3, int32_t>;
+  const Mesh* mesh = nullptr;
+  boost::geometry::index::rtree<Value, boost::geometry::index::quadratic<16>> tree;
+};
+
+SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
+  impl_->mesh = &mesh;
+  std::vector<Impl::Value> values;
+  values.reserve(mesh.numTriangles());
+  for (size_t f = 0; f < mesh.numTriangles(); ++f) {
+    Box b;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 p = mesh.position(mesh.corner(f, i));
+      for (int c = 0; c < 3; ++c) b.lo[c] = std::min(b.lo[c], p[c]), b.hi[c] = std::max(b.hi[c], p[c]);
+    }
+    values.push_back({Impl::Box3(Impl::Point(b.lo[0], b.lo[1], b.lo[2]), Impl::Point(b.hi[0], b.hi[1], b.hi[2])),
+                      static_cast<int32_t>(f)});
+  }
+  impl_->tree = decltype(impl_->tree)(values.begin(), values.end());  // bulk-loaded (packing)
+}
+SurfaceIndex::~SurfaceIndex() = default;
+SurfaceIndex::SurfaceIndex(SurfaceIndex&&) noexcept = default;
+SurfaceIndex& SurfaceIndex::operator=(SurfaceIndex&&) noexcept = default;
+
+bool SurfaceIndex::segmentHits(const Vec3& a, const Vec3& b, int32_t ignoreVertex) const {
+  const Mesh& mesh = *impl_->mesh;
+  const Impl::Box3 query(Impl::Point(std::min(a[0], b[0]), std::min(a[1], b[1]), std::min(a[2], b[2])),
+                         Impl::Point(std::max(a[0], b[0]), std::max(a[1], b[1]), std::max(a[2], b[2])));
+  std::vector<Impl::Value> candidates;
+  impl_->tree.query(boost::geometry::index::intersects(query), std::back_inserter(candidates));
+  const Vec3 dir = b - a;
+  for (const auto& [box, f] : candidates) {
+    const int32_t i0 = mesh.corner(f, 0), i1 = mesh.corner(f, 1), i2 = mesh.corner(f, 2);
+    if (i0 == ignoreVertex || i1 == ignoreVertex || i2 == ignoreVertex) continue;
+    // Moller-Trumbore, conservative: touching within a relative 1e-9 counts as a hit.
+    const Vec3 p0 = mesh.position(i0), e1 = mesh.position(i1) - p0, e2 = mesh.position(i2) - p0;
+    const Vec3 pv = cross(dir, e2);
+    const double det = dot(e1, pv);
+    const double scale = norm(e1) * norm(e2) * norm(dir);
+    if (!(std::fabs(det) > 1e-12 * scale)) {
+      // Segment parallel to the face plane: a hit only if it lies in the plane and
+      // overlaps the triangle; treat "in the plane" as a hit to stay conservative.
+      const Vec3 n = normalized(cross(e1, e2));
+      if (norm(n) > 0 && std::fabs(dot(a - p0, n)) < 1e-9 * (norm(e1) + norm(e2))) return true;
+      continue;
+    }
+    const double inv = 1.0 / det;
+    const Vec3 tv = a - p0;
+    const double u = dot(tv, pv) * inv;
+    const double tol = 1e-9;
+    if (u < -tol || u > 1 + tol) continue;
+    const Vec3 qv = cross(tv, e1);
+    const double v = dot(dir, qv) * inv;
+    if (v < -tol || u + v > 1 + tol) continue;
+    const double t = dot(e2, qv) * inv;
+    if (t >= -tol && t <= 1 + tol) return true;
+  }
+  return false;
+}
+
 PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
-                 const std::vector<int32_t>& cycle) {
-  PushOffs out;
-  out.outward.reserve(cycle.size());
-  out.inward.reserve(cycle.size());
-  for (int32_t v : cycle) {
+                 const std::vector<int32_t>& cycle, const SurfaceIndex& index) {
+  const size_t n = cycle.size();
+  std::vector<Vec3> base(n), dir(n);
+  std::vector<double> eps(n);
+  for (size_t k = 0; k < n; ++k) {
+    const int32_t v = cycle[k];
     const Vec3 p = mesh.position(v);
-    Vec3 n = v < static_cast<int32_t>(normals.size()) ? normals[v] : Vec3{0, 0, 0};
+    Vec3 nv = v < static_cast<int32_t>(normals.size()) ? normals[v] : Vec3{0, 0, 0};
     double minEdge = std::numeric_limits<double>::infinity();
     bool folded = false;
     double bestDot = -std::numeric_limits<double>::infinity();
@@ -289,40 +355,77 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
           if (l > 0) minEdge = std::min(minEdge, l);
         const Vec3 nf = normalized(cross(b - a, c - a));
         if (norm(nf) == 0) return;  // a zero-area face has no plane to be on the side of
-        const double dd = dot(nf, n);
+        const double dd = dot(nf, nv);
         if (!(dd > 0)) folded = true;
         if (dd > bestDot) bestDot = dd, bestFace = f, bestNormal = nf;
       });
     if (!std::isfinite(minEdge)) minEdge = 0;
-    const double eps = 0.2 * minEdge;
-    Vec3 base = p;
+    eps[k] = 0.2 * minEdge;
+    base[k] = p;
     // Folded vertex (spec §4.2 step 1): the offset ray would enter some incident
     // face; use the best-aligned incident face's normal, from a point inside
     // that face (its centroid moved 10% towards v), so the ray leaves cleanly.
     if (folded && bestFace >= 0) {
-      n = bestNormal;
+      nv = bestNormal;
       const Vec3 centroid = (1.0 / 3.0) * (mesh.position(mesh.corner(bestFace, 0)) +
                                            mesh.position(mesh.corner(bestFace, 1)) +
                                            mesh.position(mesh.corner(bestFace, 2)));
-      base = centroid + 0.1 * (p - centroid);
+      base[k] = centroid + 0.1 * (p - centroid);
     }
-    out.outward.push_back(base + eps * n);
-    out.inward.push_back(base - eps * n);
+    dir[k] = nv;
+  }
+  PushOffs out;
+  out.outward.resize(n);
+  out.inward.resize(n);
+  auto place = [&](size_t k) {
+    out.outward[k] = base[k] + eps[k] * dir[k];
+    out.inward[k] = base[k] - eps[k] * dir[k];
+  };
+  for (size_t k = 0; k < n; ++k) place(k);
+  // Validation and repair (spec §4.2 steps 3-4): halve eps where a rung or an
+  // adjacent segment of c+ / c- meets the surface.
+  std::vector<uint8_t> bad(n, 0);
+  for (int round = 0; round <= 6; ++round) {
+    std::fill(bad.begin(), bad.end(), 0);
+    int count = 0;
+    for (size_t k = 0; k < n; ++k) {
+      if (index.segmentHits(base[k], out.outward[k], cycle[k]) || index.segmentHits(base[k], out.inward[k], cycle[k]))
+        bad[k] = 1;
+      if (n < 2) continue;
+      const size_t next = (k + 1) % n;
+      if (index.segmentHits(out.outward[k], out.outward[next]) || index.segmentHits(out.inward[k], out.inward[next]))
+        bad[k] = bad[next] = 1;
+    }
+    for (uint8_t b : bad) count += b;
+    out.unresolved = count;
+    if (count == 0 || round == 6) break;
+    for (size_t k = 0; k < n; ++k)
+      if (bad[k]) eps[k] *= 0.5, place(k);
   }
   return out;
+}
+
+PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
+                 const std::vector<int32_t>& cycle) {
+  const SurfaceIndex index(mesh);
+  return pushOff(mesh, he, normals, cycle, index);
 }
 
 std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
                                                 const std::vector<Vec3>& normals,
                                                 const std::vector<std::vector<int32_t>>& cycles,
-                                                double* maxRoundingError) {
+                                                double* maxRoundingError,
+                                                std::vector<int32_t>* unresolvedPushOffs) {
   const size_t k = cycles.size();
   std::vector<std::vector<int32_t>> L(k, std::vector<int32_t>(k, 0));
   if (maxRoundingError) *maxRoundingError = 0;
+  if (unresolvedPushOffs) unresolvedPushOffs->assign(k, 0);
   std::vector<PushOffs> offs(k);
   std::vector<Box> outBox(k), inBox(k);
+  const SurfaceIndex index(mesh);
   for (size_t i = 0; i < k; ++i) {
-    offs[i] = pushOff(mesh, he, normals, cycles[i]);
+    offs[i] = pushOff(mesh, he, normals, cycles[i], index);
+    if (unresolvedPushOffs) (*unresolvedPushOffs)[i] = offs[i].unresolved;
     outBox[i] = boxOf(offs[i].outward);
     inBox[i] = boxOf(offs[i].inward);
   }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "mesh/halfedges.h"
@@ -30,12 +31,38 @@ double segmentPairLinking(const Vec3& p1, const Vec3& p2, const Vec3& p3, const 
 // cheap. Returns false when every direction tried was degenerate.
 bool crossingLinkingNumber(const Polyline& a, const Polyline& b, uint32_t seed, int64_t& result);
 
-// Push-offs of a closed vertex cycle along the given unit vertex normals, by a
-// small fraction of the shortest incident edge (validated so that the offset
-// copy does not cross the surface near the cycle).
+// Triangle index (a Boost.Geometry R-tree of face boxes), built once per mesh
+// to validate push-offs.
+class SurfaceIndex {
+ public:
+  explicit SurfaceIndex(const Mesh& mesh);
+  ~SurfaceIndex();
+  SurfaceIndex(SurfaceIndex&&) noexcept;
+  SurfaceIndex& operator=(SurfaceIndex&&) noexcept;
+  // Whether segment a-b meets (or touches) a triangle; triangles having vertex
+  // `ignoreVertex` as a corner are skipped.
+  bool segmentHits(const Vec3& a, const Vec3& b, int32_t ignoreVertex = -1) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Push-offs of a closed vertex cycle along the given unit vertex normals, by
+// 0.2 x the shortest incident edge (spec §4.2). Folded vertices (n.n_f <= 0 on
+// an incident face) use the best incident face's normal from a point inside
+// it. Validated with `index`: no rung p -> p +- eps n and no segment of c+ or
+// c- may meet the surface (apart from the rung's own base faces); offending
+// vertices get eps halved, at most 6 times. With outward orientation a clean
+// rung leaving through the positive side of its faces puts c+ outside and c-
+// inside, so no ray-parity test is needed.
 struct PushOffs {
   Polyline outward, inward;
+  int unresolved = 0;  // vertices still failing validation after the halvings
 };
+PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
+                 const std::vector<int32_t>& cycle, const SurfaceIndex& index);
+// Builds its own SurfaceIndex (O(F log F)): prefer the overload above for many cycles.
 PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
                  const std::vector<int32_t>& cycle);
 
@@ -44,10 +71,13 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
 // (must agree); tiny pairs (<= 256 segment pairs) and disagreements use the
 // Gauss sum. `maxRoundingError` receives the largest |lk - round(lk)| over the
 // Gauss sums (crossing counts are exact integers and contribute 0).
+// `unresolvedPushOffs` (optional) receives, per cycle, the number of vertices
+// whose push-off could not be validated (their row and column are suspect).
 std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
                                                 const std::vector<Vec3>& normals,
                                                 const std::vector<std::vector<int32_t>>& cycles,
-                                                double* maxRoundingError = nullptr);
+                                                double* maxRoundingError = nullptr,
+                                                std::vector<int32_t>* unresolvedPushOffs = nullptr);
 
 enum class CycleKind { Tunnel, Handle, Neither };
 // Tunnel: zero row; handle: zero column; else neither (cycles must form a basis).

@@ -270,6 +270,46 @@ TEST(PushOff, FoldedVertexNormalIsReplacedByBestIncidentFaceNormal) {
   EXPECT_LT(std::hypot(p.outward[0][0], p.outward[0][1]), 0.7);
 }
 
+// Two parallel unit grids (n x n cells, edge 1): the bottom one at z = 0, a
+// second sheet at height `gap` above it, both facing +z.
+Mesh twoSheets(int n, double gap) {
+  Mesh m;
+  for (int sheet = 0; sheet < 2; ++sheet) {
+    const int32_t base = static_cast<int32_t>(m.numVertices());
+    for (int y = 0; y <= n; ++y)
+      for (int x = 0; x <= n; ++x) m.positions.insert(m.positions.end(), {double(x), double(y), sheet * gap});
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const int32_t a = base + y * (n + 1) + x;
+        m.triangles.insert(m.triangles.end(), {a, a + 1, a + n + 2, a, a + n + 2, a + n + 1});
+      }
+  }
+  return m;
+}
+
+TEST(PushOff, OffsetThatWouldPierceANearbySheetIsHalvedUntilClear) {
+  const int n = 6;
+  const Mesh m = twoSheets(n, 0.1);
+  Halfedges he;
+  ASSERT_TRUE(buildHalfedges(m, he).ok());
+  const std::vector<Vec3> normals(m.numVertices(), Vec3{0, 0, 1});
+  // A square loop of bottom-sheet vertices around the cell (2..4, 2..4).
+  auto id = [&](int x, int y) { return y * (n + 1) + x; };
+  const std::vector<int32_t> cycle = {id(2, 2), id(3, 2), id(4, 2), id(4, 3), id(4, 4), id(3, 4), id(2, 4), id(2, 3)};
+  const PushOffs p = pushOff(m, he, normals, cycle);
+  EXPECT_EQ(p.unresolved, 0);
+  for (const Vec3& q : p.outward) {
+    EXPECT_GT(q[2], 0.0);
+    EXPECT_LT(q[2], 0.1);  // 0.2 would pierce the upper sheet; 0.05 after two halvings
+  }
+  for (const Vec3& q : p.inward) EXPECT_LT(q[2], 0.0);
+  // A sheet closer than eps / 64 cannot be cleared: reported, not hidden.
+  const Mesh tight = twoSheets(n, 1e-4);
+  Halfedges heTight;
+  ASSERT_TRUE(buildHalfedges(tight, heTight).ok());
+  EXPECT_EQ(pushOff(tight, heTight, normals, cycle).unresolved, static_cast<int>(cycle.size()));
+}
+
 TEST(Classify, ZeroRowIsTunnelZeroColumnIsHandleBothZeroIsNeither) {
   const std::vector<std::vector<int32_t>> L = {{0, 1, 0}, {0, 0, 0}, {0, 0, 0}};
   const auto kinds = classifyCycles(L);
