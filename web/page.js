@@ -24,7 +24,7 @@ const gallery = [
   { id: '3torus', label: 'Coarse 3-torus', note: 'genus 3, 23 faces, CGAL', file: 'samples/3torus.off' },
 ];
 
-const stages = ['read', 'diagnose', 'curvature', 'cycles', 'classify', 'geodesics', 'cuts', 'verify'];
+const stages = ['read', 'diagnose', 'prepare', 'curvature', 'cycles', 'classify', 'terminals', 'geodesics', 'cuts', 'verify'];
 
 const state = {
   tc: null,
@@ -71,8 +71,16 @@ function showFailure(reply) {
   $('message').dataset.code = code;
 }
 
+let elapsedTimer = 0;
 function setBusy(busy, text) {
   state.busy = busy;
+  $('stage-name').dataset.stage = '';
+  clearInterval(elapsedTimer);
+  $('elapsed').textContent = '';
+  if (busy) {
+    const t0 = performance.now();
+    elapsedTimer = setInterval(() => { $('elapsed').textContent = `${Math.round((performance.now() - t0) / 1000)} s`; }, 1000);
+  }
   $('job-panel').hidden = !busy;
   if (busy) setProgress(text || 'Starting…', 0);
   document.body.classList.toggle('busy', busy);
@@ -293,13 +301,28 @@ function currentOptions() {
     disjoint: $('disjoint').checked, weldTolerance: defaultOptions.weldTolerance };
 }
 
+// The core's stages in order (core/api ProgressFn), with words for the progress line.
+// A stage may run more than once (e.g. after refinement); the bar never moves back.
+const stageWords = {
+  read: 'Reading the file',
+  diagnose: 'Checking the surface',
+  prepare: 'Checking the surface',
+  curvature: 'Principal curvatures',
+  cycles: 'Finding handle and tunnel loops',
+  classify: 'Classifying loops by linking numbers',
+  terminals: 'Choosing g tunnel loops',
+  geodesics: 'Geodesic distances',
+  cuts: 'Cutting',
+  verify: 'Verifying the result',
+};
+
 function stageText(stage, fraction, genus) {
   const i = stages.indexOf(stage);
-  const name = stage === 'cuts' && genus > 1
-    ? `cuts ${Math.min(genus - 1, Math.floor(fraction * (genus - 1) + 1e-9))}/${genus - 1}`
-    : stage;
-  return { text: `Stage ${i >= 0 ? i + 1 : '?'} of ${stages.length}: ${name}`,
-    overall: i >= 0 ? (i + Math.min(1, Math.max(0, fraction))) / stages.length : 0 };
+  let words = stageWords[stage] || stage;
+  if (stage === 'cuts' && genus > 1) {
+    words += ` ${Math.min(genus - 1, Math.floor(fraction * (genus - 1) + 1e-9))}/${genus - 1}`;
+  }
+  return { text: words, overall: i >= 0 ? (i + Math.min(1, Math.max(0, fraction))) / stages.length : 0 };
 }
 
 async function runDecompose() {
@@ -311,10 +334,13 @@ async function runDecompose() {
   hideMessage();
   setBusy(true, 'Decomposing…');
   const t0 = performance.now();
+  let shown = 0;
   const result = await state.tc.decompose(input.coreBytes, input.coreName, currentOptions(), (stage, fraction) => {
     if (job !== state.job) return;
     const { text, overall } = stageText(stage, fraction, genus);
-    setProgress(text, overall);
+    shown = Math.max(shown, overall);
+    setProgress(text, shown);
+    $('stage-name').dataset.stage = stage;
   });
   if (job !== state.job) return;
   setBusy(false);
@@ -391,9 +417,12 @@ function showResult(result, elapsedMs) {
   certBox.dataset.verified = String(cert.ok === true);
   const t = result.timings || {};
   const total = typeof t.total === 'number' ? t.total : null;
-  $('timings').textContent = total !== null
-    ? `Core time: ${formatSeconds(total)} (preprocessing ${formatSeconds(t.pre)}, cycles ${formatSeconds(t.cycles)}, cuts ${formatSeconds(t.decomp)}).`
-    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`;
+  const refined = result.refinementLevels > 0
+    ? ` The mesh was too coarse to cut: the core subdivided it ${result.refinementLevels}× (1→4), and the view shows the refined mesh.`
+    : '';
+  $('timings').textContent = (total !== null
+    ? `Core time: ${formatSeconds(total)} (preprocessing ${formatSeconds(t.pre)}, cycles ${formatSeconds(t.cycles)}, cuts ${formatSeconds(t.decomp)}, check ${formatSeconds(t.verify)}).`
+    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined;
 
   renderLegend(parts, resultParts);
   $('result-panel').hidden = false;

@@ -12,8 +12,8 @@ test('CancelDuringALargeJobKeepsThePageResponsiveAndTheNextJobSucceeds', async (
   const { page } = session;
   await page.click('[data-id="grid-64"]');
   // Wait until the decomposition itself runs (a stage past reading).
-  await page.waitForFunction(() => /Stage [2-8] of 8/.test(document.getElementById('stage-name').textContent),
-    null, { timeout: 120_000, polling: 50 });
+  await page.waitForFunction(() => ['curvature', 'cycles', 'classify', 'terminals', 'geodesics', 'cuts']
+    .includes(document.getElementById('stage-name').dataset.stage), null, { timeout: 120_000, polling: 50 });
   const t0 = Date.now();
   const answered = await page.evaluate(() => 1 + 1);
   assert.equal(answered, 2);
