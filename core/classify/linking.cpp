@@ -330,8 +330,10 @@ bool SurfaceIndex::segmentHits(const Vec3& a, const Vec3& b, int32_t ignoreVerte
   return false;
 }
 
-PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
-                 const std::vector<int32_t>& cycle, const SurfaceIndex& index) {
+namespace {
+
+PushOffs pushOffImpl(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
+                     const std::vector<int32_t>& cycle, const SurfaceIndex* index) {
   const size_t n = cycle.size();
   std::vector<Vec3> base(n), dir(n);
   std::vector<double> eps(n);
@@ -382,6 +384,7 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
     out.inward[k] = base[k] - eps[k] * dir[k];
   };
   for (size_t k = 0; k < n; ++k) place(k);
+  if (!index) return out;
   // Validation and repair (spec §4.2 steps 3-4): halve eps where a rung or an
   // adjacent segment of c+ / c- meets the surface.
   std::vector<uint8_t> bad(n, 0);
@@ -389,11 +392,11 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
     std::fill(bad.begin(), bad.end(), 0);
     int count = 0;
     for (size_t k = 0; k < n; ++k) {
-      if (index.segmentHits(base[k], out.outward[k], cycle[k]) || index.segmentHits(base[k], out.inward[k], cycle[k]))
+      if (index->segmentHits(base[k], out.outward[k], cycle[k]) || index->segmentHits(base[k], out.inward[k], cycle[k]))
         bad[k] = 1;
       if (n < 2) continue;
       const size_t next = (k + 1) % n;
-      if (index.segmentHits(out.outward[k], out.outward[next]) || index.segmentHits(out.inward[k], out.inward[next]))
+      if (index->segmentHits(out.outward[k], out.outward[next]) || index->segmentHits(out.inward[k], out.inward[next]))
         bad[k] = bad[next] = 1;
     }
     for (uint8_t b : bad) count += b;
@@ -405,10 +408,16 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
   return out;
 }
 
+}  // namespace
+
+PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
+                 const std::vector<int32_t>& cycle, const SurfaceIndex& index) {
+  return pushOffImpl(mesh, he, normals, cycle, &index);
+}
+
 PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
                  const std::vector<int32_t>& cycle) {
-  const SurfaceIndex index(mesh);
-  return pushOff(mesh, he, normals, cycle, index);
+  return pushOffImpl(mesh, he, normals, cycle, nullptr);
 }
 
 std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,

@@ -62,7 +62,9 @@ struct PushOffs {
 };
 PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
                  const std::vector<int32_t>& cycle, const SurfaceIndex& index);
-// Builds its own SurfaceIndex (O(F log F)): prefer the overload above for many cycles.
+// Without an index: the local pre-check and folded-vertex repair only (no
+// validation against the rest of the surface; `unresolved` stays 0). Cheap;
+// build one SurfaceIndex and use the overload above to validate.
 PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
                  const std::vector<int32_t>& cycle);
 

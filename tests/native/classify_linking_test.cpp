@@ -296,7 +296,8 @@ TEST(PushOff, OffsetThatWouldPierceANearbySheetIsHalvedUntilClear) {
   // A square loop of bottom-sheet vertices around the cell (2..4, 2..4).
   auto id = [&](int x, int y) { return y * (n + 1) + x; };
   const std::vector<int32_t> cycle = {id(2, 2), id(3, 2), id(4, 2), id(4, 3), id(4, 4), id(3, 4), id(2, 4), id(2, 3)};
-  const PushOffs p = pushOff(m, he, normals, cycle);
+  const SurfaceIndex index(m);
+  const PushOffs p = pushOff(m, he, normals, cycle, index);
   EXPECT_EQ(p.unresolved, 0);
   for (const Vec3& q : p.outward) {
     EXPECT_GT(q[2], 0.0);
@@ -307,7 +308,10 @@ TEST(PushOff, OffsetThatWouldPierceANearbySheetIsHalvedUntilClear) {
   const Mesh tight = twoSheets(n, 1e-4);
   Halfedges heTight;
   ASSERT_TRUE(buildHalfedges(tight, heTight).ok());
-  EXPECT_EQ(pushOff(tight, heTight, normals, cycle).unresolved, static_cast<int>(cycle.size()));
+  const SurfaceIndex tightIndex(tight);
+  EXPECT_EQ(pushOff(tight, heTight, normals, cycle, tightIndex).unresolved, static_cast<int>(cycle.size()));
+  // Without an index only the local pre-check runs: the full 0.2 offset, which pierces.
+  EXPECT_NEAR(pushOff(m, he, normals, cycle).outward[0][2], 0.2, 1e-12);
 }
 
 TEST(Classify, ZeroRowIsTunnelZeroColumnIsHandleBothZeroIsNeither) {
