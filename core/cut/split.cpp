@@ -35,6 +35,8 @@ namespace {
 // <= 2^21 edges and the disjoint penalty (<= 2^10), sums stay far below 2^63.
 constexpr double kCapacityScale = 16777216.0;  // 2^24
 constexpr int kUnboundedMargin = -1;
+// Extra cost factor of handle strips right next to another terminal's band.
+constexpr double kNearOtherBand = 4.0;
 
 struct Region {
   int32_t id = 0;
@@ -65,9 +67,14 @@ class Splitter {
 
  private:
   Status validate();
-  void prepare();
+  Status prepare();
   Status splitRegion(const Region& region, SplitOutcome& outcome);
   bool trySplit(const Region& region, int32_t i, int margin, SplitOutcome& outcome, std::string& why);
+  void computeSides(int32_t i);
+  template <class Allowed>
+  bool shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>& strip, double* length);
+  bool seedHasGenusOne(int32_t i, const std::vector<int32_t>& strip);
+  void reserveHandles();
   bool findStrip(const Region& region, int32_t i, bool insideCell, std::vector<int32_t>& strip);
   void buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces);
   void starOfVertices(const std::vector<int32_t>& vertices, int32_t regionId, std::vector<int32_t>& faces);
@@ -88,14 +95,20 @@ class Splitter {
   std::vector<std::vector<int32_t>> starFaces_;   // per terminal, ascending
   std::vector<std::vector<int32_t>> cellFaces_;   // per terminal: faces of its Voronoi cell, ascending
   std::vector<int32_t> voronoi_;                  // per face: nearest terminal
+  std::vector<double> voronoiDist_;               // per face: distance to that terminal's star
+  double halfSeparation_ = 1.0;                   // mean voronoiDist_ on cell borders
   std::vector<int32_t> regionOf_;                 // per face: current region id, -1 once emitted
   std::vector<uint8_t> onOldCut_;                 // per vertex: lies on an accepted cut (disjoint mode)
+  std::vector<std::vector<std::vector<int32_t>>> sides_;  // per terminal: faces across each star boundary loop
+  std::vector<std::vector<int32_t>> reserved_;    // per terminal: its reserved handle strip (may be empty)
+  std::vector<int32_t> faceSeed_;                 // per face: terminal whose star or strip holds it, -1
+  std::vector<int32_t> seedOwner_;                // per vertex: terminal whose seed touches it, -1, -2 = several
+  std::vector<int32_t> terminalRegion_;           // per terminal: id of the region holding it
 
   // Per-face scratch, cleared through the lists that set them.
   std::vector<uint8_t> isS_, isT_, inPs_, inStrip_;
   std::vector<int32_t> windowLevel_;              // -1 outside the current window
   std::vector<int32_t> windowFaces_;              // window plus its outer ring (the flow nodes)
-  std::vector<uint8_t> vertexMark_;               // per vertex scratch
   int32_t nextRegionId_ = 1;
 };
 
@@ -138,7 +151,7 @@ Status Splitter::validate() {
   return Status::success();
 }
 
-void Splitter::prepare() {
+Status Splitter::prepare() {
   buildFaceTopologyContext(mesh_, he_, topoCtx_);
   analyzer_ = std::make_unique<FaceSetAnalyzer>(topoCtx_);
   const int32_t ne = he_.numEdges();
@@ -154,8 +167,17 @@ void Splitter::prepare() {
     quantCap_[e] = std::max<int64_t>(1, std::llround(in_.capacity[e] / maxCap * kCapacityScale));
   }
 
-  // Terminal stars (faces touching a terminal vertex).
-  vertexMark_.assign(nv, 0);
+  regionOf_.assign(numFaces_, 0);
+  onOldCut_.assign(nv, 0);
+  isS_.assign(numFaces_, 0);
+  isT_.assign(numFaces_, 0);
+  inPs_.assign(numFaces_, 0);
+  inStrip_.assign(numFaces_, 0);
+  windowLevel_.assign(numFaces_, -1);
+  terminalRegion_.assign(g, 0);
+
+  // Terminal stars (faces touching a terminal vertex); they must be pairwise
+  // disjoint, or the flow would be infinite (§5).
   starFaces_.assign(g, {});
   for (int32_t k = 0; k < g; ++k) {
     std::vector<int32_t>& star = starFaces_[k];
@@ -163,6 +185,20 @@ void Splitter::prepare() {
     std::sort(star.begin(), star.end());
     star.erase(std::unique(star.begin(), star.end()), star.end());
   }
+  faceSeed_.assign(numFaces_, -1);
+  seedOwner_.assign(nv, -1);
+  for (int32_t k = 0; k < g; ++k)
+    for (int32_t f : starFaces_[k]) {
+      if (faceSeed_[f] >= 0)
+        return fail(Code::InvalidArgument, "terminals " + std::to_string(faceSeed_[f]) + " and " + std::to_string(k) +
+                                               " are too close: face " + std::to_string(f) +
+                                               " touches both (stars must be disjoint)");
+      faceSeed_[f] = k;
+      for (int c = 0; c < 3; ++c) {
+        int32_t& o = seedOwner_[mesh_.corner(f, c)];
+        o = (o == -1 || o == k) ? k : -2;
+      }
+    }
 
   // Geodesic-Voronoi cells of the terminal bands: dual Dijkstra over centroid distances.
   std::vector<Vec3> centroid(numFaces_);
@@ -181,38 +217,47 @@ void Splitter::prepare() {
       [](int32_t) { return false; });
   voronoi_.assign(numFaces_, -1);
   cellFaces_.assign(g, {});
+  voronoiDist_.assign(numFaces_, 0.0);
   for (int32_t f = 0; f < numFaces_; ++f) {
     voronoi_[f] = dijkstra_.label(f);
+    voronoiDist_[f] = dijkstra_.dist(f);
     if (voronoi_[f] >= 0) cellFaces_[voronoi_[f]].push_back(f);
   }
 
-  regionOf_.assign(numFaces_, 0);
-  onOldCut_.assign(nv, 0);
-  isS_.assign(numFaces_, 0);
-  isT_.assign(numFaces_, 0);
-  inPs_.assign(numFaces_, 0);
-  inStrip_.assign(numFaces_, 0);
-  windowLevel_.assign(numFaces_, -1);
+  // Half the typical distance between terminal bands: the mean distance of the
+  // faces on Voronoi cell borders.
+  {
+    double sum = 0.0;
+    long long count = 0;
+    for (int32_t f = 0; f < numFaces_; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int32_t t = he_.twin[3 * f + k];
+        if (t >= 0 && voronoi_[faceOf(t)] != voronoi_[f] && std::isfinite(voronoiDist_[f])) {
+          sum += voronoiDist_[f];
+          ++count;
+          break;
+        }
+      }
+    halfSeparation_ = count > 0 ? sum / static_cast<double>(count) : 1.0;
+    if (!(halfSeparation_ > 0.0)) halfSeparation_ = 1.0;
+  }
+  sides_.assign(g, {});
+  for (int32_t k = 0; k < g; ++k) computeSides(k);
+  reserved_.assign(g, {});
+  if (in_.reserveHandles) reserveHandles();
+  return Status::success();
 }
 
 Status Splitter::run() {
+  out_.faceLabel.assign(numFaces_, -1);
+  out_.cuts.clear();
+  out_.stats = SplitStats{};
+  out_.trace.clear();
   Status st = validate();
   if (!st.ok()) return st;
-  prepare();
+  st = prepare();
+  if (!st.ok()) return st;
   const int32_t g = static_cast<int32_t>(in_.terminals.size());
-
-  // Terminal stars must be pairwise disjoint, or the flow would be infinite (§5).
-  {
-    std::vector<int32_t> owner(numFaces_, -1);
-    for (int32_t k = 0; k < g; ++k)
-      for (int32_t f : starFaces_[k]) {
-        if (owner[f] >= 0)
-          return fail(Code::InvalidArgument, "terminals " + std::to_string(owner[f]) + " and " + std::to_string(k) +
-                                                 " are too close: face " + std::to_string(f) +
-                                                 " touches both (stars must be disjoint)");
-        owner[f] = k;
-      }
-  }
 
   Region whole;
   whole.id = 0;
@@ -231,9 +276,6 @@ Status Splitter::run() {
                                              std::to_string(g) + " terminal cycles were given");
   }
 
-  out_.faceLabel.assign(numFaces_, -1);
-  out_.cuts.clear();
-  out_.stats = SplitStats{};
 
   std::deque<Region> work;
   work.push_back(std::move(whole));
@@ -258,6 +300,7 @@ Status Splitter::run() {
       next.faces = std::move(outcome.sinkParts[c]);
       next.terminals = std::move(outcome.sinkTerminals[c]);
       for (int32_t f : next.faces) regionOf_[f] = next.id;
+      for (int32_t k : next.terminals) terminalRegion_[k] = next.id;
       work.push_back(std::move(next));
     }
     for (int32_t e : outcome.cutEdges) {
@@ -304,74 +347,148 @@ void Splitter::starOfVertices(const std::vector<int32_t>& vertices, int32_t regi
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
 }
 
-bool Splitter::findStrip(const Region& region, int32_t i, bool insideCell, std::vector<int32_t>& strip) {
-  strip.clear();
-  const int32_t rid = region.id;
-  // The two sides of the band: faces across the boundary loops of star(t_i).
-  std::vector<std::vector<int32_t>> sides;
-  {
-    std::vector<int32_t> loopOf;  // per halfedge of the star faces, by position
-    std::vector<uint8_t> visited(starFaces_[i].size() * 3, 0);
-    auto position = [&](int32_t h) {
-      return static_cast<size_t>(std::lower_bound(starFaces_[i].begin(), starFaces_[i].end(), faceOf(h)) -
-                                 starFaces_[i].begin()) * 3 + h % 3;
-    };
-    auto isBoundary = [&](int32_t h) { return he_.twin[h] < 0 || !isS_[faceOf(he_.twin[h])]; };
-    for (int32_t f : starFaces_[i])
-      for (int k = 0; k < 3; ++k) {
-        const int32_t h0 = 3 * f + k;
-        if (!isBoundary(h0) || visited[position(h0)]) continue;
-        std::vector<int32_t> across;
-        int32_t h = h0;
-        do {
-          visited[position(h)] = 1;
-          const int32_t t = he_.twin[h];
-          if (t >= 0 && regionOf_[faceOf(t)] == rid) across.push_back(faceOf(t));
-          int32_t n = nextHalfedge(h);
-          while (!isBoundary(n)) n = nextHalfedge(he_.twin[n]);
-          h = n;
-        } while (h != h0);
-        if (!across.empty()) sides.push_back(std::move(across));
-      }
-  }
-  if (sides.size() < 2) return false;
-  // Faces touching a vertex of a T face are off limits, so S + strip never touches T.
-  std::vector<int32_t> blocked;
-  for (int32_t k : region.terminals) {
-    if (k == i) continue;
-    for (int32_t f : starFaces_[k])
-      for (int c = 0; c < 3; ++c) {
-        const int32_t v = mesh_.corner(f, c);
-        if (!vertexMark_[v]) {
-          vertexMark_[v] = 1;
-          blocked.push_back(v);
-        }
-      }
-  }
-  auto allowed = [&](int32_t f) {
-    if (regionOf_[f] != rid || isS_[f] || isT_[f]) return false;
-    if (insideCell && voronoi_[f] != i) return false;
-    for (int c = 0; c < 3; ++c)
-      if (vertexMark_[mesh_.corner(f, c)]) return false;
-    return true;
+void Splitter::computeSides(int32_t i) {
+  // The two sides of t_i's band: faces across each boundary loop of star(t_i).
+  const std::vector<int32_t>& star = starFaces_[i];
+  for (int32_t f : star) isS_[f] = 1;
+  std::vector<uint8_t> visited(star.size() * 3, 0);
+  auto position = [&](int32_t h) {
+    return static_cast<size_t>(std::lower_bound(star.begin(), star.end(), faceOf(h)) - star.begin()) * 3 + h % 3;
   };
+  auto isBoundary = [&](int32_t h) { return he_.twin[h] < 0 || !isS_[faceOf(he_.twin[h])]; };
+  sides_[i].clear();
+  for (int32_t f : star)
+    for (int k = 0; k < 3; ++k) {
+      const int32_t h0 = 3 * f + k;
+      if (!isBoundary(h0) || visited[position(h0)]) continue;
+      std::vector<int32_t> across;
+      int32_t h = h0;
+      do {
+        visited[position(h)] = 1;
+        if (he_.twin[h] >= 0) across.push_back(faceOf(he_.twin[h]));
+        int32_t n = nextHalfedge(h);
+        while (!isBoundary(n)) n = nextHalfedge(he_.twin[n]);
+        h = n;
+      } while (h != h0);
+      std::sort(across.begin(), across.end());
+      across.erase(std::unique(across.begin(), across.end()), across.end());
+      if (!across.empty()) sides_[i].push_back(std::move(across));
+    }
+  for (int32_t f : star) isS_[f] = 0;
+}
+
+template <class Allowed>
+bool Splitter::shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>& strip, double* length) {
+  strip.clear();
+  const auto& sides = sides_[i];
+  if (sides.size() < 2) return false;
   std::vector<int32_t> sources;
   for (int32_t f : sides[0])
     if (allowed(f)) sources.push_back(f);
-  std::sort(sources.begin(), sources.end());
-  sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
   for (size_t s = 1; s < sides.size(); ++s)
     for (int32_t f : sides[s]) inStrip_[f] = 2;  // target marker (cleared below)
-  const int32_t reached = dijkstra_.run(
-      sources, {}, allowed, [&](int32_t h) { return in_.capacity[he_.edge[h]]; },
-      [&](int32_t f) { return inStrip_[f] == 2; });
+  // Crossing into another terminal's cell costs up to (1 + kNearOtherBand) times
+  // more near that terminal's band: handles keep to the middle of the channels
+  // between bands and leave the bands' own exits free for their handles.
+  auto cost = [&](int32_t h) {
+    const int32_t g = faceOf(he_.twin[h]);
+    double m = 1.0;
+    if (voronoi_[g] != i) m += kNearOtherBand * std::max(0.0, 1.0 - voronoiDist_[g] / halfSeparation_);
+    return in_.capacity[he_.edge[h]] * m;
+  };
+  const int32_t reached =
+      dijkstra_.run(sources, {}, allowed, cost, [&](int32_t f) { return inStrip_[f] == 2; });
   for (size_t s = 1; s < sides.size(); ++s)
     for (int32_t f : sides[s]) inStrip_[f] = 0;
-  for (int32_t v : blocked) vertexMark_[v] = 0;
   if (reached < 0) return false;
+  if (length) *length = dijkstra_.dist(reached);
   for (int32_t f = reached; f >= 0; f = dijkstra_.pred(f)) strip.push_back(f);
   std::sort(strip.begin(), strip.end());
   return true;
+}
+
+bool Splitter::seedHasGenusOne(int32_t i, const std::vector<int32_t>& strip) {
+  std::vector<int32_t> seed = starFaces_[i];
+  seed.insert(seed.end(), strip.begin(), strip.end());
+  for (int32_t f : seed) inStrip_[f] = 1;
+  const FaceSetComponents comps = analyzer_->analyze(seed, [&](int32_t f) { return inStrip_[f] == 1; });
+  for (int32_t f : seed) inStrip_[f] = 0;
+  return comps.components.size() == 1 && comps.components[0].genus() == 1;
+}
+
+void Splitter::reserveHandles() {
+  // A handle (strip) per terminal, chosen up front and pairwise apart: faces
+  // whose vertices belong to another terminal's star or strip are off limits.
+  // Each later min-cut then has every other terminal's whole one-holed-torus
+  // seed on the sink side, so every sink component has genus >= #terminals and
+  // genus bookkeeping forces acceptance at the first round: an early torus can
+  // no longer take a handle that a later terminal needs (spec §6.5 "stealing").
+  // Longest handles are routed first: they have the fewest alternatives.
+  // Terminals left without a handle are routed again allowing contact with
+  // other handles (not with other stars); the rest get a strip at split time.
+  const int32_t g = static_cast<int32_t>(in_.terminals.size());
+  const std::vector<int32_t> starOwner = seedOwner_;
+  auto freeFor = [&](int32_t f, int32_t i, bool touchHandles) {
+    if (faceSeed_[f] >= 0) return false;
+    const std::vector<int32_t>& owner = touchHandles ? starOwner : seedOwner_;
+    for (int c = 0; c < 3; ++c) {
+      const int32_t o = owner[mesh_.corner(f, c)];
+      if (o != -1 && o != i) return false;
+    }
+    return true;
+  };
+  std::vector<std::pair<double, int32_t>> order;
+  std::vector<int32_t> strip;
+  for (int32_t i = 0; i < g; ++i) {
+    double length = 0.0;
+    if (shortestStrip(i, [&](int32_t f) { return freeFor(f, i, false); }, strip, &length))
+      order.emplace_back(-length, i);
+  }
+  std::sort(order.begin(), order.end());
+  for (bool touchHandles : {false, true}) {
+    for (const auto& [negLength, i] : order) {
+      if (!reserved_[i].empty()) continue;
+      if (!shortestStrip(i, [&](int32_t f) { return freeFor(f, i, touchHandles); }, strip, nullptr)) {
+        if (in_.trace)
+          out_.trace.push_back("no handle for terminal " + std::to_string(i) + ": blocked" +
+                               (touchHandles ? " even touching other handles" : ""));
+        continue;
+      }
+      if (!seedHasGenusOne(i, strip)) {
+        if (in_.trace) out_.trace.push_back("no handle for terminal " + std::to_string(i) + ": seed genus is not 1");
+        continue;
+      }
+      reserved_[i] = strip;
+      if (in_.trace) {
+        std::string line = "handle " + std::to_string(i) + ":";
+        for (int32_t f : strip) line += " " + std::to_string(f);
+        out_.trace.push_back(line);
+      }
+      for (int32_t f : strip) {
+        faceSeed_[f] = i;
+        for (int c = 0; c < 3; ++c) {
+          int32_t& o = seedOwner_[mesh_.corner(f, c)];
+          o = (o == -1 || o == i) ? i : -2;
+        }
+      }
+    }
+  }
+}
+
+bool Splitter::findStrip(const Region& region, int32_t i, bool insideCell, std::vector<int32_t>& strip) {
+  // At split time (no reserved handle): faces of the region outside S and T that
+  // touch no vertex of another terminal's seed in this region.
+  const int32_t rid = region.id;
+  auto allowed = [&](int32_t f) {
+    if (regionOf_[f] != rid || isS_[f] || isT_[f]) return false;
+    if (insideCell && voronoi_[f] != i) return false;
+    for (int c = 0; c < 3; ++c) {
+      const int32_t o = seedOwner_[mesh_.corner(f, c)];
+      if (o == -2 || (o >= 0 && o != i && terminalRegion_[o] == rid)) return false;
+    }
+    return true;
+  };
+  return shortestStrip(i, allowed, strip, nullptr);
 }
 
 void Splitter::buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces) {
@@ -411,14 +528,16 @@ void Splitter::buildWindow(const Region& region, int32_t i, int margin, const st
 bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcome& outcome, std::string& why) {
   const int32_t rid = region.id;
   const int32_t genusR = static_cast<int32_t>(region.terminals.size());
+  // S = star(t_i) (+ its handle), T = the other terminals' stars (+ their handles).
   std::vector<int32_t> sFaces = starFaces_[i], tFaces;
+  sFaces.insert(sFaces.end(), reserved_[i].begin(), reserved_[i].end());
   for (int32_t f : sFaces) isS_[f] = 1;
   for (int32_t k : region.terminals)
-    if (k != i)
-      for (int32_t f : starFaces_[k]) {
-        isT_[f] = 1;
-        tFaces.push_back(f);
-      }
+    if (k != i) {
+      for (int32_t f : starFaces_[k]) tFaces.push_back(f);
+      for (int32_t f : reserved_[k]) tFaces.push_back(f);
+    }
+  for (int32_t f : tFaces) isT_[f] = 1;
   std::vector<int32_t> psFaces;
   auto cleanup = [&] {
     for (int32_t f : sFaces) isS_[f] = 0;
@@ -429,21 +548,25 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
   FaceSetAnalyzer& analyzer = *analyzer_;
   // 1. Strip seed: a shortest dual path joining the two sides of t_i's band,
   //    first inside t_i's Voronoi cell, then anywhere in the region.
+  std::string stripNote = reserved_[i].empty() ? "none" : std::to_string(reserved_[i].size()) + " faces reserved";
   for (bool insideCell : {true, false}) {
+    if (!reserved_[i].empty()) break;
     std::vector<int32_t> strip;
     if (!findStrip(region, i, insideCell, strip)) continue;
-    std::vector<int32_t> seed = sFaces;
-    seed.insert(seed.end(), strip.begin(), strip.end());
-    for (int32_t f : strip) inStrip_[f] = 1;
-    const FaceSetComponents comps = analyzer.analyze(seed, [&](int32_t f) { return isS_[f] || inStrip_[f]; });
-    for (int32_t f : strip) inStrip_[f] = 0;
-    if (comps.components.size() == 1 && comps.components[0].genus() == 1) {
+    if (seedHasGenusOne(i, strip)) {
       for (int32_t f : strip) isS_[f] = 1;
-      sFaces = std::move(seed);
+      sFaces.insert(sFaces.end(), strip.begin(), strip.end());
+      stripNote = std::to_string(strip.size()) + (insideCell ? " faces in cell" : " faces anywhere");
       break;
     }
   }
 
+  auto trace = [&](const std::string& line) {
+    if (in_.trace) out_.trace.push_back(line);
+  };
+  trace("region " + std::to_string(rid) + " (" + std::to_string(region.faces.size()) + " faces, genus " +
+        std::to_string(genusR) + "), terminal " + std::to_string(i) + ", margin " + std::to_string(margin) +
+        ": strip " + stripNote);
   std::vector<FlowRole> role;
   MinCutResult cut;
   std::vector<int32_t> ptFaces, grow, vertices;
@@ -518,6 +641,10 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
         cutPt.push_back(tCompOf[faceOf(t)]);
       }
     }
+    trace("  round " + std::to_string(round) + ": window " + std::to_string(windowFaces_.size()) + ", |P_s| " +
+          std::to_string(psFaces.size()) + " in " + std::to_string(sComps.components.size()) + " comps, genus " +
+          std::to_string(genusPs) + "; P_t " + std::to_string(numT) + " comps, genus " + std::to_string(genusPt) +
+          (accepted ? "; accepted" : ""));
     if (accepted) {
       outcome.sourceFaces = psFaces;
       outcome.sinkParts.assign(numT, {});
@@ -530,7 +657,22 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
       cleanup();
       return true;
     }
-    // 5. Non-separating pieces: bridges of the hypergraph (side components, pieces).
+    // 5a. Sink components without a terminal are dead ends the window's outer
+    //     ring cut off (they cannot occur in an unrestricted min-cut): give them to S.
+    bool deadEnds = false;
+    for (int32_t c = 0; c < numT; ++c) deadEnds = deadEnds || terminalsIn[c] == 0;
+    if (deadEnds) {
+      for (int32_t f : ptFaces)
+        if (terminalsIn[tCompOf[f]] == 0 && !isS_[f] && !isT_[f]) {
+          isS_[f] = 1;
+          sFaces.push_back(f);
+        }
+      ++out_.stats.growthRounds;
+      trace("    sink components without a terminal; grew S to " + std::to_string(sFaces.size()));
+      continue;
+    }
+
+    // 5b. Non-separating pieces: bridges of the hypergraph (side components, pieces).
     const int32_t numS = static_cast<int32_t>(sComps.components.size());
     std::vector<int32_t> pieceOfCut(cutEdges.size());
     int32_t numPieces = 0;
@@ -633,6 +775,9 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
       }
     }
     ++out_.stats.growthRounds;
+    trace("    " + std::to_string(numPieces) + " pieces, " + std::to_string(nonSeparating.size()) +
+          " non-separating; grew " + (growSource ? "S" : "T") + " to " +
+          std::to_string(growSource ? sFaces.size() : tFaces.size()));
     if (!added) {
       why = std::string("stalled: growing ") + (growSource ? "S" : "T") + " added no face (round " +
             std::to_string(round + 1) + ")";

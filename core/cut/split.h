@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mesh/halfedges.h"
@@ -31,6 +32,10 @@ struct SplitInput {
   double disjointPenalty = 1e3;
   int windowMargin = 8;  // face rings around a terminal's Voronoi cell (doubled on retry)
   int maxRounds = 50;    // Algorithm 2 growth rounds per attempt
+  // Reserve a handle strip per terminal before any cut (pairwise apart), so no
+  // torus can take a handle a later terminal needs; see split.cpp.
+  bool reserveHandles = true;
+  bool trace = false;    // fill SplitResult::trace with one line per attempt and round
 };
 
 struct SplitStats {
@@ -44,6 +49,7 @@ struct SplitResult {
   std::vector<int32_t> faceLabel;  // per face: index of the terminal whose torus contains it
   std::vector<std::vector<int32_t>> cuts;  // cut edge chains as vertex lists (closed loops, or arcs in touching mode)
   SplitStats stats;
+  std::vector<std::string> trace;  // diagnostics when SplitInput::trace is set
 };
 
 // Fails with SplitFailed (naming the terminal and the reason) when no valid

@@ -261,3 +261,32 @@ TEST(HolePlateSplit, WrongTerminalCountIsRejected) {
 
 }  // namespace
 }  // namespace toricut
+
+namespace toricut {
+namespace {
+
+struct GridCase {
+  int rows, cols, s, nz;
+};
+
+class GridPlateSplit : public ::testing::TestWithParam<GridCase> {};
+
+TEST_P(GridPlateSplit, EveryHoleGetsItsOwnTorus) {
+  const GridCase gc = GetParam();
+  const Plate p = plateWithTerminals(makeGridPlate(gc.rows, gc.cols, gc.s, gc.nz), gc.rows, gc.cols);
+  SplitResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Status st = splitIntoTori(lengthCapacities(p), r);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("grid %dx%d s=%d nz=%d: %zu faces, split %.3f s, %d max-flows (%lld nodes), %d growth rounds, %d retries\n",
+              gc.rows, gc.cols, gc.s, gc.nz, p.mesh.numTriangles(), seconds, r.stats.maxFlows, r.stats.flowNodes,
+              r.stats.growthRounds, r.stats.retries);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expectTori(p, r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Grids, GridPlateSplit,
+                         ::testing::Values(GridCase{4, 4, 4, 2}, GridCase{8, 8, 6, 2}, GridCase{8, 8, 19, 4}));
+
+}  // namespace
+}  // namespace toricut
