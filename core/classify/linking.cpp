@@ -83,11 +83,11 @@ Frame makeFrame(const Vec3& d, const Vec3& center) {
 }
 
 struct Projected {
-  long double u, v, depth;
+  double u, v, depth;
 };
 
 struct Seg {
-  long double lo, hi;  // u-interval
+  double lo, hi;  // u-interval
   int32_t index;
 };
 
@@ -96,15 +96,15 @@ struct Seg {
 struct ProjectedPolyline {
   std::vector<Projected> p;
   std::vector<Seg> segs;
-  long double ulo = 0, uhi = 0, vlo = 0, vhi = 0;
-  long double extent = 0;
+  double ulo = 0, uhi = 0, vlo = 0, vhi = 0;
+  double extent = 0;
 };
 
 ProjectedPolyline projectPolyline(const Polyline& poly, const Frame& f) {
   ProjectedPolyline out;
   out.p.resize(poly.size());
-  out.ulo = out.vlo = std::numeric_limits<long double>::infinity();
-  out.uhi = out.vhi = -std::numeric_limits<long double>::infinity();
+  out.ulo = out.vlo = std::numeric_limits<double>::infinity();
+  out.uhi = out.vhi = -std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < poly.size(); ++i) {
     const Vec3 x = poly[i] - f.center;
     out.p[i] = {dot(x, f.u), dot(x, f.v), dot(x, f.d)};
@@ -122,7 +122,7 @@ ProjectedPolyline projectPolyline(const Polyline& poly, const Frame& f) {
   return out;
 }
 
-long double orient2d(const Projected& a, const Projected& b, const Projected& c) {
+double orient2d(const Projected& a, const Projected& b, const Projected& c) {
   return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
 }
 
@@ -133,33 +133,35 @@ bool countCrossings(const ProjectedPolyline& A, const ProjectedPolyline& B, long
   result = 0;
   if (A.p.size() < 2 || B.p.size() < 2) return true;
   if (A.uhi < B.ulo || B.uhi < A.ulo || A.vhi < B.vlo || B.vhi < A.vlo) return true;  // no crossing at all
-  const long double scale = std::max(A.extent, B.extent);
-  // Orientation values below this are treated as zero (degenerate).
-  const long double tiny = 1e-14L * scale * scale;
-  const long double depthTiny = 1e-12L * scale;
+  const double scale = std::max(A.extent, B.extent);
+  // Orientation values below this are treated as zero (degenerate): ~30x the
+  // round-off bound of orient2d on centred coordinates. Plain double (not long
+  // double) so native and WASM builds take the same decisions.
+  const double tiny = 1e-14 * scale * scale;
+  const double depthTiny = 1e-12 * scale;
   long long sum = 0;
   bool degenerate = false;
   auto test = [&](int32_t ia, int32_t ib) {
     const Projected &a0 = A.p[ia], &a1 = A.p[(ia + 1) % A.p.size()];
     const Projected &b0 = B.p[ib], &b1 = B.p[(ib + 1) % B.p.size()];
     if (std::max(a0.v, a1.v) < std::min(b0.v, b1.v) || std::max(b0.v, b1.v) < std::min(a0.v, a1.v)) return;
-    const long double o1 = orient2d(a0, a1, b0), o2 = orient2d(a0, a1, b1);
-    const long double o3 = orient2d(b0, b1, a0), o4 = orient2d(b0, b1, a1);
+    const double o1 = orient2d(a0, a1, b0), o2 = orient2d(a0, a1, b1);
+    const double o3 = orient2d(b0, b1, a0), o4 = orient2d(b0, b1, a1);
     if ((o1 > tiny && o2 > tiny) || (o1 < -tiny && o2 < -tiny)) return;
     if ((o3 > tiny && o4 > tiny) || (o3 < -tiny && o4 < -tiny)) return;
     if (std::fabs(o1) <= tiny || std::fabs(o2) <= tiny || std::fabs(o3) <= tiny || std::fabs(o4) <= tiny) {
       degenerate = true;
       return;
     }
-    const long double s = o3 / (o3 - o4), t = o1 / (o1 - o2);
-    const long double depthA = a0.depth + s * (a1.depth - a0.depth);
-    const long double depthB = b0.depth + t * (b1.depth - b0.depth);
+    const double s = o3 / (o3 - o4), t = o1 / (o1 - o2);
+    const double depthA = a0.depth + s * (a1.depth - a0.depth);
+    const double depthB = b0.depth + t * (b1.depth - b0.depth);
     if (std::fabs(depthA - depthB) <= depthTiny) {
       degenerate = true;
       return;
     }
     if (depthA < depthB) {
-      const long double cr = (a1.u - a0.u) * (b1.v - b0.v) - (a1.v - a0.v) * (b1.u - b0.u);
+      const double cr = (a1.u - a0.u) * (b1.v - b0.v) - (a1.v - a0.v) * (b1.u - b0.u);
       sum += cr > 0 ? 1 : -1;
     }
   };
