@@ -119,6 +119,10 @@ Status parseAsciiStl(const uint8_t* data, size_t size, const ReadOptions& option
 }  // namespace
 
 bool looksLikeAsciiStl(const uint8_t* data, size_t size) {
+  size_t start = 0;
+  while (start < size && start < 256 && isSpace(char(data[start]))) ++start;
+  data += start;
+  size -= start;
   if (size < 5 || std::memcmp(data, "solid", 5) != 0) return false;
   // Many binary STL exporters also begin the 80-byte header with "solid": ascii
   // only if the start is text and names a facet or the end of the solid.
