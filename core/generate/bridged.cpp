@@ -52,7 +52,7 @@ Mesh makeTorusChain(int k, int resolution) {
     const double cx = (i - 0.5 * (k - 1)) * pitch;  // centred: the chain is symmetric about x = 0
     tori.push_back(appendTorus(b, kR, kRadius, l.nu, l.nv, [cx](const Vec3& p) { return Vec3{p[0] + cx, p[1], p[2]}; }));
   }
-  const double du = 2 * M_PI * (kR + kRadius) / l.nu;
+  const double du = 2 * kPi * (kR + kRadius) / l.nu;
   const int segments = std::max(2, static_cast<int>(std::lround(gap / du)));
   for (int i = 0; i + 1 < k; ++i) {
     // +x side of torus i (around u = 0, v = 0) to the -x side of torus i+1 (u = pi, v = 0).
@@ -79,7 +79,7 @@ Mesh makeDumbbell(int resolution) {
   const std::vector<int32_t> a = removePatch(b, left, -l.wu / 2, -l.wv / 2, l.wu, l.wv);
   const std::vector<int32_t> c = removePatch(b, right, -l.wu / 2, -l.wv / 2, l.wu, l.wv);
   const std::vector<int32_t> m = matchLoop(b, a, c);
-  const double du = 2 * M_PI * (kR + kRadius) / l.nu;
+  const double du = 2 * kPi * (kR + kRadius) / l.nu;
   const int segments = 2 * std::max(2, static_cast<int>(std::lround(0.5 * length / du)));  // even: a ring at x = 0
   addTube(b, a, m, segments, [&](int s, int k) {
     // x scaled by the integer ratio (n - 2s)/n keeps ring s and ring n-s exact mirrors.
@@ -106,7 +106,7 @@ Mesh makeLinkedRings(int resolution) {
   const std::vector<int32_t> a = removePatch(b, ringA, nu / 2 - wu / 2, nv / 2 - wv / 2, wu, wv);
   const std::vector<int32_t> c = removePatch(b, ringB, nu / 2 - wu / 2, -wv / 2, wu, wv);
   const std::vector<int32_t> m = matchLoop(b, a, c);
-  const double edge = 2 * M_PI * R / nu;
+  const double edge = 2 * kPi * R / nu;
   const int segments = std::max(2, static_cast<int>(std::lround(1.0 / edge)));
   addTube(b, a, m, segments, [&](int s, int k) {
     return lerp(b.points[a[k]], b.points[m[k]], static_cast<double>(s) / segments);

@@ -57,7 +57,7 @@ TorusGrid appendTorus(MeshBuilder& b, double R, double r, int nu, int nv,
   g.nu = nu;
   g.nv = nv;
   g.mirrored = mirrorX;
-  const double kTwoPi = 2.0 * M_PI;
+  const double kTwoPi = 2.0 * kPi;
   for (int i = 0; i < nu; ++i) {
     const double u = kTwoPi * i / nu;
     for (int j = 0; j < nv; ++j) {

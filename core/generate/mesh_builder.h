@@ -13,6 +13,9 @@
 namespace toricut {
 namespace generate_detail {
 
+// Not M_PI: that is a POSIX extension, absent under strict -std=c++17 (emscripten).
+constexpr double kPi = 3.14159265358979323846;
+
 struct MeshBuilder {
   std::vector<Vec3> points;
   std::vector<std::array<int32_t, 3>> faces;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "generate/generate.h"
+#include "generate/mesh_builder.h"
 
 namespace toricut {
 
@@ -29,7 +30,7 @@ Mesh addNoise(const Mesh& mesh, double sigma, uint32_t seed) {
   auto uniform = [&rng]() { return (static_cast<double>(rng()) + 0.5) / 4294967296.0; };  // in (0,1)
   for (size_t k = 0; k < out.positions.size(); k += 2) {
     const double radius = std::sqrt(-2.0 * std::log(uniform()));
-    const double angle = 2.0 * M_PI * uniform();
+    const double angle = 2.0 * generate_detail::kPi * uniform();
     out.positions[k] += deviation * radius * std::cos(angle);
     if (k + 1 < out.positions.size()) out.positions[k + 1] += deviation * radius * std::sin(angle);
   }

@@ -14,9 +14,10 @@ namespace toricut {
 
 Mesh makeTrefoil(int samples, int nv, double tube) {
   using generate_detail::MeshBuilder;
+  using generate_detail::kPi;
   samples = std::max(samples, 24);  // fewer samples let the tube cut through itself
   nv = std::max(nv, 3);
-  const double kTwoPi = 2.0 * M_PI;
+  const double kTwoPi = 2.0 * kPi;
   std::vector<Vec3> center(samples), tangent(samples), normal(samples);
   for (int i = 0; i < samples; ++i) {
     const double t = kTwoPi * i / samples;
