@@ -171,7 +171,6 @@ TEST_P(EveryGenerator, NoiseMovesPositionsButKeepsTopology) {
 
 TEST_P(EveryGenerator, SubdivisionQuadruplesFacesAndKeepsGenus) {
   const Mesh m = GetParam().make();
-  if (m.numTriangles() > 20000) GTEST_SKIP() << "large case covered by the smaller ones";
   const Mesh s = subdivide(m);
   EXPECT_EQ(s.numTriangles(), 4 * m.numTriangles());
   const Topology t = countTopology(s);
