@@ -44,12 +44,13 @@ struct Region {
   std::vector<int32_t> terminals;  // ascending
 };
 
-// One accepted split of a region.
+// One accepted split of a region: one or more tori (P_s) and the rest (P_t components).
 struct SplitOutcome {
-  std::vector<int32_t> sourceFaces;             // P_s
-  std::vector<std::vector<int32_t>> sinkParts;  // components of P_t (face lists, ascending)
+  std::vector<int32_t> sources;                    // terminal of each torus
+  std::vector<std::vector<int32_t>> sourceFaces;   // per torus: its faces (ascending)
+  std::vector<std::vector<int32_t>> cutEdges;      // per torus: its cut edges (ascending)
+  std::vector<std::vector<int32_t>> sinkParts;     // components of P_t (face lists, ascending)
   std::vector<std::vector<int32_t>> sinkTerminals;
-  std::vector<int32_t> cutEdges;                // ascending
 };
 
 class Splitter {
@@ -70,6 +71,9 @@ class Splitter {
   Status prepare();
   Status splitRegion(const Region& region, SplitOutcome& outcome);
   bool trySplit(const Region& region, int32_t i, int margin, SplitOutcome& outcome, std::string& why);
+  bool trySplitBatch(const Region& region, SplitOutcome& outcome);
+  void solveWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces,
+                   MinCutResult& cut);
   void computeSides(int32_t i);
   template <class Allowed>
   bool shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>& strip, double* length);
@@ -97,6 +101,7 @@ class Splitter {
   std::vector<int32_t> voronoi_;                  // per face: nearest terminal
   std::vector<double> voronoiDist_;               // per face: distance to that terminal's star
   double halfSeparation_ = 1.0;                   // mean voronoiDist_ on cell borders
+  std::vector<double> nearOtherBand_;             // per face: handle cost factor when f is in another cell
   std::vector<int32_t> regionOf_;                 // per face: current region id, -1 once emitted
   std::vector<uint8_t> onOldCut_;                 // per vertex: lies on an accepted cut (disjoint mode)
   std::vector<std::vector<std::vector<int32_t>>> sides_;  // per terminal: faces across each star boundary loop
@@ -109,7 +114,11 @@ class Splitter {
   std::vector<uint8_t> isS_, isT_, inPs_, inStrip_;
   std::vector<int32_t> windowLevel_;              // -1 outside the current window
   std::vector<int32_t> windowFaces_;              // window plus its outer ring (the flow nodes)
+  std::vector<FlowRole> role_;                    // per window face
+  std::vector<uint8_t> batchClaim_;               // per face: inside a window already used in this batch
+  std::vector<int32_t> psOwner_;                  // per face: index of the batch torus holding it
   int32_t nextRegionId_ = 1;
+  int32_t i_ = -1;  // terminal whose handle is being routed (reserveHandles)
 };
 
 Status Splitter::validate() {
@@ -174,6 +183,8 @@ Status Splitter::prepare() {
   inPs_.assign(numFaces_, 0);
   inStrip_.assign(numFaces_, 0);
   windowLevel_.assign(numFaces_, -1);
+  batchClaim_.assign(numFaces_, 0);
+  psOwner_.assign(numFaces_, -1);
   terminalRegion_.assign(g, 0);
 
   // Terminal stars (faces touching a terminal vertex); they must be pairwise
@@ -241,6 +252,9 @@ Status Splitter::prepare() {
     halfSeparation_ = count > 0 ? sum / static_cast<double>(count) : 1.0;
     if (!(halfSeparation_ > 0.0)) halfSeparation_ = 1.0;
   }
+  nearOtherBand_.resize(numFaces_);
+  for (int32_t f = 0; f < numFaces_; ++f)
+    nearOtherBand_[f] = 1.0 + kNearOtherBand * std::max(0.0, 1.0 - voronoiDist_[f] / halfSeparation_);
   sides_.assign(g, {});
   for (int32_t k = 0; k < g; ++k) computeSides(k);
   reserved_.assign(g, {});
@@ -290,10 +304,22 @@ Status Splitter::run() {
       continue;
     }
     SplitOutcome outcome;
-    st = splitRegion(region, outcome);
-    if (!st.ok()) return st;
-    // P_s is a finished torus; the P_t components are new regions.
-    for (int32_t f : outcome.sourceFaces) regionOf_[f] = -1;
+    if (!in_.batch || !trySplitBatch(region, outcome)) {
+      st = splitRegion(region, outcome);
+      if (!st.ok()) return st;
+    }
+    // Each P_s is a finished torus; the P_t components are new regions.
+    for (size_t k = 0; k < outcome.sources.size(); ++k) {
+      for (int32_t f : outcome.sourceFaces[k]) {
+        out_.faceLabel[f] = outcome.sources[k];
+        regionOf_[f] = -1;
+      }
+      for (int32_t e : outcome.cutEdges[k]) {
+        onOldCut_[edgeTail(mesh_, he_, e)] = 1;
+        onOldCut_[edgeHead(mesh_, he_, e)] = 1;
+      }
+      appendCutChains(outcome.cutEdges[k]);
+    }
     for (size_t c = 0; c < outcome.sinkParts.size(); ++c) {
       Region next;
       next.id = nextRegionId_++;
@@ -303,11 +329,6 @@ Status Splitter::run() {
       for (int32_t k : next.terminals) terminalRegion_[k] = next.id;
       work.push_back(std::move(next));
     }
-    for (int32_t e : outcome.cutEdges) {
-      onOldCut_[edgeTail(mesh_, he_, e)] = 1;
-      onOldCut_[edgeHead(mesh_, he_, e)] = 1;
-    }
-    appendCutChains(outcome.cutEdges);
   }
   return Status::success();
 }
@@ -323,7 +344,6 @@ Status Splitter::splitRegion(const Region& region, SplitOutcome& outcome) {
       first = false;
       std::string why;
       if (trySplit(region, i, margin, outcome, why)) {
-        for (int32_t f : outcome.sourceFaces) out_.faceLabel[f] = i;
         return Status::success();
       }
       lastWhy = "terminal " + std::to_string(i) + " (window margin " +
@@ -392,9 +412,7 @@ bool Splitter::shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>&
   // between bands and leave the bands' own exits free for their handles.
   auto cost = [&](int32_t h) {
     const int32_t g = faceOf(he_.twin[h]);
-    double m = 1.0;
-    if (voronoi_[g] != i) m += kNearOtherBand * std::max(0.0, 1.0 - voronoiDist_[g] / halfSeparation_);
-    return in_.capacity[he_.edge[h]] * m;
+    return in_.capacity[he_.edge[h]] * (voronoi_[g] != i ? nearOtherBand_[g] : 1.0);
   };
   const int32_t reached =
       dijkstra_.run(sources, {}, allowed, cost, [&](int32_t f) { return inStrip_[f] == 2; });
@@ -427,28 +445,45 @@ void Splitter::reserveHandles() {
   // Terminals left without a handle are routed again allowing contact with
   // other handles (not with other stars); the rest get a strip at split time.
   const int32_t g = static_cast<int32_t>(in_.terminals.size());
-  const std::vector<int32_t> starOwner = seedOwner_;
-  auto freeFor = [&](int32_t f, int32_t i, bool touchHandles) {
-    if (faceSeed_[f] >= 0) return false;
-    const std::vector<int32_t>& owner = touchHandles ? starOwner : seedOwner_;
+  // access[f]: -1 any terminal's handle may use face f, k >= 0 only k's, -2 none.
+  // Kept per face (updated around each new handle) so the searches test one value.
+  auto accessOf = [&](int32_t f, const std::vector<int32_t>& owner) {
+    if (faceSeed_[f] >= 0) return -2;
+    int32_t a = -1;
     for (int c = 0; c < 3; ++c) {
       const int32_t o = owner[mesh_.corner(f, c)];
-      if (o != -1 && o != i) return false;
+      if (o == -1) continue;
+      if (o == -2 || (a >= 0 && a != o)) return -2;
+      a = o;
     }
-    return true;
+    return a;
   };
+  const std::vector<int32_t> starOwner = seedOwner_;
+  std::vector<int32_t> access(numFaces_), accessStars(numFaces_);
+  for (int32_t f = 0; f < numFaces_; ++f) access[f] = accessStars[f] = accessOf(f, starOwner);
+
   std::vector<std::pair<double, int32_t>> order;
-  std::vector<int32_t> strip;
+  std::vector<std::vector<int32_t>> freeStrip(g);  // shortest handle with only the stars as obstacles
   for (int32_t i = 0; i < g; ++i) {
     double length = 0.0;
-    if (shortestStrip(i, [&](int32_t f) { return freeFor(f, i, false); }, strip, &length))
+    if (shortestStrip(i, [&](int32_t f) { return access[f] == -1 || access[f] == i; }, freeStrip[i], &length))
       order.emplace_back(-length, i);
   }
   std::sort(order.begin(), order.end());
+  std::vector<int32_t> strip;
   for (bool touchHandles : {false, true}) {
+    const std::vector<int32_t>& acc = touchHandles ? accessStars : access;
+    auto allowed = [&](int32_t f) { return faceSeed_[f] < 0 && (acc[f] == -1 || acc[f] == i_); };
     for (const auto& [negLength, i] : order) {
       if (!reserved_[i].empty()) continue;
-      if (!shortestStrip(i, [&](int32_t f) { return freeFor(f, i, touchHandles); }, strip, nullptr)) {
+      i_ = i;
+      // More obstacles never shorten a path: if the free shortest handle is
+      // still unobstructed it is the answer, and the search is skipped.
+      bool reuse = true;
+      for (int32_t f : freeStrip[i]) reuse = reuse && allowed(f);
+      if (reuse) {
+        strip = freeStrip[i];
+      } else if (!shortestStrip(i, allowed, strip, nullptr)) {
         if (in_.trace)
           out_.trace.push_back("no handle for terminal " + std::to_string(i) + ": blocked" +
                                (touchHandles ? " even touching other handles" : ""));
@@ -471,6 +506,9 @@ void Splitter::reserveHandles() {
           o = (o == -1 || o == i) ? i : -2;
         }
       }
+      for (int32_t f : strip)
+        for (int c = 0; c < 3; ++c)
+          forEachOutgoing(he_, mesh_.corner(f, c), [&](int32_t h) { access[faceOf(h)] = accessOf(faceOf(h), seedOwner_); });
     }
   }
 }
@@ -525,6 +563,194 @@ void Splitter::buildWindow(const Region& region, int32_t i, int margin, const st
   }
 }
 
+void Splitter::solveWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces,
+                           MinCutResult& cut) {
+  buildWindow(region, i, margin, sFaces);
+  role_.assign(windowFaces_.size(), FlowRole::Free);
+  for (size_t k = 0; k < windowFaces_.size(); ++k) {
+    const int32_t f = windowFaces_[k];
+    if (isS_[f]) role_[k] = FlowRole::Source;
+    else if (isT_[f] || (margin != kUnboundedMargin && windowLevel_[f] > margin)) role_[k] = FlowRole::Sink;
+  }
+  const int64_t penalty = std::llround(in_.disjointPenalty);
+  minCut_.solve(
+      windowFaces_, role_,
+      [&](int32_t e) -> int64_t {
+        const int64_t c = quantCap_[e];
+        if (c < 0 || !in_.disjoint) return c;
+        const bool touchesOldCut = onOldCut_[edgeTail(mesh_, he_, e)] || onOldCut_[edgeHead(mesh_, he_, e)];
+        return touchesOldCut ? c * penalty : c;
+      },
+      cut);
+  ++out_.stats.maxFlows;
+  out_.stats.flowNodes += static_cast<long long>(windowFaces_.size());
+}
+
+bool Splitter::trySplitBatch(const Region& region, SplitOutcome& outcome) {
+  // Several terminals at once (§9.3 S4, sequentially): terminals whose windows
+  // (with their sink rings) are pairwise disjoint get independent min-cuts, so
+  // their P_s are disjoint and never adjacent; the rest of the region is then
+  // analysed once for all of them. The acceptance test is the same as for a
+  // single cut, applied jointly; if it fails the caller splits one at a time.
+  const int32_t rid = region.id;
+  const int32_t genusR = static_cast<int32_t>(region.terminals.size());
+  std::vector<int32_t> tFaces;
+  for (int32_t k : region.terminals) {
+    tFaces.insert(tFaces.end(), starFaces_[k].begin(), starFaces_[k].end());
+    tFaces.insert(tFaces.end(), reserved_[k].begin(), reserved_[k].end());
+  }
+  for (int32_t f : tFaces) isT_[f] = 1;
+  std::vector<int32_t> claimed, allPs;  // faces of accepted windows; P_s faces of all picked terminals
+  std::vector<int32_t> picked;
+  std::vector<std::vector<int32_t>> pickedPs;
+  MinCutResult cut;
+  for (int32_t i : region.terminals) {
+    if (reserved_[i].empty()) continue;
+    std::vector<int32_t> sFaces = starFaces_[i];
+    sFaces.insert(sFaces.end(), reserved_[i].begin(), reserved_[i].end());
+    buildWindow(region, i, in_.windowMargin, sFaces);
+    bool overlaps = false;
+    for (int32_t f : windowFaces_) overlaps = overlaps || batchClaim_[f];
+    if (overlaps) continue;
+    for (int32_t f : sFaces) {
+      isT_[f] = 0;
+      isS_[f] = 1;
+    }
+    solveWindow(region, i, in_.windowMargin, sFaces, cut);
+    for (int32_t f : sFaces) {
+      isS_[f] = 0;
+      isT_[f] = 1;
+    }
+    if (!cut.finite) continue;
+    std::vector<int32_t> ps = cut.sourceSide;
+    std::sort(ps.begin(), ps.end());
+    for (int32_t f : ps) inPs_[f] = 1;
+    const FaceSetComponents comps = analyzer_->analyze(ps, [&](int32_t f) { return inPs_[f] != 0; });
+    for (int32_t f : ps) inPs_[f] = 0;
+    if (comps.components.size() != 1 || comps.components[0].genus() != 1) continue;
+    for (int32_t f : windowFaces_) {
+      batchClaim_[f] = 1;
+      claimed.push_back(f);
+    }
+    picked.push_back(i);
+    allPs.insert(allPs.end(), ps.begin(), ps.end());
+    pickedPs.push_back(std::move(ps));
+  }
+  for (int32_t f : tFaces) isT_[f] = 0;
+  for (int32_t f : claimed) batchClaim_[f] = 0;
+  if (picked.size() < 2) return false;  // the single-cut path with its growth rounds does the rest
+
+  for (int32_t f : allPs) inPs_[f] = 1;
+  std::vector<int32_t> ptFaces;
+  for (int32_t f : region.faces)
+    if (!inPs_[f]) ptFaces.push_back(f);
+  const FaceSetComponents tComps =
+      analyzer_->analyze(ptFaces, [&](int32_t f) { return regionOf_[f] == rid && !inPs_[f]; });
+  const std::vector<int32_t>& tCompOf = analyzer_->componentOf();
+  const int32_t numT = static_cast<int32_t>(tComps.components.size());
+  std::vector<int32_t> terminalsIn(numT, 0);
+  for (int32_t k : region.terminals)
+    if (!inPs_[starFaces_[k][0]]) ++terminalsIn[tCompOf[starFaces_[k][0]]];
+  std::vector<int32_t> ptComp(ptFaces.size());
+  for (size_t k = 0; k < ptFaces.size(); ++k) ptComp[k] = tCompOf[ptFaces[k]];
+  std::vector<int32_t> tCompOfTerminal(in_.terminals.size(), -1);
+  for (int32_t k : region.terminals)
+    if (!inPs_[starFaces_[k][0]]) tCompOfTerminal[k] = tCompOf[starFaces_[k][0]];
+  // Dead ends (sink components without a terminal, pockets between nearby
+  // tori) join the adjacent torus with the smallest terminal index.
+  std::vector<int32_t> deadEndOwner(numT, -1);
+  for (int32_t f : allPs) psOwner_[f] = -1;
+  for (size_t k = 0; k < pickedPs.size(); ++k)
+    for (int32_t f : pickedPs[k]) psOwner_[f] = static_cast<int32_t>(k);
+  for (int32_t f : ptFaces) {
+    const int32_t c = tCompOf[f];
+    if (terminalsIn[c] != 0) continue;
+    for (int j = 0; j < 3; ++j) {
+      const int32_t t = he_.twin[3 * f + j];
+      if (t < 0 || !inPs_[faceOf(t)]) continue;
+      const int32_t owner = psOwner_[faceOf(t)];
+      if (deadEndOwner[c] < 0 || picked[owner] < picked[deadEndOwner[c]]) deadEndOwner[c] = owner;
+    }
+  }
+  int32_t genusSum = static_cast<int32_t>(picked.size());
+  bool ok = true;
+  for (int32_t c = 0; c < numT; ++c) {
+    genusSum += tComps.components[c].genus();
+    if (terminalsIn[c] == 0) ok = ok && deadEndOwner[c] >= 0 && tComps.components[c].genus() == 0;
+    else ok = ok && tComps.components[c].genus() == terminalsIn[c];
+  }
+  ok = ok && genusSum == genusR;
+  std::vector<std::vector<int32_t>> mergedPs;
+  if (ok) {
+    std::vector<uint8_t> grew(picked.size(), 0);
+    for (int32_t f : ptFaces)
+      if (terminalsIn[tCompOf[f]] == 0) {
+        const int32_t owner = deadEndOwner[tCompOf[f]];
+        pickedPs[owner].push_back(f);
+        grew[owner] = 1;
+      }
+    // Re-check each torus that took a dead end (it must still be one genus-1 piece).
+    for (size_t k = 0; k < picked.size() && ok; ++k) {
+      if (!grew[k]) continue;
+      std::sort(pickedPs[k].begin(), pickedPs[k].end());
+      for (int32_t f : pickedPs[k]) inStrip_[f] = 1;
+      const FaceSetComponents comps = analyzer_->analyze(pickedPs[k], [&](int32_t f) { return inStrip_[f] == 1; });
+      for (int32_t f : pickedPs[k]) inStrip_[f] = 0;
+      ok = comps.components.size() == 1 && comps.components[0].genus() == 1;
+    }
+  }
+  if (in_.trace)
+    out_.trace.push_back("region " + std::to_string(rid) + " (" + std::to_string(region.faces.size()) +
+                         " faces, genus " + std::to_string(genusR) + "): batch of " + std::to_string(picked.size()) +
+                         " cuts, " + std::to_string(numT) + " sink components" + (ok ? "; accepted" : "; rejected") +
+                         [&] {
+                           std::string d;
+                           for (int32_t c = 0; c < numT; ++c)
+                             d += " [" + std::to_string(tComps.components[c].faces) + "f g" +
+                                  std::to_string(tComps.components[c].genus()) + " t" + std::to_string(terminalsIn[c]) + "]";
+                           return d;
+                         }());
+  if (!ok) {
+    for (int32_t f : allPs) inPs_[f] = 0;
+    return false;
+  }
+  outcome = SplitOutcome{};
+  outcome.sources = picked;
+  outcome.sourceFaces = std::move(pickedPs);
+  // Sink components with terminals become regions (renumbered densely).
+  std::vector<int32_t> partOf(numT, -1);
+  int32_t numParts = 0;
+  for (int32_t c = 0; c < numT; ++c)
+    if (terminalsIn[c] > 0) partOf[c] = numParts++;
+  outcome.sinkParts.assign(numParts, {});
+  outcome.sinkTerminals.assign(numParts, {});
+  for (size_t k = 0; k < ptFaces.size(); ++k)
+    if (partOf[ptComp[k]] >= 0) outcome.sinkParts[partOf[ptComp[k]]].push_back(ptFaces[k]);
+  for (int32_t k : region.terminals)
+    if (!inPs_[starFaces_[k][0]]) outcome.sinkTerminals[partOf[tCompOfTerminal[k]]].push_back(k);
+  // Cut edges of torus k: to the sink side, or to a later torus of the batch
+  // (possible through a shared dead end), so every cut edge is listed once.
+  for (size_t k = 0; k < outcome.sourceFaces.size(); ++k)
+    for (int32_t f : outcome.sourceFaces[k]) {
+      inPs_[f] = 1;
+      psOwner_[f] = static_cast<int32_t>(k);
+    }
+  for (size_t k = 0; k < outcome.sourceFaces.size(); ++k) {
+    std::vector<int32_t> cutEdges;
+    for (int32_t f : outcome.sourceFaces[k])
+      for (int j = 0; j < 3; ++j) {
+        const int32_t t = he_.twin[3 * f + j];
+        if (t < 0 || regionOf_[faceOf(t)] != rid) continue;
+        if (!inPs_[faceOf(t)] || psOwner_[faceOf(t)] > static_cast<int32_t>(k)) cutEdges.push_back(he_.edge[3 * f + j]);
+      }
+    std::sort(cutEdges.begin(), cutEdges.end());
+    outcome.cutEdges.push_back(std::move(cutEdges));
+  }
+  for (const auto& ps : outcome.sourceFaces)
+    for (int32_t f : ps) inPs_[f] = 0;
+  return true;
+}
+
 bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcome& outcome, std::string& why) {
   const int32_t rid = region.id;
   const int32_t genusR = static_cast<int32_t>(region.terminals.size());
@@ -567,30 +793,11 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
   trace("region " + std::to_string(rid) + " (" + std::to_string(region.faces.size()) + " faces, genus " +
         std::to_string(genusR) + "), terminal " + std::to_string(i) + ", margin " + std::to_string(margin) +
         ": strip " + stripNote);
-  std::vector<FlowRole> role;
   MinCutResult cut;
   std::vector<int32_t> ptFaces, grow, vertices;
   for (int round = 0; round < in_.maxRounds; ++round) {
     // 2. Max-flow on the window; its outer ring is sink.
-    buildWindow(region, i, margin, sFaces);
-    role.assign(windowFaces_.size(), FlowRole::Free);
-    for (size_t k = 0; k < windowFaces_.size(); ++k) {
-      const int32_t f = windowFaces_[k];
-      if (isS_[f]) role[k] = FlowRole::Source;
-      else if (isT_[f] || (margin != kUnboundedMargin && windowLevel_[f] > margin)) role[k] = FlowRole::Sink;
-    }
-    const int64_t penalty = std::llround(in_.disjointPenalty);
-    minCut_.solve(
-        windowFaces_, role,
-        [&](int32_t e) -> int64_t {
-          const int64_t c = quantCap_[e];
-          if (c < 0 || !in_.disjoint) return c;
-          const bool touchesOldCut = onOldCut_[edgeTail(mesh_, he_, e)] || onOldCut_[edgeHead(mesh_, he_, e)];
-          return touchesOldCut ? c * penalty : c;
-        },
-        cut);
-    ++out_.stats.maxFlows;
-    out_.stats.flowNodes += static_cast<long long>(windowFaces_.size());
+    solveWindow(region, i, margin, sFaces, cut);
     if (!cut.finite) {
       why = "source and sink are joined by uncuttable edges";
       cleanup();
@@ -646,14 +853,16 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
           std::to_string(genusPs) + "; P_t " + std::to_string(numT) + " comps, genus " + std::to_string(genusPt) +
           (accepted ? "; accepted" : ""));
     if (accepted) {
-      outcome.sourceFaces = psFaces;
+      outcome = SplitOutcome{};
+      outcome.sources = {i};
+      outcome.sourceFaces = {psFaces};
       outcome.sinkParts.assign(numT, {});
       outcome.sinkTerminals.assign(numT, {});
       for (int32_t f : ptFaces) outcome.sinkParts[tCompOf[f]].push_back(f);
       for (int32_t k : region.terminals)
         if (k != i) outcome.sinkTerminals[tCompOf[starFaces_[k][0]]].push_back(k);
-      outcome.cutEdges = cutEdges;
-      std::sort(outcome.cutEdges.begin(), outcome.cutEdges.end());
+      std::sort(cutEdges.begin(), cutEdges.end());
+      outcome.cutEdges = {cutEdges};
       cleanup();
       return true;
     }

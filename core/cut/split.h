@@ -35,6 +35,9 @@ struct SplitInput {
   // Reserve a handle strip per terminal before any cut (pairwise apart), so no
   // torus can take a handle a later terminal needs; see split.cpp.
   bool reserveHandles = true;
+  // Split several terminals of a region at once when their windows are apart
+  // (one analysis of the rest for all of them); falls back to one at a time.
+  bool batch = true;
   bool trace = false;    // fill SplitResult::trace with one line per attempt and round
 };
 

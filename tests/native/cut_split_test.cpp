@@ -179,6 +179,20 @@ TEST_P(HolePlateSplit, EveryPartIsAConnectedTorusHoldingItsTerminal) {
 
 INSTANTIATE_TEST_SUITE_P(Holes, HolePlateSplit, ::testing::Values(2, 3, 5));
 
+TEST_P(HolePlateSplit, PaperAlgorithmWithoutReservedHandlesOrBatchesGivesTori) {
+  // The plain corrected Algorithm 2 (strip found at split time, one cut at a time).
+  const int holes = GetParam();
+  const Plate p = plateWithTerminals(makeHolePlate(holes, 4, 2), 1, holes);
+  SplitInput in = lengthCapacities(p);
+  in.reserveHandles = false;
+  in.batch = false;
+  SplitResult r;
+  const Status st = splitIntoTori(in, r);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expectTori(p, r);
+  EXPECT_EQ(r.stats.maxFlows, holes - 1 + r.stats.growthRounds);
+}
+
 TEST(HolePlateSplit, ChainCutsLieInTheBarsBetweenConsecutiveHoles) {
   const int holes = 4;
   const Plate p = plateWithTerminals(makeHolePlate(holes, 4, 2), 1, holes);
@@ -227,6 +241,17 @@ TEST(HolePlateSplit, DisjointModeStillGivesTori) {
   const Plate p = plateWithTerminals(makeGridPlate(2, 2, 4, 2), 2, 2);
   SplitInput in = lengthCapacities(p);
   in.disjoint = true;
+  SplitResult r;
+  const Status st = splitIntoTori(in, r);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expectTori(p, r);
+}
+
+TEST(HolePlateSplit, TwoByTwoGridSplitsOneCutAtATime) {
+  const Plate p = plateWithTerminals(makeGridPlate(2, 2, 4, 2), 2, 2);
+  SplitInput in = lengthCapacities(p);
+  in.reserveHandles = false;
+  in.batch = false;
   SplitResult r;
   const Status st = splitIntoTori(in, r);
   ASSERT_TRUE(st.ok()) << st.message;
