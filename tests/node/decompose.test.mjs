@@ -1,5 +1,5 @@
 // The WASM module's decompose() labels every triangle exactly as the native
-// `toricut decompose FILE --json` does, reports progress, and returns errors as
+// `toricut decompose FILE --json -` does, reports progress, and returns errors as
 // values. Skipped, with a message, only while no build defines
 // toricut::decomposeJson; once the native build or core/api's sources define it,
 // a module without decompose() is a failure, so CI cannot skip it silently.
@@ -9,10 +9,9 @@ import { existsSync, readFileSync } from 'node:fs';
 import { mkdtemp, rm, writeFile } from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
-import { loadCore } from './load.mjs';
+import { isDeepStrictEqual } from 'node:util';
+import { loadCore, repoRoot } from './load.mjs';
 import { cgalMeshes, nativeDefinesDecomposeJson, requireCli, runCli, runCliOk, sourceDefinesDecomposeJson } from './native.mjs';
-
-const kStages = new Set(['read', 'diagnose', 'curvature', 'cycles', 'classify', 'geodesics', 'cuts', 'verify']);
 
 let core;
 let tmp;
@@ -43,16 +42,20 @@ function withoutTimings(value) {
   if (Array.isArray(value)) return value.map(withoutTimings);
   if (value && typeof value === 'object') {
     return Object.fromEntries(Object.entries(value)
-      .filter(([key]) => !/(time|seconds|elapsed|duration|ms)$/i.test(key))
+      .filter(([key]) => !/^timings?$|seconds$|elapsed|duration/i.test(key))
       .map(([key, v]) => [key, withoutTimings(v)]));
   }
   return value;
 }
 
+function runNativeDecompose(file) {
+  const { status, stdout, stderr } = runCli(['decompose', file, '--json', '-', '--quiet']);
+  assert.ok(status === 0 || status === 1, `toricut decompose ${file} --json - exited ${status}: ${stderr}`);
+  return { status, stdout, stderr };
+}
+
 function nativeDecompose(file) {
-  const { status, stdout, stderr } = runCli(['decompose', file, '--json']);
-  assert.ok(status === 0 || status === 1, `toricut decompose ${file} --json exited ${status}: ${stderr}`);
-  return JSON.parse(stdout);
+  return JSON.parse(runNativeDecompose(file).stdout);
 }
 
 function wasmDecompose(file, progress = () => {}) {
@@ -80,21 +83,61 @@ const kFixtures = [
   }],
 ];
 
+// One native and one WASM run per fixture, shared by the tests below.
+const runs = new Map();
+function runBoth(name, makeFile) {
+  if (!runs.has(name)) {
+    const file = makeFile();
+    const stages = [];
+    const wasm = wasmDecompose(file, (stage, fraction) => stages.push([stage, fraction]));
+    runs.set(name, { native: nativeDecompose(file), wasm, stages });
+  }
+  return runs.get(name);
+}
+
+// The stage names api.h documents for ProgressFn (its "// Progress:" comment).
+function documentedStages() {
+  const header = readFileSync(path.join(repoRoot, 'core', 'api', 'api.h'), 'utf8').split('\n');
+  const start = header.findIndex((line) => line.startsWith('// Progress:'));
+  assert.ok(start >= 0, 'core/api/api.h no longer documents the progress stages');
+  let comment = '';
+  for (let i = start; i < header.length && header[i].startsWith('//'); i++) comment += header[i];
+  return new Set([...comment.matchAll(/"([a-z_]+)"/g)].map((m) => m[1]));
+}
+
 for (const [name, makeFile] of kFixtures) {
   test(`WasmDecomposeLabelsEqualNativeLabels ${name}`, (t) => {
     if (skipReason) return t.skip(skipReason);
-    const file = makeFile();
-    const native = nativeDecompose(file);
-    const stages = [];
-    const wasm = wasmDecompose(file, (stage, fraction) => stages.push([stage, fraction]));
-    assert.equal(wasm.ok, true, `${name}: ${wasm.message}`);
-    assert.equal(native.ok, true, `${name}: ${native.message}`);
+    const { native, wasm } = runBoth(name, makeFile);
+    assert.equal(native.ok, true, `${name}: native: ${native.message}`);
+    assert.equal(wasm.ok, true, `${name}: wasm: ${wasm.message}`);
     assert.ok(Array.isArray(wasm.labels), `${name}: no labels array in ${Object.keys(wasm)}`);
-    assert.deepEqual(wasm.labels, native.labels, `${name}: labels differ`);
-    assert.deepEqual(withoutTimings(wasm), withoutTimings(native), `${name}: results differ beyond labels`);
+    assert.equal(wasm.labels.length, native.labels.length, `${name}: label counts differ`);
+    const firstDiff = wasm.labels.findIndex((label, i) => label !== native.labels[i]);
+    assert.equal(firstDiff, -1, `${name}: labels differ first at triangle ${firstDiff}`);
+    assert.equal(wasm.numParts, native.numParts);
+    assert.deepEqual(wasm.certificate, native.certificate, `${name}: certificates differ`);
+  });
+
+  // api.h promises byte-identical documents from the CLI and the binding;
+  // timings are the only fields allowed to differ.
+  test(`WasmDecomposeJsonEqualsNativeJson ${name}`, (t) => {
+    if (skipReason) return t.skip(skipReason);
+    const { native, wasm } = runBoth(name, makeFile);
+    const a = withoutTimings(wasm);
+    const b = withoutTimings(native);
+    const differing = [...new Set([...Object.keys(a), ...Object.keys(b)])]
+      .filter((key) => !isDeepStrictEqual(a[key], b[key]));
+    assert.deepEqual(differing, [], `${name}: fields differ between WASM and native: ${differing.join(', ')}`);
+  });
+
+  test(`DecomposeProgressUsesTheDocumentedStages ${name}`, (t) => {
+    if (skipReason) return t.skip(skipReason);
+    const { stages } = runBoth(name, makeFile);
+    const documented = documentedStages();
     assert.ok(stages.length > 0, 'no progress reported');
     for (const [stage, fraction] of stages) {
-      assert.ok(kStages.has(stage), `unknown progress stage ${stage}`);
+      assert.ok(documented.has(stage), `progress stage "${stage}" is not among api.h's ${[...documented].join(', ')}`);
       assert.ok(fraction >= 0 && fraction <= 1, `progress fraction ${fraction} outside [0,1]`);
     }
   });
@@ -116,6 +159,14 @@ test('DecomposeReportsErrorsAsValues', async (t) => {
     assert.equal(wasm.ok, false, name);
     assert.equal(typeof wasm.code, 'string');
     assert.ok(wasm.message.length > 0);
-    assert.deepEqual(withoutTimings(wasm), withoutTimings(nativeDecompose(file)), `${name}: error differs from native`);
+    // The CLI prints the JSON document for decomposition errors, but only a
+    // "toricut: FILE: message" line for read errors: compare what it gives.
+    const native = runNativeDecompose(file);
+    assert.equal(native.status, 1, `${name}: the CLI should fail too`);
+    if (native.stdout.trim()) {
+      assert.deepEqual(withoutTimings(wasm), withoutTimings(JSON.parse(native.stdout)), `${name}: error differs`);
+    } else {
+      assert.ok(native.stderr.includes(wasm.message), `${name}: CLI said ${native.stderr.trim()}, WASM ${wasm.message}`);
+    }
   }
 });

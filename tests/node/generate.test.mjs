@@ -87,10 +87,12 @@ test('GeneratedArraysSurviveHeapGrowth', () => {
   assertValidMesh(small, 'torus');
   const positions = Array.from(small.positions);
   const bufferBefore = small.positions.buffer;
-  // Large enough to grow the heap several times over (each grid hole adds a few thousand triangles).
-  const large = core.generate('grid', JSON.stringify({ rows: 8, cols: 8, resolution: 3 }));
+  const heapBefore = core.HEAP8.buffer.byteLength;
+  // ~140k triangles: several MB of mesh plus the generator's scratch, so the heap must grow.
+  const large = core.generate('grid', JSON.stringify({ rows: 8, cols: 8, resolution: 12 }));
   assertValidMesh(large, 'large grid');
-  assert.ok(large.triangles.length > 10 * small.triangles.length);
+  assert.ok(large.triangles.length > 50 * small.triangles.length);
+  assert.ok(core.HEAP8.buffer.byteLength > heapBefore, `the heap did not grow (${heapBefore} bytes)`);
   assert.equal(small.positions.buffer, bufferBefore);
   assert.equal(small.positions.byteLength, positions.length * 8, 'the copy was detached');
   assert.deepEqual(Array.from(small.positions), positions);
