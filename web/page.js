@@ -381,6 +381,7 @@ function showResult(result, elapsedMs) {
     mesh = { positions: Float32Array.from(result.mesh.positions.flat ? result.mesh.positions.flat() : result.mesh.positions),
       triangles: Uint32Array.from(result.mesh.triangles.flat ? result.mesh.triangles.flat() : result.mesh.triangles) };
     showMesh(mesh);
+    highlightDefects(mesh, state.info);
   }
   const labels = Int32Array.from(result.labels || []);
   let parts = [];
@@ -392,7 +393,6 @@ function showResult(result, elapsedMs) {
       `The core labelled ${labels.length} triangles, the view shows ${mesh.triangles.length / 3}.`);
   }
   state.parts = parts;
-  state.viewer.setLoops('defects', []);
   state.viewer.setLoops('cuts', polylines(result.cuts), { closed: Array.isArray(result.cutsClosed) ? result.cutsClosed : true });
   state.viewer.setLoops('tunnels', polylines(result.tunnels));
   state.viewer.setLoops('handles', polylines(result.handles));

@@ -48,3 +48,22 @@ test('ThePageRecoversAfterErrors', async () => {
   assert.match(await page.textContent('#verdict'), /genus 0/i);
   assert.deepEqual(session.problems, []);
 });
+
+test('BoundaryLoopIsDrawnInRedAndCounted', async () => {
+  const { page } = session;
+  // A generated torus with its last triangle removed: one boundary loop of 3 edges.
+  const off = await page.evaluate(async () => {
+    const mesh = await window.toricutPage.state.tc.generate('torus', {});
+    const lines = ['OFF', `${mesh.positions.length / 3} ${mesh.triangles.length / 3 - 1} 0`];
+    for (let i = 0; i < mesh.positions.length; i += 3) lines.push(`${mesh.positions[i]} ${mesh.positions[i + 1]} ${mesh.positions[i + 2]}`);
+    for (let i = 0; i + 3 < mesh.triangles.length; i += 3) lines.push(`3 ${mesh.triangles[i]} ${mesh.triangles[i + 1]} ${mesh.triangles[i + 2]}`);
+    return lines.join('\n');
+  });
+  await pickFile(page, 'holed-torus.off', Buffer.from(off));
+  await page.waitForSelector('#diagnosis-panel:not([hidden])');
+  await waitIdle(page);
+  assert.equal(await page.textContent('#diagnosis tr[data-key="boundaryLoops"] td'), '1');
+  assert.match(await page.getAttribute('#diagnosis tr[data-key="boundaryLoops"]', 'class'), /bad/);
+  assert.equal(await page.evaluate(() => window.toricutPage.state.viewer.loopCount('defects')), 3);
+  assert.deepEqual(session.problems, []);
+});
