@@ -1,5 +1,7 @@
 #include "cycles/fundamental_cycles.h"
 
+#include "cycles/tighten.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -119,6 +121,12 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
   for (int32_t i : idx) {
     if (span.size() == rank) break;
     if (span.add(coords.coords(last[i]))) good.push_back(last[i]);
+  }
+  // Tightening keeps each loop's homotopy class, so the set stays a basis and
+  // every loop keeps its kind; it makes tunnels hug their holes (spec §3.8).
+  if (options.tighten) {
+    CycleTightener tightener(mesh, he, virtualVertex);
+    for (Cycle& c : good) c = tightener.tighten(c);
   }
   out.cycles = std::move(good);
   out.linking = linkingMatrix(mesh, he, curvature.normal, out.cycles, &out.maxRoundingError);

@@ -21,6 +21,7 @@ struct CycleOptions {
   int maxIterations = 6;    // the paper uses 5g; a handful suffices (spec §9.3 S1)
   double delta = 0.1;       // direction weight floor: w = (l/lbar)(delta + a*theta)
   double goodAlignment = 0.3;
+  bool tighten = true;       // homotopy-preserving shortening of the final loops (§3.8)
 };
 
 struct FundamentalCycles {

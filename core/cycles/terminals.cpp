@@ -1,5 +1,6 @@
 #include "cycles/terminals.h"
 
+#include "cycles/tighten.h"
 #include "mesh/cone.h"
 
 #include <algorithm>
@@ -141,15 +142,12 @@ bool buildComplement(const Mesh& mesh, const Halfedges& he, const std::vector<ui
   return true;
 }
 
-}  // namespace
-
-Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
-                       const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
-                       int32_t genus, std::vector<Cycle>& terminals, TerminalStats& stats) {
+Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                          const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
+                          int32_t genus, int kSeparation, std::vector<Cycle>& terminals, TerminalStats& stats) {
   terminals.clear();
   stats = TerminalStats{};
   const int32_t nv = static_cast<int32_t>(mesh.numVertices());
-  const int kSeparation = 3;  // hop distance between terminals
 
   // Linking numbers are meaningful only if the classification's identities hold.
   std::vector<std::vector<int64_t>> Lint;
@@ -204,17 +202,22 @@ Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<
     const int32_t remaining = genus - static_cast<int32_t>(terminals.size());
     Complement comp;
     bool ok = false;
-    for (int radius : {kSeparation - 1, kSeparation - 2}) {
+    std::string why;
+    {
+      // M minus the stars of the chosen loops: genus g - |chosen| when their
+      // stars are disjoint (spec §5.3). Nearness is priced below, not removed,
+      // so thin bars between chosen holes stay.
       std::vector<uint8_t> blocked(nv, 0);
-      for (int32_t v = 0; v < nv; ++v) blocked[v] = hop[v] <= radius;
-      if (buildComplement(mesh, he, virtualVertex, blocked, comp) && comp.connected && comp.genus == remaining) {
-        ok = true;
-        break;
-      }
+      for (int32_t v = 0; v < nv; ++v) blocked[v] = hop[v] == 0;
+      const bool built = buildComplement(mesh, he, virtualVertex, blocked, comp);
+      ok = built && comp.connected && comp.genus == remaining;
+      why = !built ? "its boundary is pinched" : !comp.connected ? "it falls apart" :
+            "its genus is " + std::to_string(comp.genus) + ", not " + std::to_string(remaining);
     }
     if (!ok)
       return fail(Code::SplitFailed, "no room for terminal " + std::to_string(terminals.size() + 1) + " of " +
-                                         std::to_string(genus) + ": the complement of the chosen tunnels is too thin");
+                                         std::to_string(genus) + " (separation " + std::to_string(kSeparation) +
+                                         "): the complement of the chosen tunnels is too thin (" + why + ")");
     // Root: the real vertex farthest (in hops) from the chosen terminals.
     int32_t root = -1, best = -1;
     for (int32_t v = 0; v < static_cast<int32_t>(comp.origin.size()); ++v) {
@@ -229,29 +232,57 @@ Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<
       if (a < 0 || b < 0) continue;
       const int32_t oe = findEdge(mesh, he, a, b);
       if (oe >= 0) w[e] = wMin[oe];
+      if (hop[a] < kSeparation || hop[b] < kSeparation) w[e] *= 1e3;  // keep away from the chosen loops
     }
+    std::vector<uint8_t> nearChosen = comp.isVirtual;  // tightening may not move a loop closer either
+    for (size_t v = 0; v < nearChosen.size(); ++v)
+      if (comp.origin[v] >= 0 && hop[comp.origin[v]] < kSeparation) nearChosen[v] = 1;
     TreeCotree tc(comp.mesh, comp.he, comp.isVirtual);
-    std::vector<Candidate> batch;
+    CycleTightener tightener(comp.mesh, comp.he, nearChosen);
+    std::vector<Cycle> batch;
     for (int32_t e : tc.run(w, root)) {
-      Cycle c = tc.generatorCycle(e);
+      Cycle c = tightener.tighten(tc.generatorCycle(e));
       bool real = true;
       for (int32_t& v : c) {
         v = comp.origin[v];
         if (v < 0) real = false;
       }
-      if (real) batch.push_back(describe(mesh, he, curvature.normal, basisPush, std::move(c)));
+      if (real) batch.push_back(std::move(c));
     }
-    std::stable_sort(batch.begin(), batch.end(), byPreference);
+    std::vector<double> length(batch.size());
+    for (size_t i = 0; i < batch.size(); ++i) length[i] = cycleLength(mesh, batch[i]);
+    std::vector<size_t> order(batch.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return length[x] < length[y]; });
+    // Shortest first; linking numbers (the costly part) only for cycles that
+    // pass the cheap tests. Pure tunnels are taken at once; the first
+    // tunnel-like and the first merely independent ones are kept as fallbacks.
     int accepted = 0;
-    for (bool needColumn : {true, false}) {
-      for (const Candidate& c : batch)
-        if (static_cast<int32_t>(terminals.size()) < genus && admissible(c, needColumn)) {
-          accept(c);
-          ++accepted;
-          ++stats.extracted;
-        }
-      if (accepted) break;
+    std::vector<Candidate> tunnelLike, independent;  // fallbacks: the first of each kind
+    for (size_t i : order) {
+      if (static_cast<int32_t>(terminals.size()) >= genus) break;
+      bool far = true;
+      for (int32_t v : batch[i])
+        if (hop[v] < kSeparation) far = false;
+      if (!far || !z2.independent(coords.coords(batch[i]))) continue;
+      Candidate c = describe(mesh, he, curvature.normal, basisPush, batch[i]);
+      const bool raises = !embedded || columns.wouldRaise(c.column);
+      if (c.tunnel && raises) {
+        accept(c);
+        ++accepted;
+        ++stats.extracted;
+      } else if (raises && tunnelLike.empty()) {
+        tunnelLike.push_back(std::move(c));
+      } else if (independent.empty()) {
+        independent.push_back(std::move(c));
+      }
     }
+    for (auto* pool : {&tunnelLike, &independent})
+      if (!accepted && !pool->empty() && admissible(pool->front(), false)) {
+        accept(pool->front());
+        ++accepted;
+        ++stats.extracted;
+      }
     if (!accepted)
       return fail(Code::SplitFailed, "no admissible terminal cycle found in the complement (batch " +
                                          std::to_string(stats.batches) + ")");
@@ -260,6 +291,21 @@ Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<
     return fail(Code::SplitFailed, "found " + std::to_string(terminals.size()) + " disjoint terminals for genus " +
                                        std::to_string(genus));
   return Status::success();
+}
+
+}  // namespace
+
+Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                       const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
+                       int32_t genus, std::vector<Cycle>& terminals, TerminalStats& stats) {
+  // Three hops leave a free ring between terminal bands; on coarse meshes two
+  // (bands that touch at no face) is the least the min-cut needs.
+  Status st;
+  for (int separation : {3, 2}) {
+    st = selectAtSeparation(mesh, he, virtualVertex, curvature, coords, basis, genus, separation, terminals, stats);
+    if (st.ok()) return st;
+  }
+  return st;
 }
 
 }  // namespace toricut
