@@ -427,13 +427,20 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
                                                 const std::vector<std::vector<int32_t>>& cycles,
                                                 double* maxRoundingError,
                                                 std::vector<int32_t>* unresolvedPushOffs) {
+  return linkingMatrix(mesh, he, normals, cycles, SurfaceIndex(mesh), maxRoundingError, unresolvedPushOffs);
+}
+
+std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
+                                                const std::vector<Vec3>& normals,
+                                                const std::vector<std::vector<int32_t>>& cycles,
+                                                const SurfaceIndex& index, double* maxRoundingError,
+                                                std::vector<int32_t>* unresolvedPushOffs) {
   const size_t k = cycles.size();
   std::vector<std::vector<int32_t>> L(k, std::vector<int32_t>(k, 0));
   if (maxRoundingError) *maxRoundingError = 0;
   if (unresolvedPushOffs) unresolvedPushOffs->assign(k, 0);
   std::vector<PushOffs> offs(k);
   std::vector<Box> outBox(k), inBox(k);
-  const SurfaceIndex index(mesh);
   for (size_t i = 0; i < k; ++i) {
     offs[i] = pushOff(mesh, he, normals, cycles[i], index);
     if (unresolvedPushOffs) (*unresolvedPushOffs)[i] = offs[i].unresolved;

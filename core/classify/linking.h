@@ -80,6 +80,12 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
                                                 const std::vector<std::vector<int32_t>>& cycles,
                                                 double* maxRoundingError = nullptr,
                                                 std::vector<int32_t>* unresolvedPushOffs = nullptr);
+// The same with a prebuilt index (build it once per surface and reuse it).
+std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
+                                                const std::vector<Vec3>& normals,
+                                                const std::vector<std::vector<int32_t>>& cycles,
+                                                const SurfaceIndex& index, double* maxRoundingError = nullptr,
+                                                std::vector<int32_t>* unresolvedPushOffs = nullptr);
 
 enum class CycleKind { Tunnel, Handle, Neither };
 // Tunnel: zero row; handle: zero column; else neither (cycles must form a basis).

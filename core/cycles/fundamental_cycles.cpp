@@ -71,7 +71,8 @@ double cycleAlignment(const Mesh& mesh, const Halfedges& he, const Curvature& k,
 
 FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he,
                                            const std::vector<uint8_t>& virtualVertex, const Curvature& curvature,
-                                           const HomologyCoords& coords, const CycleOptions& options) {
+                                           const HomologyCoords& coords, const SurfaceIndex& index,
+                                           const CycleOptions& options) {
   FundamentalCycles out;
   const int32_t rank = coords.rank();
   if (rank == 0) return out;
@@ -97,7 +98,7 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     const std::vector<int32_t> gens = tc.run(w, root);
     last.clear();
     for (int32_t e : gens) last.push_back(tc.generatorCycle(e));
-    const auto L = linkingMatrix(mesh, he, curvature.normal, last);
+    const auto L = linkingMatrix(mesh, he, curvature.normal, last, index);
     const auto kinds = classifyCycles(L);
     std::vector<std::pair<double, int32_t>> order;
     for (int32_t i = 0; i < static_cast<int32_t>(last.size()); ++i) {
@@ -129,7 +130,7 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     for (Cycle& c : good) c = tightener.tighten(c);
   }
   out.cycles = std::move(good);
-  out.linking = linkingMatrix(mesh, he, curvature.normal, out.cycles, &out.maxRoundingError);
+  out.linking = linkingMatrix(mesh, he, curvature.normal, out.cycles, index, &out.maxRoundingError);
   out.kinds = classifyCycles(out.linking);
   for (size_t i = 0; i < out.cycles.size(); ++i) {
     const auto& d = out.kinds[i] == CycleKind::Tunnel ? curvature.dMin : curvature.dMax;

@@ -68,9 +68,9 @@ struct Candidate {
 };
 
 Candidate describe(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
-                   const std::vector<PushOffs>& basisPush, Cycle c) {
+                   const SurfaceIndex& index, const std::vector<PushOffs>& basisPush, Cycle c) {
   Candidate out;
-  const PushOffs p = pushOff(mesh, he, normals, c);
+  const PushOffs p = pushOff(mesh, he, normals, c, index);
   bool zeroRow = true;
   for (const PushOffs& b : basisPush) {
     out.column.push_back(std::round(linkingNumber(b.outward, p.inward)));
@@ -144,7 +144,8 @@ bool buildComplement(const Mesh& mesh, const Halfedges& he, const std::vector<ui
 
 Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
                           const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
-                          int32_t genus, int kSeparation, std::vector<Cycle>& terminals, TerminalStats& stats) {
+                          const SurfaceIndex& index, int32_t genus, int kSeparation, std::vector<Cycle>& terminals,
+                          TerminalStats& stats) {
   terminals.clear();
   stats = TerminalStats{};
   const int32_t nv = static_cast<int32_t>(mesh.numVertices());
@@ -155,7 +156,7 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
   const bool embedded = basis.maxRoundingError < 0.1 && integerRank(Lint) == genus;
 
   std::vector<PushOffs> basisPush;
-  for (const Cycle& b : basis.cycles) basisPush.push_back(pushOff(mesh, he, curvature.normal, b));
+  for (const Cycle& b : basis.cycles) basisPush.push_back(pushOff(mesh, he, curvature.normal, b, index));
 
   Gf2Span z2;
   RealSpan columns;
@@ -265,7 +266,7 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
       for (int32_t v : batch[i])
         if (hop[v] < kSeparation) far = false;
       if (!far || !z2.independent(coords.coords(batch[i]))) continue;
-      Candidate c = describe(mesh, he, curvature.normal, basisPush, batch[i]);
+      Candidate c = describe(mesh, he, curvature.normal, index, basisPush, batch[i]);
       const bool raises = !embedded || columns.wouldRaise(c.column);
       if (c.tunnel && raises) {
         accept(c);
@@ -297,12 +298,14 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
 
 Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
                        const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
-                       int32_t genus, std::vector<Cycle>& terminals, TerminalStats& stats) {
+                       const SurfaceIndex& index, int32_t genus, std::vector<Cycle>& terminals,
+                       TerminalStats& stats) {
   // Three hops leave a free ring between terminal bands; on coarse meshes two
   // (bands that touch at no face) is the least the min-cut needs.
   Status st;
   for (int separation : {3, 2}) {
-    st = selectAtSeparation(mesh, he, virtualVertex, curvature, coords, basis, genus, separation, terminals, stats);
+    st = selectAtSeparation(mesh, he, virtualVertex, curvature, coords, basis, index, genus, separation, terminals,
+                            stats);
     if (st.ok()) return st;
   }
   return st;

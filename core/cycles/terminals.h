@@ -27,6 +27,7 @@ struct TerminalStats {
 // coarse around some handle; the caller refines and retries.
 Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
                        const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
-                       int32_t genus, std::vector<Cycle>& terminals, TerminalStats& stats);
+                       const SurfaceIndex& index, int32_t genus, std::vector<Cycle>& terminals,
+                       TerminalStats& stats);
 
 }  // namespace toricut

@@ -147,7 +147,8 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
                                          std::to_string(info.genus));
     CycleOptions co;
     co.maxIterations = options.maxIterations;
-    const FundamentalCycles fc = computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, coords, co);
+    const SurfaceIndex index(s.mesh);  // validates every push-off against the surface
+    const FundamentalCycles fc = computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, coords, index, co);
     dc.iterations = fc.iterations;
     dc.goodCycles = fc.goodCycles;
     for (size_t i = 0; i < fc.cycles.size(); ++i) {
@@ -170,7 +171,7 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     report("terminals", frac(0.35));
     std::vector<Cycle> terminals;
     TerminalStats ts;
-    st = selectTerminals(s.mesh, s.he, s.isVirtual, k, coords, fc, info.genus, terminals, ts);
+    st = selectTerminals(s.mesh, s.he, s.isVirtual, k, coords, fc, index, info.genus, terminals, ts);
     dc.terminalsFromBasis = ts.fromBasis;
     dc.terminalsExtracted = ts.extracted;
     r.timings.cycles += msSince(t0);

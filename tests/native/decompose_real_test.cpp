@@ -20,7 +20,7 @@ struct RealCase {
 class RealMesh : public ::testing::TestWithParam<RealCase> {};
 
 TEST_P(RealMesh, EveryPartHasGenusOneAndTheCertificateHolds) {
-  const std::string path = testing::cgalMesh(GetParam().file);
+  const std::string path = toricut::testing::cgalMesh(GetParam().file);
   TORICUT_REQUIRE_CGAL(path);
   Mesh mesh;
   ReadInfo info;
