@@ -161,9 +161,27 @@ function decomposability(info) {
   return { ok: false, text: 'Cannot be decomposed: ' + (info.reason || words) + '. ' + (info.reasonCode && info.reasonCode !== 'ok' ? words : '') };
 }
 
+// ---------------------------------------------------------------- jobs
+// One job at a time: starting a new one while the worker still computes an old
+// one cancels it (a fresh worker), so a new file never waits behind a long run.
+let inFlight = 0;
+function beginJob() {
+  if (inFlight > 0) state.tc.cancel();
+  return ++state.job;
+}
+
+async function track(promise) {
+  inFlight++;
+  try {
+    return await promise;
+  } finally {
+    inFlight--;
+  }
+}
+
 // ---------------------------------------------------------------- loading
 async function loadBytes(bytes, name, { autoRun = true } = {}) {
-  const job = ++state.job;
+  const job = beginJob();
   hideMessage();
   clearResult();
   $('run').disabled = true;
@@ -179,7 +197,7 @@ async function loadBytes(bytes, name, { autoRun = true } = {}) {
   }
   if (job !== state.job) return;
   setProgress('Diagnosing…', 0.05);
-  const info = await state.tc.info(input.coreBytes, input.coreName, currentOptions());
+  const info = await track(state.tc.info(input.coreBytes, input.coreName, currentOptions()));
   if (job !== state.job) return;
   setBusy(false);
   state.input = input;
@@ -227,7 +245,7 @@ function highlightDefects(mesh, info) {
       }
     }
   }
-  state.viewer.setLoops('defects', lines, { closed: false });
+  state.viewer.setLoops('defects', lines, { closed: false, merge: true });
 }
 
 function meshRadius(mesh) {
@@ -253,7 +271,7 @@ async function loadUrl(url, name) {
     showFailure({ code: 'fetch_failed', message: `Only meshes from this site can be opened by URL (${target.origin} is another site). Download the file and drop it here instead.` });
     return;
   }
-  const job = ++state.job;
+  const job = beginJob();
   setBusy(true, 'Downloading ' + target.pathname.split('/').pop() + '…');
   let bytes;
   try {
@@ -272,10 +290,10 @@ async function loadUrl(url, name) {
 }
 
 async function loadGenerated(item) {
-  const job = ++state.job;
+  const job = beginJob();
   hideMessage();
   setBusy(true, `Generating ${item.label.toLowerCase()}…`);
-  const mesh = await state.tc.generate(item.kind, item.params);
+  const mesh = await track(state.tc.generate(item.kind, item.params));
   if (job !== state.job) return;
   if (!mesh || !mesh.ok) {
     setBusy(false);
@@ -327,7 +345,7 @@ function stageText(stage, fraction, genus) {
 
 async function runDecompose() {
   if (!state.input || !state.info || !state.info.ok) return;
-  const job = ++state.job;
+  const job = beginJob();
   const input = state.input;
   const genus = totalGenus(state.info);
   clearResult();
@@ -335,13 +353,13 @@ async function runDecompose() {
   setBusy(true, 'Decomposing…');
   const t0 = performance.now();
   let shown = 0;
-  const result = await state.tc.decompose(input.coreBytes, input.coreName, currentOptions(), (stage, fraction) => {
+  const result = await track(state.tc.decompose(input.coreBytes, input.coreName, currentOptions(), (stage, fraction) => {
     if (job !== state.job) return;
     const { text, overall } = stageText(stage, fraction, genus);
     shown = Math.max(shown, overall);
     setProgress(text, shown);
     $('stage-name').dataset.stage = stage;
-  });
+  }));
   if (job !== state.job) return;
   setBusy(false);
   if (result && !result.ok && result.code === 'verify_failed' && Array.isArray(result.labels)) {
@@ -545,10 +563,7 @@ function wireControls() {
     $(id).addEventListener('change', () => {
       clearTimeout(rerun);
       if (!state.info || !state.info.ok || $('run').disabled) return;
-      rerun = setTimeout(() => {
-        if (state.busy) state.tc.cancel();
-        runDecompose();
-      }, 250);
+      rerun = setTimeout(runDecompose, 250);
     });
   }
   for (const id of ['show-cuts', 'show-tunnels', 'show-handles', 'show-defects']) $(id).addEventListener('change', applyToggles);

@@ -269,14 +269,22 @@ export function createViewer(container) {
    * Draws polylines ([[x,y,z],...] each) of one kind (cuts, tunnels, handles, defects).
    * closed: true / false for all, or an array of booleans, one per polyline.
    */
-  function setLoops(kind, polylines, { closed = true } = {}) {
+  function setLoops(kind, polylines, { closed = true, merge = false } = {}) {
     for (const { object } of state.loopObjects[kind] || []) {
       root.remove(object);
       object.geometry.dispose();
+      object.material.dispose();
+      state.lineMaterials = state.lineMaterials.filter((m) => m !== object.material);
     }
     state.loopObjects[kind] = [];
     if (!state.mesh || !polylines || !polylines.length) { requestRender(); return; }
     const style = loopStyles[kind] || loopStyles.cuts;
+    if (merge) {
+      // Many short pieces (defect edges): one draw call, not one object each.
+      addLineObject(kind, style, polylinesToSegments(polylines, closed === true), -1);
+      applyExplode();
+      return;
+    }
     if (!state.vertexGrid) state.vertexGrid = buildVertexGrid(state.mesh.positions, state.radius / 40);
     const vl = state.labels && state.parts.length > 1 ? vertexLabels() : null;
     for (let n = 0; n < polylines.length; n++) {
@@ -292,21 +300,26 @@ export function createViewer(container) {
           if (l !== undefined) votes.set(l, (votes.get(l) || 0) + 1);
         }
         let best = 0;
-        for (const [l, n] of [...votes].sort((a, b) => a[0] - b[0])) if (n > best) { best = n; label = l; }
+        for (const [l, count] of [...votes].sort((a, b) => a[0] - b[0])) if (count > best) { best = count; label = l; }
       }
-      const geometry = new LineSegmentsGeometry();
-      geometry.setPositions(segments);
-      const material = new LineMaterial({ color: style.colour, linewidth: style.width, worldUnits: false,
-        depthTest: true });
-      material.resolution.set(renderer.domElement.width / renderer.getPixelRatio(), renderer.domElement.height / renderer.getPixelRatio());
-      state.lineMaterials.push(material);
-      const object = new LineSegments2(geometry, material);
-      object.renderOrder = 2;
-      object.visible = state.loopVisible[kind] !== false;
-      root.add(object);
-      state.loopObjects[kind].push({ object, label });
+      addLineObject(kind, style, segments, label);
     }
     applyExplode();
+  }
+
+  function addLineObject(kind, style, segments, label) {
+    if (!segments.length) return;
+    const geometry = new LineSegmentsGeometry();
+    geometry.setPositions(segments);
+    const material = new LineMaterial({ color: style.colour, linewidth: style.width, worldUnits: false, depthTest: true });
+    material.resolution.set(renderer.domElement.width / renderer.getPixelRatio(), renderer.domElement.height / renderer.getPixelRatio());
+    state.lineMaterials.push(material);
+    const object = new LineSegments2(geometry, material);
+    object.renderOrder = 2;
+    object.visible = state.loopVisible[kind] !== false;
+    object.userData.segments = segments.length / 6;
+    root.add(object);
+    state.loopObjects[kind].push({ object, label });
   }
 
   function partByLabel(label) {
@@ -389,6 +402,9 @@ export function createViewer(container) {
     setMesh, setLabels, setLoops, setExplode, setWireframe, setPartVisible, isolate, showAll, setLoopVisible,
     fit, screenshot, render: requestRender, renderNow: render,
     loopCount: (kind) => (state.loopObjects[kind] || []).length,
+    segmentCount: (kind) => (state.loopObjects[kind] || []).reduce((n, { object }) => n + object.userData.segments, 0),
+    visibleLoopCount: (kind) => (state.loopObjects[kind] || []).filter(({ object }) => object.visible).length,
+    get wireframe() { return state.wireframe; },
     get parts() { return state.parts; },
     get mesh() { return state.mesh; },
     dispose() {

@@ -55,6 +55,24 @@ test('IsolateShowsOneTorusAndShowAllBringsThemBack', async () => {
   await page.click('#show-all');
 });
 
+test('LoopAndWireframeTogglesChangeTheView', async () => {
+  const { page } = session;
+  const count = (kind) => page.evaluate((k) => window.toricutPage.state.viewer.visibleLoopCount(k), kind);
+  assert.equal(await count('cuts'), 2);
+  assert.ok((await count('tunnels')) >= 1, 'tunnel loops drawn');
+  await page.uncheck('#show-cuts');
+  assert.equal(await count('cuts'), 0);
+  await page.check('#show-cuts');
+  assert.equal(await count('cuts'), 2);
+  assert.equal(await count('handles'), 0, 'handle loops start hidden');
+  await page.check('#show-handles');
+  assert.equal(await count('handles'), await page.evaluate(() => window.toricutPage.state.result.handles.length));
+  await page.uncheck('#show-handles');
+  await page.check('#wireframe');
+  assert.equal(await page.evaluate(() => window.toricutPage.state.viewer.wireframe), true);
+  await page.uncheck('#wireframe');
+});
+
 test('ExportedGlbHasOneNodePerTorusWithItsId', async () => {
   const { page } = session;
   const { name, bytes } = await download(page, '#export-glb');

@@ -33,8 +33,9 @@ test('NonManifoldObjIsExplainedAndItsEdgeHighlighted', async () => {
   assert.match(verdict, /manifold/i);
   assert.equal(await page.getAttribute('#verdict', 'data-decomposable'), 'false');
   assert.equal(await page.isDisabled('#run'), true);
-  const defects = await page.evaluate(() => window.toricutPage.state.viewer.loopCount('defects'));
-  assert.ok(defects >= 1, 'the non-manifold edge is drawn');
+  // The edge with three triangles, the 5 boundary edges of the fin, and a cross at each non-manifold vertex.
+  const defects = await page.evaluate(() => window.toricutPage.state.viewer.segmentCount('defects'));
+  assert.ok(defects >= 1 + 5, `the non-manifold edge is drawn (${defects} segments)`);
   assert.deepEqual(session.problems, []);
 });
 
@@ -64,6 +65,6 @@ test('BoundaryLoopIsDrawnInRedAndCounted', async () => {
   await waitIdle(page);
   assert.equal(await page.textContent('#diagnosis tr[data-key="boundaryLoops"] td'), '1');
   assert.match(await page.getAttribute('#diagnosis tr[data-key="boundaryLoops"]', 'class'), /bad/);
-  assert.equal(await page.evaluate(() => window.toricutPage.state.viewer.loopCount('defects')), 3);
+  assert.equal(await page.evaluate(() => window.toricutPage.state.viewer.segmentCount('defects')), 3);
   assert.deepEqual(session.problems, []);
 });
