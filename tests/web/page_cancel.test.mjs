@@ -28,3 +28,17 @@ test('CancelDuringALargeJobKeepsThePageResponsiveAndTheNextJobSucceeds', async (
   assert.equal((await page.$$('#legend li')).length, 2);
   assert.deepEqual(session.problems, []);
 });
+
+test('OpeningAnotherMeshDuringALongJobDoesNotWaitForIt', async () => {
+  const { page } = session;
+  await page.click('[data-id="grid-64"]');
+  await page.waitForFunction(() => ['curvature', 'cycles', 'classify', 'terminals', 'geodesics', 'cuts']
+    .includes(document.getElementById('stage-name').dataset.stage), null, { timeout: 120_000, polling: 50 });
+  const t0 = Date.now();
+  await page.click('[data-id="torus"]');
+  await page.waitForFunction(() => !document.getElementById('result-panel').hidden, null, { timeout: 60_000 });
+  assert.ok(Date.now() - t0 < 30_000, `the torus took ${Date.now() - t0} ms`);
+  assert.equal(await page.textContent('#file-name'), 'torus.off');
+  assert.equal((await page.$$('#legend li')).length, 1);
+  assert.deepEqual(session.problems, []);
+});
