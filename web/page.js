@@ -18,7 +18,7 @@ const gallery = [
   { id: 'plate-3', label: '3-hole plate', note: 'genus 3', kind: 'plate', params: { holes: 3 } },
   { id: 'trefoil', label: 'Trefoil knot', note: 'genus 1, knotted', kind: 'trefoil', params: {} },
   { id: 'rings', label: 'Interlocked rings', note: 'genus 2, linked', kind: 'rings', params: {} },
-  { id: 'grid-64', label: 'Genus-64 grid', note: '8 × 8 holes', kind: 'grid', params: { rows: 8, cols: 8 } },
+  { id: 'grid-64', label: 'Genus-64 grid', note: 'genus 64, 8 × 8 holes, takes minutes', kind: 'grid', params: { rows: 8, cols: 8 } },
   { id: 'eight', label: 'Eight', note: 'genus 2, CGAL', file: 'samples/eight.off' },
   { id: 'joint', label: 'Joint', note: 'genus 2, CGAL', file: 'samples/joint.off' },
   { id: '3torus', label: 'Coarse 3-torus', note: 'genus 3, 23 faces, CGAL', file: 'samples/3torus.off' },
