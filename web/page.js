@@ -570,6 +570,12 @@ function wireControls() {
   $('wireframe').addEventListener('change', (e) => state.viewer.setWireframe(e.target.checked));
   $('explode').addEventListener('input', (e) => state.viewer.setExplode(Number(e.target.value)));
   $('fit').addEventListener('click', () => state.viewer.fit());
+  // Keys: Escape cancels a running job, F fits the view (not while typing in a field).
+  window.addEventListener('keydown', (e) => {
+    if (e.target instanceof HTMLInputElement && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
+    if (e.key === 'Escape' && state.busy) state.tc.cancel();
+    else if ((e.key === 'f' || e.key === 'F') && !e.ctrlKey && !e.metaKey && !e.altKey) state.viewer.fit();
+  });
   $('show-all').addEventListener('click', showAllParts);
   $('export-glb').addEventListener('click', onExportGlb);
   $('export-json').addEventListener('click', onExportJson);
