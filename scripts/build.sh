@@ -3,7 +3,7 @@
 #   native: Release build into build/ (CLI `build/toricut`, libraries, tests)
 #   wasm:   emscripten Release build into build-wasm/ (target toricut_wasm), then
 #           copies toricut_core.js + toricut_core.wasm into web/wasm/
-# Overrides: TORICUT_BUILD_DIR, TORICUT_WASM_BUILD_DIR, TORICUT_JOBS.
+# Overrides: TORICUT_BUILD_DIR, TORICUT_WASM_BUILD_DIR, TORICUT_JOBS, TORICUT_KEEP_GOING=1.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -15,7 +15,13 @@ jobs=${TORICUT_JOBS:-$(nproc)}
 buildNative() {
   echo "== native build ($build)"
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
-  cmake --build "$build" -j"$jobs"
+  # TORICUT_KEEP_GOING=1 (scripts/test.sh): build every target that can be
+  # built, so one broken test file does not hide the results of all the others.
+  if [ "${TORICUT_KEEP_GOING:-0}" = 1 ]; then
+    cmake --build "$build" -j"$jobs" -- -k
+  else
+    cmake --build "$build" -j"$jobs"
+  fi
 }
 
 buildWasmModule() {

@@ -2,8 +2,9 @@
 # Sets up, builds and runs every test:
 #   setup -> native build (build/) -> ctest -> WASM build (build-wasm/, copied to web/wasm/)
 #   -> node --test tests/node -> node --test tests/web (when it holds *.test.mjs)
-# Every step runs even after an earlier one failed (except the tests of a build
-# that failed); the exit code is non-zero if anything failed.
+# Every step runs even after an earlier one failed (the native tests of every
+# target that built; not the Node tests of a failed WASM build, which would test
+# a stale module); the exit code is non-zero if anything failed.
 # Usage: scripts/test.sh [--no-setup]      Overrides: see scripts/build.sh.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -70,10 +71,13 @@ if [ $runSetup -eq 1 ]; then
   step "setup" bash scripts/setup.sh || { echo "setup failed: cannot build or test" >&2; exit 1; }
 fi
 
-if step "native build" bash scripts/build.sh native; then
+# A failed native build still runs the tests of every target that did build
+# (make -k); the failed build alone makes the run fail.
+step "native build" env TORICUT_KEEP_GOING=1 bash scripts/build.sh native
+if [ -f "$build/CTestTestfile.cmake" ]; then
   step "ctest" runCtest
 else
-  recap+=("SKIPPED ctest (native build failed)")
+  recap+=("SKIPPED ctest (no native build)")
 fi
 
 if step "wasm build" bash scripts/build.sh wasm; then
