@@ -9,5 +9,6 @@ namespace toricut {
 int runInfo(int argc, char** argv);       // info_cmd.cpp
 int runGenerate(int argc, char** argv);   // generate_cmd.cpp
 int runDecompose(int argc, char** argv);  // decompose_cmd.cpp
+int runBench(int argc, char** argv);      // bench_cmd.cpp
 
 }  // namespace toricut
