@@ -1,6 +1,6 @@
 // The embeddable API (web/toricut.js) used from Node on the WASM build: same
 // functions as in the browser, plain data back, errors as values, and the same
-// labels as the native CLI (`toricut decompose FILE --json`).
+// labels as the native CLI (`toricut decompose FILE --json -`).
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
@@ -76,8 +76,8 @@ test('NodeApiGivesTheSameLabelsAsTheNativeCli', async (t) => {
   const platePath = path.join(dir, 'plate3.off');
   await writeFile(platePath, meshToOffText(plate));
   for (const file of [eight, platePath]) {
-    const run = spawnSync(cli, ['decompose', file, '--json'], { encoding: 'utf8', maxBuffer: 1 << 30 });
-    assert.equal(run.status, 0, `${cli} decompose ${file} --json: ${run.stderr}`);
+    const run = spawnSync(cli, ['decompose', file, '--json', '-', '--quiet'], { encoding: 'utf8', maxBuffer: 1 << 30 });
+    assert.equal(run.status, 0, `${cli} decompose ${file} --json -: ${run.stderr}`);
     const native = JSON.parse(run.stdout);
     const wasm = await tc.decompose(readFileSync(file), path.basename(file), {});
     assert.equal(wasm.ok, true);
