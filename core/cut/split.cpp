@@ -62,7 +62,8 @@ class Splitter {
         numFaces_(static_cast<int32_t>(mesh_.numTriangles())),
         out_(out),
         dijkstra_(he_),
-        minCut_(mesh_, he_) {}
+        minCut_(mesh_, he_),
+        pathSearch_(he_) {}
 
   Status run();
 
@@ -79,7 +80,7 @@ class Splitter {
   bool shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>& strip, double* length);
   bool seedHasGenusOne(int32_t i, const std::vector<int32_t>& strip);
   void reserveHandles();
-  bool findStrip(const Region& region, int32_t i, bool insideCell, std::vector<int32_t>& strip);
+  bool findStrip(const Region& region, int32_t i, bool insideCell, bool touchT, std::vector<int32_t>& strip);
   void buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces);
   void starOfVertices(const std::vector<int32_t>& vertices, int32_t regionId, std::vector<int32_t>& faces);
   void appendCutChains(const std::vector<int32_t>& cutEdges);
@@ -94,6 +95,7 @@ class Splitter {
   std::unique_ptr<FaceSetAnalyzer> analyzer_;
   DualDijkstra dijkstra_;
   DualMinCut minCut_;
+  DualPathSearch pathSearch_;
 
   std::vector<int64_t> quantCap_;                 // per edge, -1 = uncuttable
   std::vector<std::vector<int32_t>> starFaces_;   // per terminal, ascending
@@ -119,6 +121,7 @@ class Splitter {
   std::vector<int32_t> psOwner_;                  // per face: index of the batch torus holding it
   int32_t nextRegionId_ = 1;
   int32_t i_ = -1;  // terminal whose handle is being routed (reserveHandles)
+  int regionFlowStart_ = 0;  // stats.maxFlows when the current region's attempts began
 };
 
 Status Splitter::validate() {
@@ -338,8 +341,14 @@ Status Splitter::splitRegion(const Region& region, SplitOutcome& outcome) {
   const int margins[3] = {in_.windowMargin, 2 * in_.windowMargin, kUnboundedMargin};
   std::string lastWhy;
   bool first = true;
+  regionFlowStart_ = out_.stats.maxFlows;
   for (int margin : margins) {
+    int tried = 0;
     for (int32_t i : region.terminals) {
+      // A region that fails for several sources almost always fails for all of
+      // them (the mesh is too coarse); the cap keeps the failure cheap so the
+      // caller can refine.
+      if (tried++ == in_.maxSourcesPerMargin || out_.stats.maxFlows - regionFlowStart_ >= in_.maxFlowsPerRegion) break;
       if (!first) ++out_.stats.retries;
       first = false;
       std::string why;
@@ -402,11 +411,8 @@ bool Splitter::shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>&
   strip.clear();
   const auto& sides = sides_[i];
   if (sides.size() < 2) return false;
-  std::vector<int32_t> sources;
-  for (int32_t f : sides[0])
-    if (allowed(f)) sources.push_back(f);
-  for (size_t s = 1; s < sides.size(); ++s)
-    for (int32_t f : sides[s]) inStrip_[f] = 2;  // target marker (cleared below)
+  std::vector<int32_t> targets;
+  for (size_t k = 1; k < sides.size(); ++k) targets.insert(targets.end(), sides[k].begin(), sides[k].end());
   // Crossing into another terminal's cell costs up to (1 + kNearOtherBand) times
   // more near that terminal's band: handles keep to the middle of the channels
   // between bands and leave the bands' own exits free for their handles.
@@ -414,15 +420,7 @@ bool Splitter::shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>&
     const int32_t g = faceOf(he_.twin[h]);
     return in_.capacity[he_.edge[h]] * (voronoi_[g] != i ? nearOtherBand_[g] : 1.0);
   };
-  const int32_t reached =
-      dijkstra_.run(sources, {}, allowed, cost, [&](int32_t f) { return inStrip_[f] == 2; });
-  for (size_t s = 1; s < sides.size(); ++s)
-    for (int32_t f : sides[s]) inStrip_[f] = 0;
-  if (reached < 0) return false;
-  if (length) *length = dijkstra_.dist(reached);
-  for (int32_t f = reached; f >= 0; f = dijkstra_.pred(f)) strip.push_back(f);
-  std::sort(strip.begin(), strip.end());
-  return true;
+  return pathSearch_.shortestPath(sides[0], targets, allowed, cost, strip, length);
 }
 
 bool Splitter::seedHasGenusOne(int32_t i, const std::vector<int32_t>& strip) {
@@ -463,17 +461,24 @@ void Splitter::reserveHandles() {
   for (int32_t f = 0; f < numFaces_; ++f) access[f] = accessStars[f] = accessOf(f, starOwner);
 
   std::vector<std::pair<double, int32_t>> order;
-  std::vector<std::vector<int32_t>> freeStrip(g);  // shortest handle with only the stars as obstacles
+  // Shortest handle with only the stars as obstacles (kept apart from them if
+  // possible, else just outside them): its length orders the routing.
+  std::vector<std::vector<int32_t>> freeStrip(g);
   for (int32_t i = 0; i < g; ++i) {
     double length = 0.0;
-    if (shortestStrip(i, [&](int32_t f) { return access[f] == -1 || access[f] == i; }, freeStrip[i], &length))
+    if (shortestStrip(i, [&](int32_t f) { return access[f] == -1 || access[f] == i; }, freeStrip[i], &length) ||
+        shortestStrip(i, [&](int32_t f) { return faceSeed_[f] < 0; }, freeStrip[i], &length))
       order.emplace_back(-length, i);
   }
   std::sort(order.begin(), order.end());
   std::vector<int32_t> strip;
-  for (bool touchHandles : {false, true}) {
-    const std::vector<int32_t>& acc = touchHandles ? accessStars : access;
-    auto allowed = [&](int32_t f) { return faceSeed_[f] < 0 && (acc[f] == -1 || acc[f] == i_); };
+  // Levels: apart from every other seed; touching other handles; touching anything
+  // (only face-disjoint: seeds may then share an edge, which the cut separates).
+  for (int level = 0; level < 3; ++level) {
+    const std::vector<int32_t>& acc = level == 0 ? access : accessStars;
+    auto allowed = [&](int32_t f) {
+      return faceSeed_[f] < 0 && (level == 2 || acc[f] == -1 || acc[f] == i_);
+    };
     for (const auto& [negLength, i] : order) {
       if (!reserved_[i].empty()) continue;
       i_ = i;
@@ -486,7 +491,7 @@ void Splitter::reserveHandles() {
       } else if (!shortestStrip(i, allowed, strip, nullptr)) {
         if (in_.trace)
           out_.trace.push_back("no handle for terminal " + std::to_string(i) + ": blocked" +
-                               (touchHandles ? " even touching other handles" : ""));
+                               (level == 1 ? " even touching other handles" : level == 2 ? " even touching other seeds" : ""));
         continue;
       }
       if (!seedHasGenusOne(i, strip)) {
@@ -513,13 +518,14 @@ void Splitter::reserveHandles() {
   }
 }
 
-bool Splitter::findStrip(const Region& region, int32_t i, bool insideCell, std::vector<int32_t>& strip) {
+bool Splitter::findStrip(const Region& region, int32_t i, bool insideCell, bool touchT, std::vector<int32_t>& strip) {
   // At split time (no reserved handle): faces of the region outside S and T that
-  // touch no vertex of another terminal's seed in this region.
+  // touch no vertex of another terminal's seed in this region (unless touchT).
   const int32_t rid = region.id;
   auto allowed = [&](int32_t f) {
     if (regionOf_[f] != rid || isS_[f] || isT_[f]) return false;
     if (insideCell && voronoi_[f] != i) return false;
+    if (touchT) return true;
     for (int c = 0; c < 3; ++c) {
       const int32_t o = seedOwner_[mesh_.corner(f, c)];
       if (o == -2 || (o >= 0 && o != i && terminalRegion_[o] == rid)) return false;
@@ -775,14 +781,17 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
   // 1. Strip seed: a shortest dual path joining the two sides of t_i's band,
   //    first inside t_i's Voronoi cell, then anywhere in the region.
   std::string stripNote = reserved_[i].empty() ? "none" : std::to_string(reserved_[i].size()) + " faces reserved";
-  for (bool insideCell : {true, false}) {
+  // Strip search order: inside the cell, anywhere apart from T, anywhere outside T.
+  const std::pair<bool, bool> searches[3] = {{true, false}, {false, false}, {false, true}};
+  for (const auto& [insideCell, touchT] : searches) {
     if (!reserved_[i].empty()) break;
     std::vector<int32_t> strip;
-    if (!findStrip(region, i, insideCell, strip)) continue;
+    if (!findStrip(region, i, insideCell, touchT, strip)) continue;
     if (seedHasGenusOne(i, strip)) {
       for (int32_t f : strip) isS_[f] = 1;
       sFaces.insert(sFaces.end(), strip.begin(), strip.end());
-      stripNote = std::to_string(strip.size()) + (insideCell ? " faces in cell" : " faces anywhere");
+      stripNote = std::to_string(strip.size()) +
+                  (insideCell ? " faces in cell" : touchT ? " faces touching T" : " faces anywhere");
       break;
     }
   }
@@ -796,6 +805,11 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
   MinCutResult cut;
   std::vector<int32_t> ptFaces, grow, vertices;
   for (int round = 0; round < in_.maxRounds; ++round) {
+    if (out_.stats.maxFlows - regionFlowStart_ >= in_.maxFlowsPerRegion) {
+      why = "max-flow budget of the region (" + std::to_string(in_.maxFlowsPerRegion) + ") used up";
+      cleanup();
+      return false;
+    }
     // 2. Max-flow on the window; its outer ring is sink.
     solveWindow(region, i, margin, sFaces, cut);
     if (!cut.finite) {

@@ -32,6 +32,8 @@ struct SplitInput {
   double disjointPenalty = 1e3;
   int windowMargin = 8;  // face rings around a terminal's Voronoi cell (doubled on retry)
   int maxRounds = 50;    // Algorithm 2 growth rounds per attempt
+  int maxSourcesPerMargin = 6;  // source terminals tried per window margin before giving up
+  int maxFlowsPerRegion = 150;  // max-flow budget for splitting one region (all attempts)
   // Reserve a handle strip per terminal before any cut (pairwise apart), so no
   // torus can take a handle a later terminal needs; see split.cpp.
   bool reserveHandles = true;
