@@ -273,6 +273,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     ci.labels = &r.labels;
     ci.cuts = &r.cuts;
     ci.cutsMayBeArcs = true;
+    ci.cutClosed = &r.cutClosed;
     ci.cycles = &cycles;
     r.certificate = verifyDecomposition(ci);
     for (const CertificatePart& p : r.certificate.partList)

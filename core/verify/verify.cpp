@@ -41,7 +41,8 @@ void checkCuts(const CertificateInput& in, const OracleMesh& m, const GroupTopol
                             str(static_cast<int64_t>(cuts[k].size())) + " vertices) " + what);
   };
   for (size_t k = 0; k < cuts.size(); ++k) {
-    const std::string err = loopEdges(m, comp, cuts[k], nInput, walked[k]);
+    const int declared = in.cutClosed && k < in.cutClosed->size() ? (*in.cutClosed)[k] : -1;
+    const std::string err = loopEdges(m, comp, cuts[k], nInput, walked[k], declared);
     if (!err.empty()) {
       fail(k, err);
       continue;

@@ -42,6 +42,9 @@ struct CertificateInput {
   // ending on another cut in touching mode: set cutsMayBeArcs).
   const std::vector<std::vector<int32_t>>* cuts = nullptr;
   bool cutsMayBeArcs = true;
+  // Optional, per cut: 1 closed loop, 0 open arc. Without it a cut is closed when
+  // its first vertex is repeated at the end or its end vertices are adjacent.
+  const std::vector<uint8_t>* cutClosed = nullptr;
   // Optional: the 2g tunnel + handle cycles (vertex loops), checked for GF(2) independence.
   const std::vector<std::vector<int32_t>>* cycles = nullptr;
 };

@@ -15,7 +15,7 @@ int32_t wedgeAt(const OracleMesh& m, const GroupTopology& comp, int32_t e, int32
 }  // namespace
 
 std::string loopEdges(const OracleMesh& m, const GroupTopology& comp, const std::vector<int32_t>& input,
-                      size_t numInputVertices, LoopEdges& out) {
+                      size_t numInputVertices, LoopEdges& out, int declaredClosed) {
   out = LoopEdges();
   for (size_t i = 0; i < input.size(); ++i) {
     const int32_t v = input[i];
@@ -36,7 +36,8 @@ std::string loopEdges(const OracleMesh& m, const GroupTopology& comp, const std:
              " (position " + std::to_string(i) + ") are not joined by a mesh edge";
     out.edges.push_back(e);
   }
-  if (!out.closed && n >= 3) out.closed = m.findEdge(out.welded[n - 1], out.welded[0]) >= 0;
+  if (declaredClosed >= 0) out.closed = out.closed || declaredClosed == 1;
+  else if (!out.closed && n >= 3) out.closed = m.findEdge(out.welded[n - 1], out.welded[0]) >= 0;
   if (out.closed) {
     const int32_t e = m.findEdge(out.welded[n - 1], out.welded[0]);
     if (e < 0) return "the closing vertices are not joined by a mesh edge";

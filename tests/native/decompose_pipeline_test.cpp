@@ -111,7 +111,7 @@ TEST(DecomposePipeline, LinkedRingsGiveTwoTori) { expectTori(makeLinkedRings(), 
 TEST(DecomposePipeline, TrefoilTubeIsOnePart) { expectTori(makeTrefoil(), 1); }
 TEST(DecomposePipeline, TwoByTwoGridGivesFourTori) { expectTori(makeGridPlate(2, 2, 4, 2), 4); }
 TEST(DecomposePipeline, NoisyFiveHolePlateGivesFiveTori) { expectTori(addNoise(makeHolePlate(5), 0.05), 5); }
-TEST(DecomposePipeline, GenusSixtyFourGridGivesSixtyFourTori) { expectTori(makeGridPlate(8, 8, 3, 1), 64); }
+TEST(DecomposePipeline, GenusSixtyFourGridGivesSixtyFourTori) { expectTori(makeGridPlate(8, 8, 5, 2), 64); }
 TEST(DecomposePipeline, DisjointModeStillGivesTori) {
   DecomposeOptions o;
   o.disjoint = true;
