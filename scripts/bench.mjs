@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // The benchmark of issue 5, native CLI and WASM build side by side.
 //   node scripts/bench.mjs [--runs N] [--quick] [--cases LIST] [--folder DIR] [--timeout S]
-//                          [--bin build/toricut] [--wasm-dir web/wasm] [--no-wasm] [--write-doc]
+//                          [--bin build/toricut] [--wasm-dir web/wasm] [--no-wasm] [--write-doc] [--merge]
 // (`npm run bench` = this script with its defaults.)
 //
 // The case table comes from `toricut bench --list` (one source of truth, see
@@ -16,7 +16,8 @@
 // Prints the markdown table; --write-doc also puts it into docs/benchmark.md
 // (between the bench:table markers), with the machine/load section and the
 // SVG plots docs/benchmark-tris.svg and docs/benchmark-genus.svg.
-// Results are kept in .cache/bench/latest.json.
+// Results are kept in .cache/bench/latest.json; --merge keeps the rows of cases
+// not run this time from it (so a long benchmark can be run group by group).
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
@@ -27,7 +28,7 @@ const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 
 function parseArgs(argv) {
   const o = { runs: 3, quick: false, cases: null, folder: null, timeout: 600, bin: null,
-              wasmDir: path.join(root, 'web', 'wasm'), wasm: true, writeDoc: false, meshes: null };
+              wasmDir: path.join(root, 'web', 'wasm'), wasm: true, writeDoc: false, meshes: null, merge: false };
   for (let i = 0; i < argv.length; ++i) {
     const a = argv[i];
     const next = () => {
@@ -44,6 +45,7 @@ function parseArgs(argv) {
     else if (a === '--wasm-dir') o.wasmDir = path.resolve(next());
     else if (a === '--no-wasm') o.wasm = false;
     else if (a === '--write-doc') o.writeDoc = true;
+    else if (a === '--merge') o.merge = true;
     else throw new Error(`unknown argument ${a}`);
   }
   if (!(o.runs >= 1) || !(o.timeout > 0)) throw new Error('--runs and --timeout must be positive');
@@ -63,13 +65,15 @@ async function wasmChild(file, runs, wasmDir) {
   const bytes = new Uint8Array(readFileSync(file));
   const out = { runs: [], triangles: 0, genus: 0, certified: true, error: null };
   for (let r = 0; r < runs; ++r) {
+    const cpu0 = process.cpuUsage();
     const doc = JSON.parse(core.decompose(bytes, path.basename(file), '{}', () => {}));
+    const cpu = process.cpuUsage(cpu0);
     if (!doc.ok && !doc.certificate) {
       out.error = `${doc.code}: ${doc.message}`;
       out.certified = false;
       break;
     }
-    out.runs.push(doc.timings);
+    out.runs.push({ ...doc.timings, cpu: (cpu.user + cpu.system) / 1000 });
     out.triangles = doc.input ? doc.input.triangles : 0;
     out.genus = doc.genus;
     out.certified = out.certified && Boolean(doc.certificate && doc.certificate.ok);
@@ -86,7 +90,7 @@ const median = (v) => {
   const n = s.length;
   return n % 2 ? s[(n - 1) / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
 };
-const stages = ['pre', 'cycles', 'decomp', 'verify', 'total'];
+const stages = ['pre', 'cycles', 'decomp', 'verify', 'total', 'cpu'];
 const medians = (runs) => Object.fromEntries(stages.map((k) => [k, median(runs.map((r) => r[k]))]));
 
 function run(cmd, args, timeoutMs) {
@@ -156,17 +160,20 @@ const mb = (x) => (Number.isFinite(x) ? `${Math.round(x / 1048576)}` : '');
 
 function tableRows(results) {
   const head = '| case | #tri | g | native t_pre | t_cycles | t_decomp | t_total | WASM t_pre | t_cycles | t_decomp | ' +
-               't_total | WASM/native | native RSS MB | WASM heap MB (node RSS) | certified | paper (Table 1) |';
-  const sep = '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|';
+               't_total | WASM/native wall (CPU) | CPU ms native / WASM | native RSS MB | WASM heap MB (node RSS) | certified | paper (Table 1) |';
+  const sep = '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|';
   const rows = results.map(({ c, n, w }) => {
     const cells = [c.name, (n.triangles || c.expectedTriangles || '').toLocaleString('en-US'), n.genus ?? c.expectedGenus];
     if (n.status === 'ok') cells.push(...['pre', 'cycles', 'decomp', 'total'].map((k) => ms(n.median[k])));
     else cells.push(n.status + (n.message ? ` (${n.message})` : ''), '', '', '');
+    const cpuN = n.status === 'ok' ? n.median.cpu : NaN;
     if (!w) cells.push('not run', '', '', '', '');
     else if (w.status === 'ok') {
       cells.push(...['pre', 'cycles', 'decomp', 'total'].map((k) => ms(w.median[k])));
-      cells.push(n.status === 'ok' ? `${(w.median.total / n.median.total).toFixed(2)}×` : '');
+      cells.push(n.status === 'ok' ? `${(w.median.total / n.median.total).toFixed(2)}× ` +
+                 `(${Number.isFinite(cpuN) && cpuN > 0 ? (w.median.cpu / cpuN).toFixed(2) + '×' : '?'})` : '');
     } else cells.push(w.status + (w.message ? ` (${w.message})` : ''), '', '', '', '');
+    cells.push(`${ms(cpuN)} / ${w && w.status === 'ok' ? ms(w.median.cpu) : ''}`);
     cells.push(n.peakRssKb ? String(Math.round(n.peakRssKb / 1024)) : '');
     cells.push(w && w.status === 'ok' ? `${mb(w.heapBytes)} (${Math.round(w.maxRssKb / 1024)})` : '');
     const nOk = n.status === 'ok' && n.certified;
@@ -288,11 +295,24 @@ async function main() {
     results.push({ c, n, w });
     console.log(tableRows([{ c, n, w }]).split('\n').pop());
   }
+  const latest = path.join(root, '.cache', 'bench', 'latest.json');
+  let runsInfo = [];
+  if (o.merge && existsSync(latest)) {
+    const prev = JSON.parse(readFileSync(latest, 'utf8'));
+    const fresh = new Set(results.map(({ c }) => c.name));
+    const kept = prev.results.filter(({ c }) => !fresh.has(c.name));
+    results.unshift(...kept);
+    const order = ['quick', 'table1', 'tris', 'genus', 'big', 'real', 'folder'];
+    const rank = ({ c }) => order.indexOf(c.group);
+    results.sort((a, b) => rank(a) - rank(b));  // stable: table order within a group
+    runsInfo = prev.info.history || [prev.info];
+  }
   const m = machine();
   const info = { started: started.toISOString(), finished: new Date().toISOString(), runs: o.runs, timeout: o.timeout,
                  machine: m, loadBefore, loadAfter: m.loadavg, bin: o.bin, wasmDir: o.wasmDir };
   mkdirSync(path.join(root, '.cache', 'bench'), { recursive: true });
-  writeFileSync(path.join(root, '.cache', 'bench', 'latest.json'), JSON.stringify({ info, results }, null, 1));
+  info.history = [...runsInfo.map(({ history, ...rest }) => rest), { ...info, cases: cases.map((c) => c.name) }];
+  writeFileSync(latest, JSON.stringify({ info, results }, null, 1));
   if (o.writeDoc) {
     const p = plots(results);
     if (p.tris) writeFileSync(path.join(root, 'docs', 'benchmark-tris.svg'), p.tris);
@@ -301,9 +321,10 @@ async function main() {
     let doc = existsSync(docPath) ? readFileSync(docPath, 'utf8') : '# Benchmark\n';
     doc = replaceBetween(doc, 'table', tableRows(results));
     doc = replaceBetween(doc, 'machine',
-      `- run: ${info.started} → ${info.finished}, ${o.runs} run(s) per case (median), timeout ${o.timeout} s per case\n` +
       `- machine: ${m.cpu}, ${m.memGb} GB RAM, ${m.os}, Node ${m.node}\n` +
-      `- load average (1/5/15 min, running/total, last pid) before: \`${loadBefore}\`, after: \`${m.loadavg}\``);
+      info.history.map((h) => `- run ${h.started} → ${h.finished}: ${h.runs} run(s) per case (median), timeout ` +
+        `${h.timeout} s per case; load average (1/5/15 min, running/total, last pid) before \`${h.loadBefore}\`, ` +
+        `after \`${h.loadAfter}\`; cases: ${(h.cases || []).join(', ')}`).join('\n'));
     writeFileSync(docPath, doc);
   }
   const bad = results.filter(({ n, w }) => n.status !== 'missing' &&

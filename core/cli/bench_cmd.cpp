@@ -164,6 +164,7 @@ std::vector<BenchCase> folderCases(const std::string& dir) {
 // One run's numbers, as the child reports them.
 struct RunResult {
   DecomposeTimings t;
+  double cpuMs = 0;  // user + system CPU of the whole process (all threads) during this run
   bool certified = false;
   int triangles = 0, genus = 0, refinements = 0;
   std::string error;
@@ -189,8 +190,14 @@ Status loadCase(const BenchCase& c, Mesh& mesh) {
   return generate(c.kind, p, mesh);
 }
 
+double cpuMs(int who) {
+  rusage ru{};
+  getrusage(who, &ru);
+  return (ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1e3 + (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-3;
+}
+
 // The child: load (generated in memory, or read), decompose `runs` times,
-// one line per run on `fd`: "pre cycles decomp verify total certified tris genus refinements".
+// one line per run on `fd`: "pre cycles decomp verify total certified tris genus refinements cpu".
 [[noreturn]] void childMain(const BenchCase& c, int runs, int fd) {
   FILE* out = fdopen(fd, "w");
   Mesh mesh;
@@ -202,15 +209,17 @@ Status loadCase(const BenchCase& c, Mesh& mesh) {
   }
   for (int r = 0; r < runs; ++r) {
     DecomposeResult res;
+    const double cpu0 = cpuMs(RUSAGE_SELF);
     st = decompose(mesh, DecomposeOptions{}, res);
+    const double cpu = cpuMs(RUSAGE_SELF) - cpu0;
     if (!st.ok() && st.code != Code::VerifyFailed) {
       std::fprintf(out, "error %s (%s)\n", st.message.c_str(), codeName(st.code));
       std::fclose(out);
       _exit(3);
     }
-    std::fprintf(out, "run %.3f %.3f %.3f %.3f %.3f %d %zu %d %d\n", res.timings.pre, res.timings.cycles,
+    std::fprintf(out, "run %.3f %.3f %.3f %.3f %.3f %d %zu %d %d %.3f\n", res.timings.pre, res.timings.cycles,
                  res.timings.decomp, res.timings.verify, res.timings.total, res.certificate.ok ? 1 : 0,
-                 mesh.numTriangles(), res.genus, res.refinementLevels);
+                 mesh.numTriangles(), res.genus, res.refinementLevels, cpu);
     std::fflush(out);
   }
   std::fclose(out);
@@ -277,8 +286,8 @@ CaseResult runCase(const BenchCase& c, int runs, int timeoutSeconds) {
     if (line.rfind("run ", 0) == 0) {
       RunResult r;
       int cert = 0;
-      if (std::sscanf(line.c_str() + 4, "%lf %lf %lf %lf %lf %d %d %d %d", &r.t.pre, &r.t.cycles, &r.t.decomp,
-                      &r.t.verify, &r.t.total, &cert, &r.triangles, &r.genus, &r.refinements) == 9) {
+      if (std::sscanf(line.c_str() + 4, "%lf %lf %lf %lf %lf %d %d %d %d %lf", &r.t.pre, &r.t.cycles, &r.t.decomp,
+                      &r.t.verify, &r.t.total, &cert, &r.triangles, &r.genus, &r.refinements, &r.cpuMs) == 10) {
         r.certified = cert != 0;
         result.runs.push_back(r);
       }
@@ -403,8 +412,8 @@ int runBench(int argc, char** argv) {
 
   const bool tableToStdout = jsonOut != "-";
   if (tableToStdout) {
-    std::printf("| case | #tri | g | t_pre | t_cycles | t_decomp | t_verify | t_total | peak RSS | certified | paper |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
+    std::printf("| case | #tri | g | t_pre | t_cycles | t_decomp | t_verify | t_total | CPU | peak RSS | certified | paper |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
     std::fflush(stdout);
   }
   nlohmann::json doc = {{"runs", runs}, {"timeoutSeconds", timeoutSeconds}, {"cases", nlohmann::json::array()}};
@@ -420,13 +429,18 @@ int runBench(int argc, char** argv) {
     bool certified = !r.runs.empty();
     for (const RunResult& run : r.runs) {
       runList.push_back({{"pre", run.t.pre}, {"cycles", run.t.cycles}, {"decomp", run.t.decomp},
-                         {"verify", run.t.verify}, {"total", run.t.total}, {"certified", run.certified}});
+                         {"verify", run.t.verify}, {"total", run.t.total}, {"cpu", run.cpuMs},
+                         {"certified", run.certified}});
       certified = certified && run.certified;
     }
     j["runList"] = runList;
     j["certified"] = certified;
     const DecomposeTimings m = medianTimings(r.runs);
-    j["median"] = {{"pre", m.pre}, {"cycles", m.cycles}, {"decomp", m.decomp}, {"verify", m.verify}, {"total", m.total}};
+    std::vector<double> cpus;
+    for (const RunResult& run : r.runs) cpus.push_back(run.cpuMs);
+    const double cpu = median(cpus);
+    j["median"] = {{"pre", m.pre},       {"cycles", m.cycles}, {"decomp", m.decomp},
+                   {"verify", m.verify}, {"total", m.total},   {"cpu", cpu}};
     const int tris = r.runs.empty() ? c.expectedTriangles : r.runs[0].triangles;
     const int genus = r.runs.empty() ? c.expectedGenus : r.runs[0].genus;
     j["triangles"] = tris;
@@ -436,11 +450,11 @@ int runBench(int argc, char** argv) {
     if (r.status != "missing") allCertified = allCertified && certified && r.status == "ok";
     if (tableToStdout) {
       if (r.status == "ok")
-        std::printf("| %s | %d | %d | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f MB | %s | %s |\n", c.name.c_str(), tris,
-                    genus, m.pre, m.cycles, m.decomp, m.verify, m.total, r.peakRssKb / 1024.0,
+        std::printf("| %s | %d | %d | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f MB | %s | %s |\n", c.name.c_str(),
+                    tris, genus, m.pre, m.cycles, m.decomp, m.verify, m.total, cpu, r.peakRssKb / 1024.0,
                     certified ? "yes" : "NO", c.paper.c_str());
       else
-        std::printf("| %s | %d | %d | %s | | | | | %.0f MB | no | %s |\n", c.name.c_str(), tris, genus,
+        std::printf("| %s | %d | %d | %s | | | | | | %.0f MB | no | %s |\n", c.name.c_str(), tris, genus,
                     (r.status + (r.message.empty() ? "" : ": " + r.message)).c_str(), r.peakRssKb / 1024.0,
                     c.paper.c_str());
       std::fflush(stdout);
