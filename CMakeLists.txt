@@ -94,3 +94,8 @@ else()
     add_subdirectory(tests/native)
   endif()
 endif()
+
+option(TORICUT_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; see scripts/fuzz.sh)" OFF)
+if(TORICUT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
