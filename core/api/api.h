@@ -10,8 +10,9 @@
 
 namespace toricut {
 
-// Progress: stage name ("read", "diagnose", "curvature", "cycles", "classify",
-// "geodesics", "cuts", "verify") and a fraction in [0,1] within the stage.
+// Progress: stage name ("read", "prepare", "curvature", "cycles", "classify",
+// "terminals", "geodesics", "cuts", "verify") and a fraction in [0,1] of the
+// whole job's components.
 using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
 
 // Diagnosis report (README "info JSON schema"). options: {"weldTolerance": T}.

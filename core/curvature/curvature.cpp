@@ -14,6 +14,7 @@
 // ring smoothing of the tensors (again rotating neighbour frames); 6. closed-form
 // 2x2 eigen-decomposition.
 #include "curvature/curvature.h"
+#include "mesh/portable_math.h"
 
 #include <Eigen/Dense>
 
@@ -136,7 +137,7 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     if (!faceUsable[f]) continue;
     for (int i = 0; i < 3; ++i) {
       const Vec3 x = p[(i + 1) % 3] - p[i], y = p[(i + 2) % 3] - p[i];
-      const double angle = std::atan2(norm(cross(x, y)), dot(x, y));
+      const double angle = portableAtan2(norm(cross(x, y)), dot(x, y));
       const int32_t v = mesh.corner(f, i);
       out.normal[v] = out.normal[v] + angle * faceNormal[f];
     }
@@ -286,12 +287,14 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     }
     const double mean = 0.5 * (k.ku + k.kv);
     const double half = 0.5 * (k.ku - k.kv);
-    const double radius = std::hypot(half, k.kuv);
+    const double radius = std::sqrt(half * half + k.kuv * k.kuv);
     const double k1 = mean - radius, k2 = mean + radius;
     // Eigenvector of the smaller eigenvalue: angle phi with tan(2 phi) = 2 kuv / (ku - kv)
     // gives the larger one; the smaller one is perpendicular.
-    const double phi = 0.5 * std::atan2(2.0 * k.kuv, k.ku - k.kv);
-    const double c = std::cos(phi), s = std::sin(phi);
+    // cos/sin of phi by the half-angle formulas (sqrt only: identical on every platform).
+    const double cos2 = radius > 0 ? half / radius : 1.0;
+    const double c = std::sqrt(std::max(0.0, 0.5 * (1 + cos2)));
+    const double s = (k.kuv < 0 ? -1.0 : 1.0) * std::sqrt(std::max(0.0, 0.5 * (1 - cos2)));
     const Vec3 dLarge = normalized(c * frameU[v] + s * frameV[v]);
     const Vec3 dSmall = normalized(cross(out.normal[v], dLarge));
     out.kMin[v] = k1;

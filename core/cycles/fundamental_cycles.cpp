@@ -1,6 +1,7 @@
 #include "cycles/fundamental_cycles.h"
 
 #include "cycles/tighten.h"
+#include "mesh/portable_math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +21,7 @@ double angleAt(const Curvature& k, const std::vector<Vec3>& d, int32_t v, const 
   const Vec3& n = k.normal[v];
   const Vec3 t = normalized(edgeDir - dot(edgeDir, n) * n);
   const double c = std::fabs(dot(t, d[v]));
-  return std::acos(std::min(1.0, c));
+  return portableAcos(c);
 }
 
 int32_t firstRealVertex(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex) {

@@ -76,7 +76,8 @@ bool CycleTightener::shorterPath(const Cycle& c, size_t start, int window, std::
   dist_[src] = 0;
   heap.push({0, src});
   while (!heap.empty()) {
-    const auto [d, v] = heap.top();
+    const double d = heap.top().first;  // not a structured binding: clang 14 cannot capture those
+    const int32_t v = heap.top().second;
     heap.pop();
     if (d > dist_[v] || seen_[v] == s) continue;
     seen_[v] = s;

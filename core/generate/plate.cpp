@@ -45,8 +45,14 @@ Mesh buildPlate(const CellPlate& plate, int s, int nz, double h) {
         for (int c = 0; c < s; ++c) {
           const int I = I0 + a, J = J0 + c;
           // Top: ccw seen from +z. Bottom: the same quad reversed (ccw seen from -z).
-          b.addQuad(vertex(I, J, nz), vertex(I + 1, J, nz), vertex(I + 1, J + 1, nz), vertex(I, J + 1, nz));
-          b.addQuad(vertex(I, J, 0), vertex(I, J + 1, 0), vertex(I + 1, J + 1, 0), vertex(I + 1, J, 0));
+          // Vertices are created on first use: name them in a fixed order (argument
+          // evaluation order is unspecified, and g++ and clang differ).
+          const int32_t t00 = vertex(I, J, nz), t10 = vertex(I + 1, J, nz), t11 = vertex(I + 1, J + 1, nz),
+                        t01 = vertex(I, J + 1, nz);
+          b.addQuad(t00, t10, t11, t01);
+          const int32_t b00 = vertex(I, J, 0), b01 = vertex(I, J + 1, 0), b11 = vertex(I + 1, J + 1, 0),
+                        b10 = vertex(I + 1, J, 0);
+          b.addQuad(b00, b01, b11, b10);
         }
       // Walls: walk the cell side in direction d with d x z = outward normal, so
       // quad (P_a,K), (P_a+1,K), (P_a+1,K+1), (P_a,K+1) is ccw seen from outside.
@@ -62,8 +68,11 @@ Mesh buildPlate(const CellPlate& plate, int s, int nz, double h) {
         for (int a = 0; a < s; ++a) {
           const int Ia = sd.startI + a * sd.stepI, Ja = sd.startJ + a * sd.stepJ;
           const int Ib = Ia + sd.stepI, Jb = Ja + sd.stepJ;
-          for (int K = 0; K < nz; ++K)
-            b.addQuad(vertex(Ia, Ja, K), vertex(Ib, Jb, K), vertex(Ib, Jb, K + 1), vertex(Ia, Ja, K + 1));
+          for (int K = 0; K < nz; ++K) {
+            const int32_t w0 = vertex(Ia, Ja, K), w1 = vertex(Ib, Jb, K), w2 = vertex(Ib, Jb, K + 1),
+                          w3 = vertex(Ia, Ja, K + 1);
+            b.addQuad(w0, w1, w2, w3);
+          }
         }
       }
     }
