@@ -66,6 +66,32 @@ Status checkGlb(const uint8_t* data, size_t size, size_t& length, size_t& jsonOf
   return Status::success();
 }
 
+// tinygltf converts "extras"/"extensions" with a recursive ParseJsonAsValue:
+// 100000 nested arrays overflow the stack (found by fuzzing). Real glTF nests a
+// few levels; scan the text (skipping strings) and refuse deep documents first.
+constexpr int kMaxJsonDepth = 128;
+
+Status checkJsonDepth(const char* json, size_t length) {
+  int depth = 0;
+  bool inString = false;
+  for (size_t i = 0; i < length; ++i) {
+    const char c = json[i];
+    if (inString) {
+      if (c == '\\') ++i;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        return fail(Code::ParseError, "glTF JSON nests deeper than " + std::to_string(kMaxJsonDepth) +
+                                          " levels (at byte " + std::to_string(i) + ")");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return Status::success();
+}
+
 // Without allowExternalFiles every buffer must be embedded (data: URI or the GLB
 // BIN chunk): name the first one that is not, before tinygltf tries to open it.
 Status checkNoExternalBuffers(const char* json, size_t length) {
@@ -402,6 +428,7 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   size_t length = size, jsonOffset = 0, jsonLength = size;
   if (binary)
     if (Status s = checkGlb(data, size, length, jsonOffset, jsonLength); !s.ok()) return s;
+  if (Status s = checkJsonDepth(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength); !s.ok()) return s;
   if (!options.allowExternalFiles)
     if (Status s = checkNoExternalBuffers(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength); !s.ok()) return s;
 
