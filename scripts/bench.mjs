@@ -19,7 +19,7 @@
 // Results are kept in .cache/bench/latest.json; --merge keeps the rows of cases
 // not run this time from it (so a long benchmark can be run group by group).
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -288,7 +288,8 @@ async function main() {
   for (const c of cases) {
     const n = nativeCase(o, c);
     let w = null;
-    if (o.wasm && n.status !== 'missing') {
+    if (o.wasm && n.status === 'timeout') w = { status: 'skipped (native timed out)', certified: false };
+    else if (o.wasm && n.status !== 'missing') {
       const file = meshFile(o, c);
       w = file ? wasmCase(o, file) : { status: 'missing', certified: false };
     }
@@ -322,6 +323,9 @@ async function main() {
     doc = replaceBetween(doc, 'table', tableRows(results));
     doc = replaceBetween(doc, 'machine',
       `- machine: ${m.cpu}, ${m.memGb} GB RAM, ${m.os}, Node ${m.node}\n` +
+      `- native CLI \`${path.relative(root, o.bin)}\` (built ${statSync(o.bin).mtime.toISOString()}), WASM module ` +
+      `\`${path.relative(root, o.wasmDir)}/toricut_core.wasm\`` +
+      (o.wasm ? ` (built ${statSync(path.join(o.wasmDir, 'toricut_core.wasm')).mtime.toISOString()})` : '') + '\n' +
       info.history.map((h) => `- run ${h.started} → ${h.finished}: ${h.runs} run(s) per case (median), timeout ` +
         `${h.timeout} s per case; load average (1/5/15 min, running/total, last pid) before \`${h.loadBefore}\`, ` +
         `after \`${h.loadAfter}\`; cases: ${(h.cases || []).join(', ')}`).join('\n'));
