@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The native test suite under AddressSanitizer + UBSan (issue 6): configures
+# build-asan with -DTORICUT_SANITIZE=ON (CMakeLists.txt), builds and runs ctest.
+#   scripts/sanitize.sh                 every test
+#   scripts/sanitize.sh io_ decompose_  only tests whose name matches (ctest -R, joined with |)
+# Any leak, out-of-bounds access or undefined behaviour fails the test.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${TORICUT_ASAN_BUILD:-$root/build-asan}"
+jobs="${JOBS:-2}"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTORICUT_SANITIZE=ON >/dev/null
+pattern=""
+if [ $# -gt 0 ]; then
+  pattern="$(IFS='|'; echo "$*")"
+  # build only the test executables that match
+  targets=$(cd "$root/tests/native" && ls *_test.cpp | sed 's/\.cpp$//' | grep -E "$pattern" || true)
+  [ -n "$targets" ] || { echo "no test matches '$pattern'"; exit 1; }
+  cmake --build "$build" -j"$jobs" --target $targets
+  ctest --test-dir "$build" -R "$pattern" --output-on-failure -j"$jobs"
+else
+  cmake --build "$build" -j"$jobs"
+  ctest --test-dir "$build" --output-on-failure -j"$jobs"
+fi
