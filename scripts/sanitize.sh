@@ -2,7 +2,7 @@
 # The native test suite under AddressSanitizer + UBSan (issue 6): configures
 # build-asan with -DTORICUT_SANITIZE=ON (CMakeLists.txt), builds and runs ctest.
 #   scripts/sanitize.sh                 every test
-#   scripts/sanitize.sh io_ decompose_  only tests whose name matches (ctest -R, joined with |)
+#   scripts/sanitize.sh io_ decompose_  only the test executables whose name matches (run directly)
 # Any leak, out-of-bounds access or undefined behaviour fails the test.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -19,7 +19,12 @@ if [ $# -gt 0 ]; then
   targets=$(cd "$root/tests/native" && ls *_test.cpp | sed 's/\.cpp$//' | grep -E "$pattern" || true)
   [ -n "$targets" ] || { echo "no test matches '$pattern'"; exit 1; }
   cmake --build "$build" -j"$jobs" --target $targets
-  ctest --test-dir "$build" -R "$pattern" --output-on-failure -j"$jobs"
+  status=0
+  for t in $targets; do
+    echo "== $t"
+    "$build/tests/native/$t" --gtest_brief=1 || status=1
+  done
+  exit $status
 else
   cmake --build "$build" -j"$jobs"
   ctest --test-dir "$build" --output-on-failure -j"$jobs"
