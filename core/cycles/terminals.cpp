@@ -219,9 +219,23 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
       return fail(Code::SplitFailed, "no room for terminal " + std::to_string(terminals.size() + 1) + " of " +
                                          std::to_string(genus) + " (separation " + std::to_string(kSeparation) +
                                          "): the complement of the chosen tunnels is too thin (" + why + ")");
-    // Root: the real vertex farthest (in hops) from the chosen terminals.
+    // Root: generator loops pass through the root, so put it on the hole that
+    // still lacks a terminal: the vertex farthest from the chosen loops on the
+    // best basis cycle still independent of them (a tunnel that was rejected
+    // only for touching a chosen one). The shortest loops through it are then
+    // local loops around that hole. Without one: the farthest vertex overall.
+    std::vector<int32_t> local(nv, -1);
+    for (int32_t v = 0; v < static_cast<int32_t>(comp.origin.size()); ++v)
+      if (comp.origin[v] >= 0) local[comp.origin[v]] = v;
     int32_t root = -1, best = -1;
-    for (int32_t v = 0; v < static_cast<int32_t>(comp.origin.size()); ++v) {
+    for (const Candidate& c : cands) {
+      if (!z2.independent(coords.coords(c.cycle))) continue;
+      for (int32_t v : c.cycle)
+        if (local[v] >= 0 && !virtualVertex[v] && std::min(hop[v], 1 << 20) > best)
+          best = std::min(hop[v], 1 << 20), root = local[v];
+      if (root >= 0) break;
+    }
+    for (int32_t v = 0; root < 0 && v < static_cast<int32_t>(comp.origin.size()); ++v) {
       const int32_t o = comp.origin[v];
       if (o < 0 || comp.isVirtual[v]) continue;
       const int32_t d = std::min(hop[o], 1 << 20);
