@@ -156,6 +156,7 @@ function wasmCase(o, file) {
 
 // ---- table -----------------------------------------------------------------
 const ms = (x) => (Number.isFinite(x) ? Math.round(x).toLocaleString('en-US') : '');
+const brief = (m) => (m ? ` (${m.length > 90 ? `${m.slice(0, 90)}…` : m})` : '');
 const mb = (x) => (Number.isFinite(x) ? `${Math.round(x / 1048576)}` : '');
 
 function tableRows(results) {
@@ -165,14 +166,14 @@ function tableRows(results) {
   const rows = results.map(({ c, n, w }) => {
     const cells = [c.name, (n.triangles || c.expectedTriangles || '').toLocaleString('en-US'), n.genus ?? c.expectedGenus];
     if (n.status === 'ok') cells.push(...['pre', 'cycles', 'decomp', 'total'].map((k) => ms(n.median[k])));
-    else cells.push(n.status + (n.message ? ` (${n.message})` : ''), '', '', '');
+    else cells.push(n.status + brief(n.message), '', '', '');
     const cpuN = n.status === 'ok' ? n.median.cpu : NaN;
     if (!w) cells.push('not run', '', '', '', '');
     else if (w.status === 'ok') {
       cells.push(...['pre', 'cycles', 'decomp', 'total'].map((k) => ms(w.median[k])));
       cells.push(n.status === 'ok' ? `${(w.median.total / n.median.total).toFixed(2)}× ` +
                  `(${Number.isFinite(cpuN) && cpuN > 0 ? (w.median.cpu / cpuN).toFixed(2) + '×' : '?'})` : '');
-    } else cells.push(w.status + (w.message ? ` (${w.message})` : ''), '', '', '', '');
+    } else cells.push(w.status + brief(w.message), '', '', '', '');
     cells.push(`${ms(cpuN)} / ${w && w.status === 'ok' ? ms(w.median.cpu) : ''}`);
     cells.push(n.peakRssKb ? String(Math.round(n.peakRssKb / 1024)) : '');
     cells.push(w && w.status === 'ok' ? `${mb(w.heapBytes)} (${Math.round(w.maxRssKb / 1024)})` : '');

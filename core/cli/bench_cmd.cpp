@@ -176,6 +176,7 @@ struct CaseResult {
   std::vector<RunResult> runs;
   long peakRssKb = 0;
   double wallMs = 0;
+  int triangles = 0;  // of the loaded mesh, known even when a run fails
 };
 
 Status loadCase(const BenchCase& c, Mesh& mesh) {
@@ -207,6 +208,8 @@ double cpuMs(int who) {
     std::fclose(out);
     _exit(3);
   }
+  std::fprintf(out, "mesh %zu\n", mesh.numTriangles());
+  std::fflush(out);
   for (int r = 0; r < runs; ++r) {
     DecomposeResult res;
     const double cpu0 = cpuMs(RUSAGE_SELF);
@@ -291,6 +294,8 @@ CaseResult runCase(const BenchCase& c, int runs, int timeoutSeconds) {
         r.certified = cert != 0;
         result.runs.push_back(r);
       }
+    } else if (line.rfind("mesh ", 0) == 0) {
+      result.triangles = std::atoi(line.c_str() + 5);
     } else if (line.rfind("error ", 0) == 0) {
       result.status = "error";
       result.message = line.substr(6);
@@ -441,7 +446,7 @@ int runBench(int argc, char** argv) {
     const double cpu = median(cpus);
     j["median"] = {{"pre", m.pre},       {"cycles", m.cycles}, {"decomp", m.decomp},
                    {"verify", m.verify}, {"total", m.total},   {"cpu", cpu}};
-    const int tris = r.runs.empty() ? c.expectedTriangles : r.runs[0].triangles;
+    const int tris = r.triangles ? r.triangles : c.expectedTriangles;
     const int genus = r.runs.empty() ? c.expectedGenus : r.runs[0].genus;
     j["triangles"] = tris;
     j["genus"] = genus;
