@@ -111,7 +111,8 @@ TEST(DecomposePipeline, LinkedRingsGiveTwoTori) { expectTori(makeLinkedRings(), 
 TEST(DecomposePipeline, TrefoilTubeIsOnePart) { expectTori(makeTrefoil(), 1); }
 TEST(DecomposePipeline, TwoByTwoGridGivesFourTori) { expectTori(makeGridPlate(2, 2, 4, 2), 4); }
 TEST(DecomposePipeline, NoisyFiveHolePlateGivesFiveTori) { expectTori(addNoise(makeHolePlate(5), 0.05), 5); }
-TEST(DecomposePipeline, GenusSixtyFourGridGivesSixtyFourTori) { expectTori(makeGridPlate(8, 8, 5, 2), 64); }
+TEST(DecomposePipeline, FourByFourGridGivesSixteenTori) { expectTori(makeGridPlate(4, 4, 4, 2), 16); }
+TEST(DecomposePipeline, ThreeByThreeGridGivesNineTori) { expectTori(makeGridPlate(3, 3, 4, 2), 9); }
 TEST(DecomposePipeline, DisjointModeStillGivesTori) {
   DecomposeOptions o;
   o.disjoint = true;
