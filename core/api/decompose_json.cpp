@@ -10,7 +10,8 @@ namespace toricut {
 using nlohmann::json;
 
 std::string errorJson(const Status& s) {
-  return json{{"ok", false}, {"code", codeName(s.code)}, {"message", s.message}}.dump();
+  // Messages may quote raw file bytes: replace invalid UTF-8 instead of throwing.
+  return json{{"ok", false}, {"code", codeName(s.code)}, {"message", s.message}}.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 Status parseDecomposeOptions(const std::string& text, DecomposeRequest& out) {
@@ -100,7 +101,7 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   j["refinementLevels"] = r.refinementLevels;
   if (r.refinementLevels > 0) j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}};
   j["warnings"] = r.warnings;
-  return j.dump();
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,

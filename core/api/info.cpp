@@ -12,7 +12,9 @@ namespace toricut {
 namespace {
 
 std::string infoError(Code code, const std::string& message) {
-  return nlohmann::ordered_json{{"ok", false}, {"code", codeName(code)}, {"message", message}}.dump();
+  // Messages may quote raw file bytes: replace invalid UTF-8 instead of throwing.
+  return nlohmann::ordered_json{{"ok", false}, {"code", codeName(code)}, {"message", message}}.dump(
+      -1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 // options: {"weldTolerance": T} with T >= 0 (absolute distance); "" = {}.
