@@ -86,6 +86,11 @@ else
   recap+=("SKIPPED node tests (wasm build failed)")
 fi
 
+# Benchmarks are not tests, but a tiny case keeps the bench command from rotting.
+if [ -x "$build/toricut" ] && [ -f web/wasm/toricut_core.js ]; then
+  step "bench smoke" node scripts/bench.mjs --quick
+fi
+
 if compgen -G "tests/web/*.test.mjs" >/dev/null; then
   step "web tests" runNode web tests/web
 else
