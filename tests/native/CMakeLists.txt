@@ -14,7 +14,8 @@ file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX MATCH "^[a-z]+" stage ${name})
-  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/fixtures.cpp)
+  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/fixtures.cpp
+                         ${CMAKE_CURRENT_SOURCE_DIR}/support/shapes.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE tc_${stage} tc_io tc_generate tc_topology tc_verify GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
