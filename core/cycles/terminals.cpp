@@ -93,12 +93,13 @@ struct Complement {
   bool connected = false;
 };
 
-bool buildComplement(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
-                     const std::vector<uint8_t>& blocked, Complement& out) {
+bool buildComplementOnce(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                         const std::vector<uint8_t>& blocked, Complement& out, std::vector<int32_t>& pinches) {
   const int32_t nv = static_cast<int32_t>(mesh.numVertices());
   const int32_t nf = static_cast<int32_t>(mesh.numTriangles());
   std::vector<int32_t> map(nv, -1);
   out = Complement{};
+  pinches.clear();
   for (int32_t f = 0; f < nf; ++f) {
     const int32_t* t = &mesh.triangles[3 * f];
     if (blocked[t[0]] || blocked[t[1]] || blocked[t[2]]) continue;
@@ -115,6 +116,15 @@ bool buildComplement(const Mesh& mesh, const Halfedges& he, const std::vector<ui
   }
   if (out.mesh.triangles.empty()) return false;
   if (!buildHalfedges(out.mesh, out.he).ok()) return false;
+  // A vertex with two boundary fans (removed bands touching at it) cannot be
+  // coned: report it, so the caller removes its faces too and tries again.
+  {
+    std::vector<uint8_t> outgoing(out.origin.size(), 0);
+    for (int32_t h = 0; h < out.he.numHalfedges(); ++h)
+      if (out.he.twin[h] < 0 && outgoing[tailVertex(out.mesh, h)]++ == 1)
+        pinches.push_back(out.origin[tailVertex(out.mesh, h)]);
+    if (!pinches.empty()) return false;
+  }
   // The removed bands leave 2 boundary loops per chosen cycle: cone them.
   if (!coneBoundaries(out.mesh, out.he, out.isVirtual).ok()) return false;
   out.origin.resize(out.mesh.numVertices(), -1);
@@ -140,6 +150,19 @@ bool buildComplement(const Mesh& mesh, const Halfedges& he, const std::vector<ui
   if ((2 - chi) % 2) return false;
   out.genus = (2 - chi) / 2;
   return true;
+}
+
+// The complement, with pinch vertices removed as well (at most a few rounds).
+bool buildComplement(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                     const std::vector<uint8_t>& blocked, Complement& out) {
+  std::vector<uint8_t> removed = blocked;
+  std::vector<int32_t> pinches;
+  for (int round = 0; round < 8; ++round) {
+    if (buildComplementOnce(mesh, he, virtualVertex, removed, out, pinches)) return true;
+    if (pinches.empty()) return false;
+    for (int32_t v : pinches) removed[v] = 1;
+  }
+  return false;
 }
 
 Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
