@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/read.h"
+#include "support/fixtures.h"
 
 namespace toricut {
 namespace {
@@ -234,19 +235,7 @@ TEST(IoDetectBinary, EveryPrefixOfBinarySamplesIsReadOrRefusedCleanly) {
 TEST(IoDetectBinary, RandomByteFlipsNeverCrash) {
   uint32_t state = 12345;  // fixed-seed LCG: deterministic
   for (const std::vector<uint8_t>& sample : {tetraStl("t"), tetraPly(false), tetraPly(true)}) {
-    for (int trial = 0; trial < 300; ++trial) {
-      std::vector<uint8_t> mutated = sample;
-      for (int k = 0; k < 4; ++k) {
-        state = state * 1664525u + 1013904223u;
-        mutated[(state >> 8) % mutated.size()] = uint8_t(state >> 24);
-      }
-      Mesh m;
-      ReadInfo info;
-      const Status s = readMesh(mutated.data(), mutated.size(), "x.ply", {}, m, info);
-      if (s.ok()) {
-        for (int32_t v : m.triangles) EXPECT_LT(size_t(v), m.numVertices());
-      }
-    }
+    testing::expectByteFlipsAreSafe(sample, "x.ply", 300, 4, state);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/read.h"
+#include "support/fixtures.h"
 
 namespace toricut {
 namespace {
@@ -382,19 +383,7 @@ TEST(IoGltfBadInput, EveryPrefixOfAGlbIsRefusedCleanly) {
 TEST(IoGltfBadInput, RandomByteFlipsInAGlbNeverCrash) {
   const std::vector<uint8_t> glb = oneTriangle().glb();
   uint32_t state = 777;
-  for (int trial = 0; trial < 400; ++trial) {
-    std::vector<uint8_t> mutated = glb;
-    for (int k = 0; k < 3; ++k) {
-      state = state * 1664525u + 1013904223u;
-      mutated[(state >> 8) % mutated.size()] = uint8_t(state >> 24);
-    }
-    Mesh m;
-    ReadInfo info;
-    const Status s = readMesh(mutated.data(), mutated.size(), "t.glb", {}, m, info);
-    if (s.ok()) {
-      for (int32_t v : m.triangles) EXPECT_LT(size_t(v), m.numVertices());
-    }
-  }
+  testing::expectByteFlipsAreSafe(glb, "t.glb", 400, 3, state);
 }
 
 }  // namespace

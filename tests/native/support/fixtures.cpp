@@ -1,8 +1,12 @@
 #include "support/fixtures.h"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <iterator>
 #include <sys/stat.h>
+
+#include "io/read.h"
 
 namespace toricut::testing {
 
@@ -23,6 +27,22 @@ std::string fixture(const std::string& name) { return std::string(TORICUT_FIXTUR
 std::vector<uint8_t> readBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void expectByteFlipsAreSafe(const std::vector<uint8_t>& sample, const std::string& fileName, int trials, int flips,
+                            uint32_t& state) {
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<uint8_t> mutated = sample;
+    for (int k = 0; k < flips; ++k) {
+      state = state * 1664525u + 1013904223u;
+      mutated[(state >> 8) % mutated.size()] = uint8_t(state >> 24);
+    }
+    Mesh m;
+    ReadInfo info;
+    if (readMesh(mutated.data(), mutated.size(), fileName, {}, m, info).ok()) {
+      for (int32_t v : m.triangles) EXPECT_LT(size_t(v), m.numVertices());
+    }
+  }
 }
 
 }  // namespace toricut::testing

@@ -15,6 +15,12 @@ std::string cgalMesh(const std::string& name);
 std::string fixture(const std::string& name);
 std::vector<uint8_t> readBytes(const std::string& path);
 
+// Overwrites `flips` random bytes of `sample` (fixed-seed LCG in `state`,
+// deterministic) `trials` times; each mutant must read without crashing, and
+// when it reads, every triangle index must be in range.
+void expectByteFlipsAreSafe(const std::vector<uint8_t>& sample, const std::string& fileName, int trials, int flips,
+                            uint32_t& state);
+
 }  // namespace toricut::testing
 
 // Skips the test (with the reason) when a libcgal-demo mesh is missing; on CI
