@@ -5,7 +5,6 @@
 #include <cmath>
 #include <new>
 #include <string>
-#include <unordered_map>
 
 #include "classify/linking.h"
 #include "curvature/curvature.h"
@@ -16,6 +15,7 @@
 #include "decompose/cut_pieces.h"
 #include "decompose/surface.h"
 #include "geodesics/heat.h"
+#include "mesh/subdivide.h"
 #include "topology/prepare.h"
 
 namespace toricut {
@@ -24,31 +24,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
-
-// 1->4 midpoint subdivision, positions linear (the geometry is unchanged).
-// The children of triangle t are 4t..4t+3, so labels map back to input triangles.
-Mesh refine(const Mesh& m) {
-  Mesh out;
-  out.positions = m.positions;
-  std::unordered_map<uint64_t, int32_t> mid;
-  auto midpoint = [&](int32_t a, int32_t b) {
-    const uint64_t key = (uint64_t(uint32_t(std::min(a, b))) << 32) | uint32_t(std::max(a, b));
-    auto it = mid.find(key);
-    if (it != mid.end()) return it->second;
-    const int32_t id = static_cast<int32_t>(out.positions.size() / 3);
-    const Vec3 p = 0.5 * (m.position(a) + m.position(b));
-    out.positions.insert(out.positions.end(), p.begin(), p.end());
-    mid.emplace(key, id);
-    return id;
-  };
-  out.triangles.reserve(m.triangles.size() * 4);
-  for (size_t t = 0; t < m.numTriangles(); ++t) {
-    const int32_t a = m.corner(t, 0), b = m.corner(t, 1), c = m.corner(t, 2);
-    const int32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    for (int32_t v : {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca}) out.triangles.push_back(v);
-  }
-  return out;
-}
 
 // Eq. (1) of the paper (§5.4), corrected (spec algorithm.md §6.1): a cost
 // density times length, w = (l/lbar)(1 + alpha(1 - dhat) + beta khat). The
@@ -198,11 +173,13 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
       if (s.isVirtual[edgeTail(s.mesh, s.he, e)] || s.isVirtual[edgeHead(s.mesh, s.he, e)]) in.uncuttable[e] = 1;
     in.terminals = terminals;
     in.disjoint = options.disjoint;
+    in.trace = options.trace;
     SplitResult split;
     st = splitIntoTori(in, split);
     dc.maxFlows = split.stats.maxFlows;
     dc.growthRounds = split.stats.growthRounds;
     dc.retries = split.stats.retries;
+    for (std::string& line : split.trace) r.trace.push_back("component " + std::to_string(ci) + ": " + line);
     r.timings.decomp += msSince(t0);
     if (!st.ok()) {
       outcome = {true, "component " + std::to_string(ci) + ": " + st.message};
@@ -248,14 +225,18 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       st = decomposeLevel(current, options, attempt, progress, outcome);
       if (st.ok() || !outcome.needRefine || level >= options.maxRefinements) {
         const auto warnings = r.warnings;
+        auto trace = std::move(r.trace);
+        trace.insert(trace.end(), attempt.trace.begin(), attempt.trace.end());
         r = std::move(attempt);
         r.warnings = warnings;
+        r.trace = std::move(trace);
         r.refinementLevels = level;
         break;
       }
       r.timings = attempt.timings;
+      r.trace.insert(r.trace.end(), attempt.trace.begin(), attempt.trace.end());
       r.warnings.push_back("refined the mesh 1->4 (level " + std::to_string(level + 1) + "): " + outcome.refineReason);
-      current = refine(current);
+      current = subdivide(current);
     }
     r.mesh = std::move(current);
     if (!st.ok()) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/subdivide.h"
 #include "mesh/status.h"
 
 namespace toricut {
@@ -40,8 +41,7 @@ Mesh makeDumbbell(int resolution = 32);
 // vertex (fixed seed: deterministic). Returns a copy.
 Mesh addNoise(const Mesh& mesh, double sigma, uint32_t seed = 1);
 
-// Uniform 1->4 subdivision (positions linear), for resolution control.
-Mesh subdivide(const Mesh& mesh);
+// Uniform 1->4 subdivision, for resolution control: subdivide() of mesh/subdivide.h.
 
 struct GeneratorInfo {
   std::string kind;   // "torus", "plate", "grid", "chain", "trefoil", "rings", "dumbbell"
