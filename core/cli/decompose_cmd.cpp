@@ -1,5 +1,5 @@
 // toricut decompose FILE [--json OUT] [--parts-dir DIR] [--glb OUT] [--alpha A]
-//                        [--beta B] [--disjoint] [--weld-tolerance T] [--max-iterations N]
+//                        [--beta B] [--disjoint] [--weld-tolerance T] [--max-iterations N] [--trace]
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -19,7 +19,8 @@ int usage() {
   std::fprintf(stderr,
                "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
                "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
-               "                          [--max-iterations N] [--quiet]\n");
+               "                          [--max-iterations N] [--trace] [--quiet]\n"
+               "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
   return 2;
 }
 
@@ -63,6 +64,7 @@ int runDecompose(int argc, char** argv) {
     else if (a == "--max-iterations" && value(x)) req.options.maxIterations = static_cast<int>(x);
     else if (a == "--disjoint") req.options.disjoint = true;
     else if (a == "--quiet") quiet = true;
+    else if (a == "--trace") req.options.trace = true;
     else if (a == "-h" || a == "--help") return usage(), 0;
     else if (!a.empty() && a[0] != '-' && file.empty()) file = a;
     else {
@@ -84,6 +86,7 @@ int runDecompose(int argc, char** argv) {
   }
   DecomposeResult r;
   st = decompose(mesh, req.options, r);
+  for (const std::string& line : r.trace) std::fprintf(stderr, "%s\n", line.c_str());
   if (!jsonOut.empty()) {
     const std::string doc = st.ok() || st.code == Code::VerifyFailed ? resultToJson(st, r, info, req) : errorJson(st);
     if (jsonOut == "-") {

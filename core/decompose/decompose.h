@@ -24,6 +24,7 @@ struct DecomposeOptions {
   bool disjoint = false; // cuts may not touch earlier cuts (best effort, Chambers et al.)
   int maxIterations = 6; // Algorithm 1 iterations (the paper: 5g)
   int maxRefinements = 2;
+  bool trace = false;    // fill DecomposeResult::trace with the min-cut stage's diagnostics
 };
 
 struct DecomposeTimings {
@@ -64,6 +65,7 @@ struct DecomposeResult {
   DecomposeTimings timings;
   DecomposeOptions options;
   std::vector<std::string> warnings;
+  std::vector<std::string> trace;  // when options.trace: one line per min-cut attempt and round
 };
 
 using StageProgress = std::function<void(const std::string& stage, double fraction)>;
