@@ -7,7 +7,8 @@
 # of Debian's assimp-testmodels and a few libcgal-demo .off meshes when present.
 # The growing corpus lives in build-fuzz/corpus/<harness>; crashes are written
 # to build-fuzz/crashes/<harness>/ and the script exits non-zero if any harness
-# found one.
+# found one. TORICUT_JOBS (default 2) sets the build's job count; the fuzzing
+# itself is always one process.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-30}"
@@ -20,7 +21,7 @@ clangxx="${CLANGXX:-$(command -v clang++ || command -v clang++-14)}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$clangxx" \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DBUILD_TESTING=OFF -DTORICUT_FUZZ=ON >/dev/null
-cmake --build "$build" -j2 --target $(printf 'fuzz_%s ' "${harnesses[@]}")
+cmake --build "$build" -j"${TORICUT_JOBS:-2}" --target $(printf 'fuzz_%s ' "${harnesses[@]}")
 
 assimp=/usr/share/assimp-testmodels
 [ -d "$assimp" ] || assimp="$(dpkg -L assimp-testmodels 2>/dev/null | grep -m1 -E '/models$' || true)"
