@@ -11,8 +11,12 @@ cd "$root"
 
 # chromium's recommended fonts and Mesa are listed explicitly (installed here with
 # --no-install-recommends): the browser tests render text and WebGL headless.
+# clang + libclang-rt-14-dev (libFuzzer, ASan/UBSan runtimes; only recommended
+# by clang, so named here), llvm (llvm-symbolizer for readable crash stacks) and
+# assimp-testmodels (seed inputs) are for scripts/fuzz.sh.
 packages=(cmake g++ make emscripten libeigen3-dev libboost-graph-dev libtinygltf-dev nlohmann-json3-dev
-          libgtest-dev chromium fonts-liberation libgl1-mesa-dri)
+          libgtest-dev chromium fonts-liberation libgl1-mesa-dri
+          clang libclang-rt-14-dev llvm assimp-testmodels)
 # Node.js and npm: this machine kind ships them (NodeSource build, npm bundled);
 # fall back to Debian's only when a command is missing.
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
