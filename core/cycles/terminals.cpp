@@ -1,5 +1,6 @@
 #include "cycles/terminals.h"
 
+#include "cycles/shortest_loop.h"
 #include "cycles/tighten.h"
 #include "mesh/cone.h"
 
@@ -212,11 +213,26 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
     return a.tunnel != b.tunnel ? a.tunnel : a.length < b.length;
   };
   std::stable_sort(cands.begin(), cands.end(), byPreference);
-  for (const Candidate& c : cands)
-    if (static_cast<int32_t>(terminals.size()) < genus && admissible(c, true)) {
+  // Each is straightened first (as the complement's loops below): Algorithm 1's
+  // loops follow principal directions and may wander off their hole's rim.
+  ShortestLoopFinder shortener(mesh, he, coords);
+  auto far = [&](int32_t v) { return !virtualVertex[v] && hop[v] >= kSeparation; };
+  for (const Candidate& c : cands) {
+    if (static_cast<int32_t>(terminals.size()) >= genus) break;
+    Cycle straight = shortener.shorten(c.cycle, far, z2);
+    if (straight != c.cycle && cycleLength(mesh, straight) < c.length) {
+      Candidate d = describe(mesh, he, curvature.normal, index, basisPush, std::move(straight));
+      if (d.tunnel == c.tunnel && admissible(d, true)) {
+        accept(d);
+        ++stats.fromBasis;
+        continue;
+      }
+    }
+    if (admissible(c, true)) {
       accept(c);
       ++stats.fromBasis;
     }
+  }
 
   // 2. Batches from the coned complement of the chosen ones (spec §5.3).
   const std::vector<double> wMin = directionWeights(mesh, he, curvature, curvature.dMin, 0.1);
@@ -287,6 +303,10 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
       }
       if (real) batch.push_back(std::move(c));
     }
+    // Straighten each into the shortest loop through it that keeps away from
+    // the chosen ones and still adds to their span: generator loops all pass
+    // the root, so most are detours (teardrops) around their hole.
+    for (Cycle& c : batch) c = shortener.shorten(c, far, z2);
     std::vector<double> length(batch.size());
     for (size_t i = 0; i < batch.size(); ++i) length[i] = cycleLength(mesh, batch[i]);
     std::vector<size_t> order(batch.size());
@@ -299,10 +319,17 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
     std::vector<Candidate> tunnelLike, independent;  // fallbacks: the first of each kind
     for (size_t i : order) {
       if (static_cast<int32_t>(terminals.size()) >= genus) break;
-      bool far = true;
+      bool isFar = true;
       for (int32_t v : batch[i])
-        if (hop[v] < kSeparation) far = false;
-      if (!far || !z2.independent(coords.coords(batch[i]))) continue;
+        if (hop[v] < kSeparation) isFar = false;
+      if (!isFar || !z2.independent(coords.coords(batch[i]))) {
+        // A loop accepted earlier in this batch took its place: straighten it again.
+        batch[i] = shortener.shorten(batch[i], far, z2);
+        isFar = true;
+        for (int32_t v : batch[i])
+          if (hop[v] < kSeparation) isFar = false;
+        if (!isFar || !z2.independent(coords.coords(batch[i]))) continue;
+      }
       Candidate c = describe(mesh, he, curvature.normal, index, basisPush, batch[i]);
       const bool raises = !embedded || columns.wouldRaise(c.column);
       if (c.tunnel && raises) {

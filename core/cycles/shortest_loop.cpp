@@ -1,0 +1,158 @@
+#include "cycles/shortest_loop.h"
+
+#include <algorithm>
+#include <queue>
+#include <utility>
+
+#include "cycles/fundamental_cycles.h"
+
+namespace toricut {
+
+ShortestLoopFinder::ShortestLoopFinder(const Mesh& mesh, const Halfedges& he, const HomologyCoords& coords)
+    : mesh_(mesh),
+      he_(he),
+      coords_(coords),
+      words_(static_cast<int32_t>(coords.edgeCoords(0).size())),
+      dist_(mesh.numVertices(), 0.0),
+      parentHalfedge_(mesh.numVertices(), -1),
+      settled_(mesh.numVertices(), 0),
+      mark_(mesh.numVertices(), 0),
+      potential_(mesh.numVertices() * static_cast<size_t>(words_), 0) {}
+
+Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>& allowed, const Gf2Span& span,
+                                  const Bits& target, double maxLength) {
+  if (r < 0 || r >= static_cast<int32_t>(mesh_.numVertices()) || !allowed(r)) return {};
+  const uint32_t s = ++stamp_;
+  auto length = [&](int32_t h) { return norm(mesh_.position(headVertex(mesh_, h)) - mesh_.position(tailVertex(mesh_, h))); };
+  // Dijkstra from r within the allowed region, radius maxLength / 2 (every vertex of
+  // a loop through r of length L is within L / 2 of r).
+  std::vector<int32_t> order;
+  using Item = std::pair<double, int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  auto relax = [&](int32_t v, double d, int32_t h) {
+    if (mark_[v] != s || d < dist_[v]) {
+      mark_[v] = s;
+      dist_[v] = d;
+      parentHalfedge_[v] = h;
+      queue.push({d, v});
+    }
+  };
+  relax(r, 0.0, -1);
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (settled_[v] == s || d > dist_[v]) continue;
+    if (d > 0.5 * maxLength) break;
+    settled_[v] = s;
+    order.push_back(v);
+    uint64_t* pv = &potential_[static_cast<size_t>(v) * words_];
+    const int32_t ph = parentHalfedge_[v];
+    if (ph < 0) {
+      std::fill(pv, pv + words_, 0);
+    } else {
+      const uint64_t* pu = &potential_[static_cast<size_t>(tailVertex(mesh_, ph)) * words_];
+      const Bits e = coords_.edgeCoords(he_.edge[ph]);
+      for (int32_t w = 0; w < words_; ++w) pv[w] = pu[w] ^ e[w];
+    }
+    forEachOutgoing(he_, v, [&](int32_t h) {
+      const int32_t u = headVertex(mesh_, h);
+      if (settled_[u] != s && allowed(u)) relax(u, d + length(h), h);
+    });
+  }
+  // Closing edges between settled vertices, by the length of the loop they close.
+  std::vector<std::pair<double, int32_t>> closing;
+  for (int32_t a : order)
+    forEachOutgoing(he_, a, [&](int32_t h) {
+      const int32_t b = headVertex(mesh_, h);
+      if (settled_[b] != s || a > b) return;
+      const int32_t e = he_.edge[h];
+      if ((parentHalfedge_[a] >= 0 && he_.edge[parentHalfedge_[a]] == e) ||
+          (parentHalfedge_[b] >= 0 && he_.edge[parentHalfedge_[b]] == e))
+        return;
+      const double loop = dist_[a] + length(h) + dist_[b];
+      if (loop <= maxLength) closing.emplace_back(loop, h);
+    });
+  std::sort(closing.begin(), closing.end());
+  Bits cls(words_);
+  for (const auto& [loop, h] : closing) {
+    const int32_t a = tailVertex(mesh_, h), b = headVertex(mesh_, h);
+    const Bits e = coords_.edgeCoords(he_.edge[h]);
+    bool zero = true;
+    for (int32_t w = 0; w < words_; ++w) {
+      cls[w] = potential_[static_cast<size_t>(a) * words_ + w] ^ potential_[static_cast<size_t>(b) * words_ + w] ^ e[w];
+      zero = zero && cls[w] == 0;
+      cls[w] ^= target[w];
+    }
+    if (zero || span.independent(cls)) continue;  // trivial, or not in target + span
+    // The loop a -> ... -> lca -> ... -> b, closed by the edge (b, a).
+    const uint32_t m = ++stamp_;
+    for (int32_t x = a;; x = tailVertex(mesh_, parentHalfedge_[x])) {
+      mark_[x] = m;
+      if (parentHalfedge_[x] < 0) break;
+    }
+    std::vector<int32_t> fromB;
+    int32_t lca = b;
+    while (mark_[lca] != m) {
+      fromB.push_back(lca);
+      lca = tailVertex(mesh_, parentHalfedge_[lca]);
+    }
+    Cycle c;
+    for (int32_t x = a; x != lca; x = tailVertex(mesh_, parentHalfedge_[x])) c.push_back(x);
+    c.push_back(lca);
+    for (auto it = fromB.rbegin(); it != fromB.rend(); ++it) c.push_back(*it);
+    return c;
+  }
+  return {};
+}
+
+Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::function<bool(int32_t)>& allowed, const Gf2Span& span,
+                                  int rounds) {
+  Cycle best = c;
+  double bestLength = cycleLength(mesh_, c);
+  const Bits target = coords_.coords(c);
+  bool found = false;
+  size_t at = 0;  // index in `best` where its last search's tree attached (the root side)
+  // First roots: up to four allowed vertices spread along c (c may be a detour
+  // whose allowed part is anywhere); the shortest loop through any of them wins.
+  std::vector<int32_t> allowedOnC;
+  for (int32_t v : c)
+    if (allowed(v)) allowedOnC.push_back(v);
+  const size_t tries = std::min<size_t>(4, allowedOnC.size());
+  for (size_t t = 0; t < tries; ++t) {
+    const int32_t root = allowedOnC[t * allowedOnC.size() / tries];
+    Cycle next = through(root, allowed, span, target, bestLength * (1 + 1e-9));
+    if (next.empty()) continue;
+    const double nextLength = cycleLength(mesh_, next);
+    if (found && !(nextLength < bestLength)) continue;
+    best = std::move(next);
+    bestLength = nextLength;
+    found = true;
+    // The tree root, or where the trimmed tail attached: the loop's vertex nearest the root.
+    at = 0;
+    for (size_t k = 1; k < best.size(); ++k)
+      if (dist_[best[k]] < dist_[best[at]]) at = k;
+  }
+  if (!found) return c;
+  // Re-root on the far side of the loop while it shrinks.
+  for (int round = 0; round < rounds; ++round) {
+    double walked = 0;
+    size_t k = at;
+    do {
+      const size_t n = (k + 1) % best.size();
+      walked += norm(mesh_.position(best[n]) - mesh_.position(best[k]));
+      k = n;
+    } while (walked < 0.5 * bestLength && k != at);
+    Cycle next = through(best[k], allowed, span, target, bestLength * (1 + 1e-9));
+    if (next.empty()) break;
+    const double nextLength = cycleLength(mesh_, next);
+    if (!(nextLength < bestLength * (1 - 1e-9))) break;
+    best = std::move(next);
+    bestLength = nextLength;
+    at = 0;
+    for (size_t j = 1; j < best.size(); ++j)
+      if (dist_[best[j]] < dist_[best[at]]) at = j;
+  }
+  return best;
+}
+
+}  // namespace toricut
