@@ -155,6 +155,24 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
       return st;
     }
 
+    if (options.trace) r.trace.push_back("component " + std::to_string(ci) + ": terminals: " +
+                                         std::to_string(ts.fromBasis) + " from the basis, " +
+                                         std::to_string(ts.extracted) + " from the complement in " +
+                                         std::to_string(ts.batches) + " batches");
+    if (options.trace)
+      for (size_t t = 0; t < terminals.size(); ++t) {
+        Vec3 c{0, 0, 0};
+        double length = 0;
+        for (size_t j = 0; j < terminals[t].size(); ++j) {
+          const Vec3 p = s.mesh.position(terminals[t][j]);
+          c = c + (1.0 / terminals[t].size()) * p;
+          length += norm(s.mesh.position(terminals[t][(j + 1) % terminals[t].size()]) - p);
+        }
+        r.trace.push_back("component " + std::to_string(ci) + ": terminal " + std::to_string(t) + ": " +
+                          std::to_string(terminals[t].size()) + " vertices, length " + std::to_string(length) +
+                          ", centroid (" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " +
+                          std::to_string(c[2]) + ")");
+      }
     t0 = Clock::now();
     report("geodesics", frac(0.5));
     HeatGeodesics heat;
