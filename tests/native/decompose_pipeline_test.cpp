@@ -113,6 +113,36 @@ TEST(DecomposePipeline, TwoByTwoGridGivesFourTori) { expectTori(makeGridPlate(2,
 TEST(DecomposePipeline, NoisyFiveHolePlateGivesFiveTori) { expectTori(addNoise(makeHolePlate(5), 0.05), 5); }
 TEST(DecomposePipeline, FourByFourGridGivesSixteenTori) { expectTori(makeGridPlate(4, 4, 4, 2), 16); }
 TEST(DecomposePipeline, ThreeByThreeGridGivesNineTori) { expectTori(makeGridPlate(3, 3, 4, 2), 9); }
+TEST(DecomposePipeline, EightByEightGridGivesSixtyFourTori) { expectTori(makeGridPlate(8, 8, 6, 1), 64); }
+// Coarse enough that the rim tunnels leave no room for 64 disjoint handles:
+// the pipeline must refine and still certify.
+TEST(DecomposePipeline, CoarseEightByEightGridIsRefinedAndGivesSixtyFourTori) {
+  expectTori(makeGridPlate(8, 8, 3, 1), 64);
+}
+
+// The procedural family again with 1 % vertex noise (sigma = 1 % of the mean edge).
+struct NoisyCase {
+  const char* name;
+  Mesh (*make)();
+  int genus;
+};
+class NoisyFamily : public ::testing::TestWithParam<NoisyCase> {};
+TEST_P(NoisyFamily, EveryPartHasGenusOneWithOnePercentNoise) {
+  expectTori(addNoise(GetParam().make(), 0.01, 7), GetParam().genus);
+}
+INSTANTIATE_TEST_SUITE_P(
+    Procedural, NoisyFamily,
+    ::testing::Values(NoisyCase{"torus", [] { return makeTorus(); }, 1},
+                      NoisyCase{"plate2", [] { return makeHolePlate(2); }, 2},
+                      NoisyCase{"plate5", [] { return makeHolePlate(5); }, 5},
+                      NoisyCase{"plate8", [] { return makeHolePlate(8); }, 8},
+                      NoisyCase{"chain4", [] { return makeTorusChain(4); }, 4},
+                      NoisyCase{"trefoil", [] { return makeTrefoil(); }, 1},
+                      NoisyCase{"rings", [] { return makeLinkedRings(); }, 2},
+                      NoisyCase{"dumbbell", [] { return makeDumbbell(); }, 2},
+                      NoisyCase{"grid8x8", [] { return makeGridPlate(8, 8, 6, 1); }, 64}),
+    [](const ::testing::TestParamInfo<NoisyCase>& info) { return std::string(info.param.name); });
+
 TEST(DecomposePipeline, DisjointModeStillGivesTori) {
   DecomposeOptions o;
   o.disjoint = true;
