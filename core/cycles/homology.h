@@ -21,6 +21,8 @@ class HomologyCoords {
   int32_t rank() const { return rank_; }  // 2g
   Bits coords(const Cycle& c) const;      // XOR over the loop's edges
   Bits edgeCoords(int32_t e) const;
+  const uint64_t* edgeBits(int32_t e) const { return &bits_[static_cast<size_t>(e) * words_]; }  // words() of them
+  int32_t words() const { return words_; }
 
  private:
   const Mesh& mesh_;

@@ -12,7 +12,7 @@ ShortestLoopFinder::ShortestLoopFinder(const Mesh& mesh, const Halfedges& he, co
     : mesh_(mesh),
       he_(he),
       coords_(coords),
-      words_(static_cast<int32_t>(coords.edgeCoords(0).size())),
+      words_(coords.words()),
       dist_(mesh.numVertices(), 0.0),
       parentHalfedge_(mesh.numVertices(), -1),
       settled_(mesh.numVertices(), 0),
@@ -39,7 +39,8 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
   };
   relax(r, 0.0, -1);
   while (!queue.empty()) {
-    const auto [d, v] = queue.top();
+    const double d = queue.top().first;
+    const int32_t v = queue.top().second;
     queue.pop();
     if (settled_[v] == s || d > dist_[v]) continue;
     if (d > 0.5 * maxLength) break;
@@ -51,7 +52,7 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
       std::fill(pv, pv + words_, 0);
     } else {
       const uint64_t* pu = &potential_[static_cast<size_t>(tailVertex(mesh_, ph)) * words_];
-      const Bits e = coords_.edgeCoords(he_.edge[ph]);
+      const uint64_t* e = coords_.edgeBits(he_.edge[ph]);
       for (int32_t w = 0; w < words_; ++w) pv[w] = pu[w] ^ e[w];
     }
     forEachOutgoing(he_, v, [&](int32_t h) {
@@ -76,7 +77,7 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
   Bits cls(words_);
   for (const auto& [loop, h] : closing) {
     const int32_t a = tailVertex(mesh_, h), b = headVertex(mesh_, h);
-    const Bits e = coords_.edgeCoords(he_.edge[h]);
+    const uint64_t* e = coords_.edgeBits(he_.edge[h]);
     bool zero = true;
     for (int32_t w = 0; w < words_; ++w) {
       cls[w] = potential_[static_cast<size_t>(a) * words_ + w] ^ potential_[static_cast<size_t>(b) * words_ + w] ^ e[w];
