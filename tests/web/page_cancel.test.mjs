@@ -10,7 +10,7 @@ after(async () => { if (session) await session.close(); });
 
 test('CancelDuringALargeJobKeepsThePageResponsiveAndTheNextJobSucceeds', async () => {
   const { page } = session;
-  await page.click('[data-id="grid-64"]');
+  await page.click('[data-id="grid-64-large"]');
   // Wait until the decomposition itself runs (a stage past reading).
   await page.waitForFunction(() => ['curvature', 'cycles', 'classify', 'terminals', 'geodesics', 'cuts']
     .includes(document.getElementById('stage-name').dataset.stage), null, { timeout: 120_000, polling: 50 });
@@ -31,7 +31,7 @@ test('CancelDuringALargeJobKeepsThePageResponsiveAndTheNextJobSucceeds', async (
 
 test('OpeningAnotherMeshDuringALongJobDoesNotWaitForIt', async () => {
   const { page } = session;
-  await page.click('[data-id="grid-64"]');
+  await page.click('[data-id="grid-64-large"]');
   await page.waitForFunction(() => ['curvature', 'cycles', 'classify', 'terminals', 'geodesics', 'cuts']
     .includes(document.getElementById('stage-name').dataset.stage), null, { timeout: 120_000, polling: 50 });
   const t0 = Date.now();
