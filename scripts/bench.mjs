@@ -297,7 +297,8 @@ async function main() {
     results.push({ c, n, w });
     console.log(tableRows([{ c, n, w }]).split('\n').pop());
   }
-  const latest = path.join(root, '.cache', 'bench', 'latest.json');
+  // The CI smoke run (--quick) keeps its own file, so it never replaces a full run's results.
+  const latest = path.join(root, '.cache', 'bench', o.quick ? 'quick.json' : 'latest.json');
   let runsInfo = [];
   if (o.merge && existsSync(latest)) {
     const prev = JSON.parse(readFileSync(latest, 'utf8'));
