@@ -125,6 +125,9 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::function<bool(int32
     if (next.empty()) continue;
     const double nextLength = cycleLength(mesh_, next);
     if (found && !(nextLength < bestLength)) continue;
+    // No shorter loop through this vertex of c: c is already locally shortest
+    // (a clean rim, the common case); the other first roots are skipped.
+    const bool unchanged = !found && !(nextLength < bestLength * (1 - 1e-9));
     best = std::move(next);
     bestLength = nextLength;
     found = true;
@@ -132,6 +135,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::function<bool(int32
     at = 0;
     for (size_t k = 1; k < best.size(); ++k)
       if (dist_[best[k]] < dist_[best[at]]) at = k;
+    if (unchanged) break;
   }
   if (!found) return c;
   // Re-root on the far side of the loop while it shrinks.
