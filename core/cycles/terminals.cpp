@@ -172,6 +172,7 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
                           TerminalStats& stats) {
   terminals.clear();
   stats = TerminalStats{};
+  stats.separation = kSeparation;
   const int32_t nv = static_cast<int32_t>(mesh.numVertices());
 
   // Linking numbers are meaningful only if the classification's identities hold.

@@ -21,6 +21,7 @@ struct TerminalStats {
   int extracted = 0;    // found in the complement of the chosen ones
   int batches = 0;
   int pureTunnels = 0;
+  int separation = 0;   // hops kept between terminal loops (3, or 2 on coarse meshes)
 };
 
 // Fails (SplitFailed) when no admissible candidate exists: the mesh is too

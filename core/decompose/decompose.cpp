@@ -158,7 +158,8 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     if (options.trace) r.trace.push_back("component " + std::to_string(ci) + ": terminals: " +
                                          std::to_string(ts.fromBasis) + " from the basis, " +
                                          std::to_string(ts.extracted) + " from the complement in " +
-                                         std::to_string(ts.batches) + " batches");
+                                         std::to_string(ts.batches) + " batches, separation " +
+                                         std::to_string(ts.separation) + " hops");
     if (options.trace)
       for (size_t t = 0; t < terminals.size(); ++t) {
         Vec3 c{0, 0, 0};
