@@ -41,7 +41,9 @@ def main():
         if doc.get("ok"):
             cert = doc["certificate"]["ok"]
             note = "; ".join(doc.get("warnings", []))
-            print("| %s | %d | %d | %d | %s | %.0f | %s |" % (label, len(doc["labels"]), doc["genus"], doc["numParts"],
+            # Labels refer to the refined mesh when the input had to be subdivided: count input triangles.
+            triangles = len(doc["labels"]) // (4 ** doc.get("refinementLevels", 0))
+            print("| %s | %d | %d | %d | %s | %.0f | %s |" % (label, triangles, doc["genus"], doc["numParts"],
                                                            "yes" if cert else "NO", doc["timings"]["total"], note))
             bad += 0 if cert else 1
         else:
