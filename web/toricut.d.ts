@@ -106,6 +106,8 @@ export interface Certificate {
   parts: number;
   cutsClosed: boolean;
   cyclesIndependent: boolean;
+  /** O-7e: one terminal loop inside each part, pairwise vertex-disjoint, GF(2)-independent. */
+  terminalsOk: boolean;
   cycleRank: number;
   failures: string[];
   partList: { label: number; component: number; faces: number; euler: number; boundaryLoops: number; genus: number; connected: boolean }[];

@@ -91,6 +91,7 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                       {"boundaryLoops", p.boundaryLoops}, {"genus", p.genus}, {"connected", p.connected}});
   j["certificate"] = {{"ok", c.ok}, {"inputGenus", c.inputGenus}, {"parts", c.parts}, {"cutsClosed", c.cutsClosed},
                       {"cyclesIndependent", c.cyclesIndependent}, {"cycleRank", c.cycleRank},
+                      {"terminalsOk", c.terminalsOk},
                       {"failures", c.failures}, {"partList", std::move(cparts)}};
   j["timings"] = {{"pre", r.timings.pre}, {"cycles", r.timings.cycles}, {"decomp", r.timings.decomp},
                   {"verify", r.timings.verify}, {"total", r.timings.total}};

@@ -137,6 +137,11 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     report("classify", frac(0.3));
     dc.firstLabel = nextLabel;
     if (info.genus == 1) {
+      // The whole component is the torus; its terminal is Algorithm 1's tunnel
+      // (or its first loop when neither is a pure tunnel).
+      size_t t = 0;
+      while (t + 1 < fc.cycles.size() && fc.kinds[t] != CycleKind::Tunnel) ++t;
+      if (!fc.cycles.empty()) r.terminals.push_back(toWelded(s, fc.cycles[t]));
       for (int32_t f = 0; f < s.realFaces; ++f) r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel;
       nextLabel += 1;
       r.timings.cycles += msSince(t0);
@@ -275,6 +280,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     ci.cutsMayBeArcs = true;
     ci.cutClosed = &r.cutClosed;
     ci.cycles = &cycles;
+    ci.terminals = &r.terminals;
     r.certificate = verifyDecomposition(ci);
     for (const CertificatePart& p : r.certificate.partList)
       r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});

@@ -143,6 +143,63 @@ void checkCycles(const CertificateInput& in, const OracleMesh& m, const GroupTop
                            static_cast<int64_t>(cycles.size()) == 2 * static_cast<int64_t>(cert.inputGenus);
 }
 
+// O-7e (algorithm.md §7.7e): each terminal is a closed edge loop lying inside
+// one part (both faces of each of its edges carry that part's label), the
+// parts of different terminals differ and every part has one, the loops share
+// no vertex, and they are independent in H1(M; Z2).
+void checkTerminals(const CertificateInput& in, const OracleMesh& m, const GroupTopology& comp,
+                    const std::vector<int32_t>& faceLabel, Certificate& cert) {
+  const auto& terminals = *in.terminals;
+  cert.terminalsOk = false;
+  const size_t before = cert.failures.size();
+  std::vector<std::vector<int32_t>> loops;
+  std::map<int32_t, int64_t> partOfTerminal;  // label -> terminal
+  std::vector<int64_t> vertexOwner(m.numVertices, -1);
+  for (size_t k = 0; k < terminals.size(); ++k) {
+    const std::string which = "O-7e terminals: terminal " + str(static_cast<int64_t>(k));
+    LoopEdges w;
+    std::string err = loopEdges(m, comp, terminals[k], in.mesh->numVertices(), w);
+    if (err.empty() && !w.closed) err = "is not closed";
+    if (err.empty() && w.welded.size() < 3) err = "has fewer than 3 vertices";
+    if (!err.empty()) {
+      cert.failures.push_back(which + " " + err);
+      continue;
+    }
+    int32_t label = -3;
+    for (int32_t e : w.edges) {
+      const int32_t h = m.edgeHalfedge[e], t = m.twin[h];
+      for (int32_t l : {faceLabel[h / 3], t >= 0 ? faceLabel[t / 3] : faceLabel[h / 3]}) {
+        if (label == -3) label = l;
+        else if (label != l) label = -4;
+      }
+    }
+    if (label < 0) {
+      cert.failures.push_back(which + " does not lie inside one part (it runs along a cut or a genus-0 component)");
+      continue;
+    }
+    const auto ins = partOfTerminal.emplace(label, static_cast<int64_t>(k));
+    if (!ins.second)
+      cert.failures.push_back(which + " lies in part " + str(label) + " with terminal " + str(ins.first->second));
+    for (int32_t v : w.welded) {
+      if (vertexOwner[v] >= 0 && vertexOwner[v] != static_cast<int64_t>(k))
+        cert.failures.push_back(which + " shares welded vertex " + str(v) + " with terminal " + str(vertexOwner[v]));
+      vertexOwner[v] = static_cast<int64_t>(k);
+    }
+    loops.push_back(w.edges);
+  }
+  if (static_cast<int64_t>(partOfTerminal.size()) != cert.parts)
+    cert.failures.push_back("O-7e terminals: " + str(static_cast<int64_t>(partOfTerminal.size())) +
+                            " parts hold a terminal, of " + str(cert.parts));
+  if (comp.surface && !loops.empty()) {
+    const Z2Coordinates z = z2Coordinates(m, comp, loops);
+    const int32_t rank = rankGF2(z.coords);
+    if (rank != static_cast<int32_t>(terminals.size()))
+      cert.failures.push_back("O-7e terminals: GF(2) rank " + str(rank) + " of " +
+                              str(static_cast<int64_t>(terminals.size())) + " terminals: dependent");
+  }
+  cert.terminalsOk = cert.failures.size() == before;
+}
+
 Certificate verifyImpl(const CertificateInput& in) {
   Certificate cert;
   if (!in.mesh || !in.labels) {
@@ -297,6 +354,7 @@ Certificate verifyImpl(const CertificateInput& in) {
 
   if (in.cuts) checkCuts(in, m, comp, faceLabel, cert);
   if (in.cycles) checkCycles(in, m, comp, cert);
+  if (in.terminals) checkTerminals(in, m, comp, faceLabel, cert);
   cert.ok = cert.failures.empty();
   return cert;
 }

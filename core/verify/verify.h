@@ -30,6 +30,9 @@ struct Certificate {
   bool cutsClosed = true;   // every reported cut is a closed loop of mesh edges
   bool cyclesIndependent = true;  // the 2g reported cycles have GF(2) rank 2g (true if none given)
   int32_t cycleRank = 0;
+  // O-7e, when terminals are given: one terminal loop inside each part (no
+  // terminal on a cut, no two in one part), pairwise vertex-disjoint, GF(2)-independent.
+  bool terminalsOk = true;
   std::vector<std::string> failures;  // each names the check, the part/cycle and the measured values
 };
 
@@ -47,6 +50,8 @@ struct CertificateInput {
   const std::vector<uint8_t>* cutClosed = nullptr;
   // Optional: the 2g tunnel + handle cycles (vertex loops), checked for GF(2) independence.
   const std::vector<std::vector<int32_t>>* cycles = nullptr;
+  // Optional: the g terminal loops the parts were cut around (O-7e).
+  const std::vector<std::vector<int32_t>>* terminals = nullptr;
 };
 
 // Never throws; malformed claims (wrong label count, bad vertex ids) are failures.

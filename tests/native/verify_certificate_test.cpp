@@ -210,6 +210,44 @@ TEST(Certificate, AcceptsTheTwoHolePlateSplitInTheMiddleOfTheBar) {
   EXPECT_TRUE(c.cutsClosed);
 }
 
+// O-7e: the hole rims as terminals, one inside each half of the two-hole plate.
+Certificate checkTerminals(const Mesh& m, const std::vector<int32_t>& labels, const Loops& terminals) {
+  CertificateInput in;
+  in.mesh = &m;
+  in.labels = &labels;
+  in.terminals = &terminals;
+  return verifyDecomposition(in);
+}
+
+TEST(Certificate, AcceptsOneTerminalRimInsideEachPart) {
+  const Mesh m = makeHolePlate(2);
+  const auto labels = labelBy(m, [](const Vec3& p) { return p[0] < 0 ? 0 : 1; });
+  const Loops cycles = plateCycles(m, false);
+  const Certificate c = checkTerminals(m, labels, {cycles[0], cycles[1]});
+  EXPECT_TRUE(c.ok) << allFailures(c);
+  EXPECT_TRUE(c.terminalsOk);
+}
+
+TEST(Certificate, RejectsTwoTerminalsInOnePart) {
+  const Mesh m = makeHolePlate(2);
+  // Cut at x = 1.75, right of the second hole: both rims lie in part 0.
+  const auto labels = labelBy(m, [](const Vec3& p) { return p[0] < 1.75 ? 0 : 1; });
+  const Loops cycles = plateCycles(m, false);
+  const Certificate c = checkTerminals(m, labels, {cycles[0], cycles[1]});
+  EXPECT_FALSE(c.terminalsOk);
+  EXPECT_TRUE(hasFailure(c, "O-7e terminals: terminal 1 lies in part 0 with terminal 0")) << allFailures(c);
+}
+
+TEST(Certificate, RejectsATerminalThatRunsAlongACut) {
+  const Mesh m = makeHolePlate(2);
+  // Cut through the first hole's rim (x = -1): that terminal has faces of both parts.
+  const auto labels = labelBy(m, [](const Vec3& p) { return p[0] < -1.0 ? 0 : 1; });
+  const Loops cycles = plateCycles(m, false);
+  const Certificate c = checkTerminals(m, labels, {cycles[0], cycles[1]});
+  EXPECT_FALSE(c.terminalsOk);
+  EXPECT_TRUE(hasFailure(c, "terminal 0 does not lie inside one part")) << allFailures(c);
+}
+
 TEST(Certificate, AcceptsAChainOfThreeToriSplitOnTheTubes) {
   const Mesh m = makeTorusChain(3);
   const auto labels = labelBy(m, [](const Vec3& p) { return p[0] < -3 ? 0 : p[0] > 3 ? 2 : 1; });
