@@ -2,9 +2,9 @@
 // JSON shapes: docs/info-schema.md and README "decompose JSON schema".
 
 export interface ToricutOptions {
-  /** Weight of the principal-curvature direction term in the cut capacities (default 1). */
+  /** Eq. (1): weight of the distance-to-tunnels term (cuts pushed midway between tunnels; default 1). */
   alpha?: number;
-  /** Weight of the geodesic-distance term in the cut capacities (default 0.5). */
+  /** Eq. (1): weight of the minimum-curvature term (cuts along concave creases; default 0.5). */
   beta?: number;
   /** Cut loops never share a vertex (default false: touching cuts allowed). */
   disjoint?: boolean;
@@ -12,9 +12,11 @@ export interface ToricutOptions {
   weldTolerance?: number;
   /** Algorithm 1 iteration cap (core default when absent). */
   maxIterations?: number;
+  /** 1->4 subdivisions allowed when the mesh is too coarse to cut, 0..4 (core default 2 when absent). */
+  maxRefinements?: number;
 }
 
-export declare const defaultOptions: Readonly<Required<Omit<ToricutOptions, 'maxIterations'>>>;
+export declare const defaultOptions: Readonly<Required<Omit<ToricutOptions, 'maxIterations' | 'maxRefinements'>>>;
 
 /** Stable error code names (core/mesh/status.h), plus the API's own. */
 export type ErrorCode =

@@ -25,6 +25,7 @@ Status parseDecomposeOptions(const std::string& text, DecomposeRequest& out) {
     else if (key == "beta" && number) out.options.beta = value.get<double>();
     else if (key == "weldTolerance" && number) out.weldTolerance = value.get<double>();
     else if (key == "maxIterations" && value.is_number_integer()) out.options.maxIterations = value.get<int>();
+    else if (key == "maxRefinements" && value.is_number_integer()) out.options.maxRefinements = value.get<int>();
     else if (key == "disjoint" && value.is_boolean()) out.options.disjoint = value.get<bool>();
     else return fail(Code::InvalidArgument, "unknown option or wrong type: \"" + key + "\"");
   }
@@ -32,6 +33,8 @@ Status parseDecomposeOptions(const std::string& text, DecomposeRequest& out) {
     return fail(Code::InvalidArgument, "alpha, beta and weldTolerance must be >= 0");
   if (out.options.maxIterations < 1 || out.options.maxIterations > 10000)
     return fail(Code::InvalidArgument, "maxIterations must be in 1..10000");
+  if (out.options.maxRefinements < 0 || out.options.maxRefinements > 4)
+    return fail(Code::InvalidArgument, "maxRefinements must be in 0..4");
   return Status::success();
 }
 
@@ -97,7 +100,8 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                   {"verify", r.timings.verify}, {"total", r.timings.total}};
   j["options"] = {{"alpha", request.options.alpha}, {"beta", request.options.beta},
                   {"disjoint", request.options.disjoint}, {"weldTolerance", request.weldTolerance},
-                  {"maxIterations", request.options.maxIterations}};
+                  {"maxIterations", request.options.maxIterations},
+                  {"maxRefinements", request.options.maxRefinements}};
   j["refined"] = r.refinementLevels > 0;
   j["refinementLevels"] = r.refinementLevels;
   if (r.refinementLevels > 0) j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}};

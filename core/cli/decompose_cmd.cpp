@@ -19,7 +19,8 @@ int usage() {
   std::fprintf(stderr,
                "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
                "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
-               "                          [--max-iterations N] [--trace] [--quiet]\n"
+               "                          [--max-iterations N] [--max-refinements N] [--trace] [--quiet]\n"
+               "  --max-refinements N  1->4 subdivisions allowed when the mesh is too coarse to cut (0..4, default 2)\n"
                "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
   return 2;
 }
@@ -62,6 +63,8 @@ int runDecompose(int argc, char** argv) {
     else if (a == "--beta" && value(x)) req.options.beta = x;
     else if (a == "--weld-tolerance" && value(x)) req.weldTolerance = x;
     else if (a == "--max-iterations" && value(x)) req.options.maxIterations = static_cast<int>(x);
+    else if (a == "--max-refinements" && value(x) && x >= 0 && x <= 4 && x == static_cast<int>(x))
+      req.options.maxRefinements = static_cast<int>(x);
     else if (a == "--disjoint") req.options.disjoint = true;
     else if (a == "--quiet") quiet = true;
     else if (a == "--trace") req.options.trace = true;

@@ -120,6 +120,15 @@ TEST(DecomposePipeline, CoarseEightByEightGridIsRefinedAndGivesSixtyFourTori) {
   expectTori(makeGridPlate(8, 8, 3, 1), 64);
 }
 
+TEST(DecomposePipeline, WithoutRefinementTheCoarseGridIsReportedAsTooCoarse) {
+  DecomposeOptions o;
+  o.maxRefinements = 0;
+  DecomposeResult r;
+  const Status s = decompose(makeGridPlate(8, 8, 3, 1), o, r);
+  EXPECT_EQ(s.code, Code::SplitFailed) << s.message;
+  EXPECT_EQ(r.refinementLevels, 0);
+}
+
 // The procedural family again with 1 % vertex noise (sigma = 1 % of the mean edge).
 struct NoisyCase {
   const char* name;
