@@ -224,8 +224,10 @@ Status viewRange(const tinygltf::Model& model, int viewIndex, const std::string&
 }
 
 // Reads an accessor as doubles, `components` per element, dense then sparse.
+// maxZeroFilled bounds an accessor without a bufferView, the only one whose
+// count no byte of the input backs.
 Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expectedType, const std::string& what,
-                    std::vector<double>& out, size_t& count) {
+                    size_t maxZeroFilled, std::vector<double>& out, size_t& count) {
   if (accessorIndex < 0 || size_t(accessorIndex) >= model.accessors.size())
     return fail(Code::BadHeader, what + " refers to accessor " + std::to_string(accessorIndex) + ", which does not exist");
   const tinygltf::Accessor& accessor = model.accessors[size_t(accessorIndex)];
@@ -238,9 +240,12 @@ Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expecte
   const size_t elementSize = csize * components;
   count = accessor.count;
   if (accessor.bufferView < 0) {
-    // No buffer view: all zeros (then usually sparse). The count is unbounded by
-    // any data, so it must pass the triangle limit check of the caller first.
-    if (count > (size_t(1) << 31)) return fail(Code::TooLarge, name + " has " + std::to_string(count) + " elements");
+    // No buffer view: all zeros (then usually sparse). No data bounds the count,
+    // so it is checked against the triangle limit here, before allocating (a
+    // 200-byte file claiming 2^31 zero positions asked for 48 GiB).
+    if (count > maxZeroFilled)
+      return fail(Code::TooLarge, name + " has no bufferView and " + std::to_string(count) +
+                                      " elements, over the " + std::to_string(maxZeroFilled) + " allowed by maxTriangles");
     out.assign(count * components, 0.0);
   } else {
     const uint8_t* begin;
@@ -337,7 +342,10 @@ struct Collector {
       }
       std::vector<double> xyz;
       size_t numPositions = 0;
-      if (Status s = readAccessor(model, position->second, TINYGLTF_TYPE_VEC3, what + " POSITION", xyz, numPositions); !s.ok())
+      // At most 3 vertices per triangle (and int32 indices) for a mesh within the limits.
+      const size_t maxZeroFilled = std::min(size_t(std::numeric_limits<int32_t>::max()),
+                                            3 * std::min(options.maxTriangles, size_t(1) << 40) + 2);
+      if (Status s = readAccessor(model, position->second, TINYGLTF_TYPE_VEC3, what + " POSITION", maxZeroFilled, xyz, numPositions); !s.ok())
         return s;
       std::vector<double> indexValues;
       size_t numIndices = numPositions;
@@ -348,7 +356,7 @@ struct Collector {
               ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             return fail(Code::BadHeader, what + " indices must be unsigned byte, short or int");
         }
-        if (Status s = readAccessor(model, primitive.indices, TINYGLTF_TYPE_SCALAR, what + " indices", indexValues, numIndices); !s.ok())
+        if (Status s = readAccessor(model, primitive.indices, TINYGLTF_TYPE_SCALAR, what + " indices", maxZeroFilled, indexValues, numIndices); !s.ok())
           return s;
       }
       const size_t newTriangles = mode == TINYGLTF_MODE_TRIANGLES ? numIndices / 3 : (numIndices >= 3 ? numIndices - 2 : 0);

@@ -119,6 +119,29 @@ put("gltf_missing_accessor.gltf", json.dumps(gltf_doc(tetra_v, tetra_idx, extra=
 def node_cycle(doc):
     doc["nodes"] = [{"children": [1]}, {"children": [0], "mesh": 0}]
 put("gltf_node_cycle.gltf", json.dumps(gltf_doc(tetra_v, tetra_idx, extra=node_cycle)[0]), "read", "bad_header")
+# An accessor without a bufferView is zeros (then sparse): no byte backs its count, which
+# is checked against maxTriangles before allocating (2^31 positions asked for 48 GiB).
+def zero_filled(accessor):
+    def edit(doc):
+        del doc["accessors"][accessor]["bufferView"]
+        doc["accessors"][accessor]["count"] = 2**31
+    return edit
+put("gltf_zero_filled_positions_2pow31.gltf", json.dumps(gltf_doc(tetra_v, tetra_idx, extra=zero_filled(0))[0]),
+    "read", "too_large")
+put("gltf_zero_filled_indices_2pow31.gltf", json.dumps(gltf_doc(tetra_v, tetra_idx, extra=zero_filled(1))[0]),
+    "read", "parse_error")  # tinygltf itself refuses indices without a bufferView
+# ... and a small one whose sparse values give every vertex: still read.
+def sparse_positions(doc):
+    blob = struct.pack("<12f", *[c for p in tetra_v for c in p]) + struct.pack("<12I", *tetra_idx) + \
+        struct.pack("<4I", 0, 1, 2, 3)
+    doc["buffers"][0] = {"byteLength": len(blob),
+                         "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}
+    doc["bufferViews"].append({"buffer": 0, "byteOffset": 96, "byteLength": 16})
+    del doc["accessors"][0]["bufferView"]
+    doc["accessors"][0]["sparse"] = {"count": 4, "indices": {"bufferView": 2, "componentType": 5125},
+                                     "values": {"bufferView": 0}}
+put("gltf_sparse_positions_without_buffer_view.gltf", json.dumps(gltf_doc(tetra_v, tetra_idx, extra=sparse_positions)[0]),
+    "prepare", "ok components=1 genus=0 boundaries=0")
 # 100000 nested arrays in "extras": crashed tinygltf (recursive) before the depth limit; now refused.
 nested = json.dumps(good_doc)
 nested = nested[:-1] + ', "extras": ' + "[" * 100000 + "]" * 100000 + "}"
