@@ -4,10 +4,12 @@
 #   scripts/sanitize.sh                 every test
 #   scripts/sanitize.sh io_ decompose_  only the test executables whose name matches (run directly)
 # Any leak, out-of-bounds access or undefined behaviour fails the test.
+# TORICUT_JOBS (or JOBS; default 2) sets the build and ctest job count;
+# TORICUT_ASAN_EXCLUDE, a ctest -E regex, leaves tests out of the full run.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${TORICUT_ASAN_BUILD:-$root/build-asan}"
-jobs="${JOBS:-2}"
+jobs="${TORICUT_JOBS:-${JOBS:-2}}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
@@ -27,5 +29,7 @@ if [ $# -gt 0 ]; then
   exit $status
 else
   cmake --build "$build" -j"$jobs"
-  ctest --test-dir "$build" --output-on-failure -j"$jobs"
+  exclude=()
+  [ -z "${TORICUT_ASAN_EXCLUDE:-}" ] || exclude=(-E "$TORICUT_ASAN_EXCLUDE")
+  ctest --test-dir "$build" --output-on-failure -j"$jobs" "${exclude[@]}"
 fi

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test:
 #   setup -> native build (build/) -> ctest -> WASM build (build-wasm/, copied to web/wasm/)
-#   -> node --test tests/node -> node --test tests/web (when it holds *.test.mjs)
+#   -> node --test tests/node -> bench smoke -> node --test tests/web (when it holds *.test.mjs)
+#   -> fuzz smoke (scripts/fuzz.sh 30: each libFuzzer harness 30 s, build-fuzz/)
+#   -> sanitizers (scripts/sanitize.sh: ctest under ASan + UBSan, build-asan/)
 # Every step runs even after an earlier one failed (the native tests of every
 # target that built; not the Node tests of a failed WASM build, which would test
 # a stale module); the exit code is non-zero if anything failed.
@@ -12,6 +14,8 @@ cd "$root"
 build=${TORICUT_BUILD_DIR:-build}
 export TORICUT_BUILD_DIR=$build
 jobs=${TORICUT_JOBS:-$(nproc)}
+# ctest -E regex of tests left out of the sanitizer run (TORICUT_ASAN_EXCLUDE overrides, "" runs all).
+asanExclude=""
 runSetup=1
 for arg in "$@"; do
   case "$arg" in
@@ -40,17 +44,22 @@ step() {
   return $rc
 }
 
-runCtest() {
-  ctest --test-dir "$build" --output-on-failure -j"$jobs" 2>&1 | tee "$logs/ctest.log"
-  local rc=${PIPESTATUS[0]}
+# countCtest LOG: adds the counts of ctest's "N% tests passed" line in LOG to the totals.
+countCtest() {
   local line
-  line=$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$logs/ctest.log" | tail -1)
+  line=$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$1" | tail -1)
   if [ -n "$line" ]; then
     local failedN total
     failedN=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<<"$line")
     total=$(sed -E 's/.* failed out of ([0-9]+).*/\1/' <<<"$line")
     passed=$((passed + total - failedN)); failedTests=$((failedTests + failedN))
   fi
+}
+
+runCtest() {
+  ctest --test-dir "$build" --output-on-failure -j"$jobs" 2>&1 | tee "$logs/ctest.log"
+  local rc=${PIPESTATUS[0]}
+  countCtest "$logs/ctest.log"
   return $rc
 }
 
@@ -97,10 +106,29 @@ else
   recap+=("none    web tests (no tests/web/*.test.mjs yet)")
 fi
 
+# Robustness (issue 6, docs/robustness.md): every libFuzzer harness for 30 s
+# (clang, build-fuzz/; TORICUT_FUZZ_SECONDS overrides), then the native tests
+# under ASan + UBSan (build-asan/; their counts are added to the totals).
+runFuzzSmoke() {
+  TORICUT_JOBS=$jobs bash scripts/fuzz.sh "${TORICUT_FUZZ_SECONDS:-30}" 2>&1 | tee "$logs/fuzz.log"
+  return "${PIPESTATUS[0]}"
+}
+runSanitizers() {
+  TORICUT_JOBS=$jobs TORICUT_ASAN_EXCLUDE=${TORICUT_ASAN_EXCLUDE-$asanExclude} bash scripts/sanitize.sh 2>&1 |
+    tee "$logs/asan.log"
+  local rc=${PIPESTATUS[0]}
+  countCtest "$logs/asan.log"
+  return $rc
+}
+step "fuzz smoke" runFuzzSmoke
+step "sanitizers" runSanitizers
+
 echo
 echo "==== summary ($((SECONDS - start))s)"
 for line in "${recap[@]}"; do echo "  $line"; done
 [ -f "$logs/ctest.log" ] && grep -E '^[0-9]+% tests passed' "$logs/ctest.log" | sed 's/^/  ctest: /'
+[ -f "$logs/asan.log" ] && grep -E '^[0-9]+% tests passed' "$logs/asan.log" | sed 's/^/  sanitizers ctest: /'
+[ -f "$logs/fuzz.log" ] && echo "  fuzz smoke: $(grep -cE '^== fuzz_' "$logs/fuzz.log") harnesses, $(awk '/^stat::number_of_executed_units/ {n += $2} END {print n + 0}' "$logs/fuzz.log") executions"
 for label in node web; do
   if [ -f "$logs/$label.log" ]; then
     echo "  node --test tests/$label: $(grep -E '^# (tests|pass|fail|skipped) ' "$logs/$label.log" | tr '\n' ' ')"
