@@ -112,6 +112,9 @@ export async function coloursInCanvas(page, colours, minShare = 0.003) {
       const n = parseInt(hex.slice(1), 16);
       return { hex, h: hue((n >> 16) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255), count: 0 };
     });
+    // The viewer renders on the next animation frame after a change; draw now so
+    // the pixels read here are those of the current state (no race with rAF).
+    window.toricutPage?.state?.viewer?.renderNow?.();
     const canvas = document.querySelector('#viewport canvas');
     const bitmap = await createImageBitmap(canvas);
     const c = new OffscreenCanvas(bitmap.width, bitmap.height);
