@@ -304,9 +304,9 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
       }
       if (real) batch.push_back(std::move(c));
     }
-    // Straighten each into the shortest loop through it that keeps away from
-    // the chosen ones and still adds to their span: generator loops all pass
-    // the root, so most are detours (teardrops) around their hole.
+    // Straighten each into the shortest loop homologous to it up to the chosen
+    // ones that keeps away from them: generator loops all pass the root, so
+    // most are detours (teardrops) around their hole.
     for (Cycle& c : batch) c = shortener.shorten(c, far, z2);
     std::vector<double> length(batch.size());
     for (size_t i = 0; i < batch.size(); ++i) length[i] = cycleLength(mesh, batch[i]);
@@ -320,16 +320,14 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
     std::vector<Candidate> tunnelLike, independent;  // fallbacks: the first of each kind
     for (size_t i : order) {
       if (static_cast<int32_t>(terminals.size()) >= genus) break;
-      bool isFar = true;
-      for (int32_t v : batch[i])
-        if (hop[v] < kSeparation) isFar = false;
-      if (!isFar || !z2.independent(coords.coords(batch[i]))) {
+      auto usable = [&](const Cycle& c) {
+        return std::all_of(c.begin(), c.end(), [&](int32_t v) { return hop[v] >= kSeparation; }) &&
+               z2.independent(coords.coords(c));
+      };
+      if (!usable(batch[i])) {
         // A loop accepted earlier in this batch took its place: straighten it again.
         batch[i] = shortener.shorten(batch[i], far, z2);
-        isFar = true;
-        for (int32_t v : batch[i])
-          if (hop[v] < kSeparation) isFar = false;
-        if (!isFar || !z2.independent(coords.coords(batch[i]))) continue;
+        if (!usable(batch[i])) continue;
       }
       Candidate c = describe(mesh, he, curvature.normal, index, basisPush, batch[i]);
       const bool raises = !embedded || columns.wouldRaise(c.column);
