@@ -71,7 +71,7 @@ class Splitter {
   Status validate();
   Status prepare();
   Status splitRegion(const Region& region, SplitOutcome& outcome);
-  bool trySplit(const Region& region, int32_t i, int margin, SplitOutcome& outcome, std::string& why);
+  bool trySplit(const Region& region, int32_t i, int margin, bool seedCut, SplitOutcome& outcome, std::string& why);
   bool trySplitBatch(const Region& region, SplitOutcome& outcome);
   void solveWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces,
                    MinCutResult& cut);
@@ -80,7 +80,13 @@ class Splitter {
   bool shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>& strip, double* length);
   bool seedHasGenusOne(int32_t i, const std::vector<int32_t>& strip);
   void reserveHandles();
-  bool findStrip(const Region& region, int32_t i, bool insideCell, bool touchT, std::vector<int32_t>& strip);
+  bool findStrip(const Region& region, int32_t i, bool insideCell, bool touchT, const std::vector<int32_t>& owner,
+                 std::vector<int32_t>& strip);
+  bool independent(const std::vector<int32_t>& faces, const std::vector<int32_t>& terminals, int32_t parts,
+                   std::vector<int32_t>& broken);
+  void dropReservation(int32_t k);
+  bool cleanFace(int32_t f, int32_t k, int32_t rid) const;
+  void lostCleanHandles(const std::vector<int32_t>& terminals, int32_t rid, std::vector<int32_t>& lost);
   void buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces);
   void starOfVertices(const std::vector<int32_t>& vertices, int32_t regionId, std::vector<int32_t>& faces);
   void appendCutChains(const std::vector<int32_t>& cutEdges);
@@ -105,15 +111,20 @@ class Splitter {
   double halfSeparation_ = 1.0;                   // mean voronoiDist_ on cell borders
   std::vector<double> nearOtherBand_;             // per face: handle cost factor when f is in another cell
   std::vector<int32_t> regionOf_;                 // per face: current region id, -1 once emitted
-  std::vector<uint8_t> onOldCut_;                 // per vertex: lies on an accepted cut (disjoint mode)
+  std::vector<uint8_t> onOldCut_;                 // per vertex: lies on an accepted cut (region borders)
   std::vector<std::vector<std::vector<int32_t>>> sides_;  // per terminal: faces across each star boundary loop
   std::vector<std::vector<int32_t>> reserved_;    // per terminal: its reserved handle strip (may be empty)
+  std::vector<std::vector<int32_t>> clean_;       // per terminal: a strip apart from other stars and region borders
+  std::vector<uint8_t> cleanRequired_;            // per terminal: had a clean strip on the whole surface
+  std::vector<uint8_t> vClean_;                   // per vertex: interior to the rest of the region (lostCleanHandles)
   std::vector<int32_t> faceSeed_;                 // per face: terminal whose star or strip holds it, -1
+  std::vector<int32_t> starOf_;                   // per face: terminal whose star holds it, -1
   std::vector<int32_t> seedOwner_;                // per vertex: terminal whose seed touches it, -1, -2 = several
+  std::vector<int32_t> starOwner_;                // the same for the stars alone (before any handle was reserved)
   std::vector<int32_t> terminalRegion_;           // per terminal: id of the region holding it
 
   // Per-face scratch, cleared through the lists that set them.
-  std::vector<uint8_t> isS_, isT_, inPs_, inStrip_;
+  std::vector<uint8_t> isS_, isT_, inPs_, inStrip_, inCheck_;
   std::vector<int32_t> windowLevel_;              // -1 outside the current window
   std::vector<int32_t> windowFaces_;              // window plus its outer ring (the flow nodes)
   std::vector<FlowRole> role_;                    // per window face
@@ -121,6 +132,7 @@ class Splitter {
   std::vector<int32_t> psOwner_;                  // per face: index of the batch torus holding it
   int32_t nextRegionId_ = 1;
   int32_t i_ = -1;  // terminal whose handle is being routed (reserveHandles)
+  bool checkIndependence_ = true;  // the initial terminal system passes the test (it always should)
   int regionFlowStart_ = 0;  // stats.maxFlows when the current region's attempts began
 };
 
@@ -185,6 +197,7 @@ Status Splitter::prepare() {
   isT_.assign(numFaces_, 0);
   inPs_.assign(numFaces_, 0);
   inStrip_.assign(numFaces_, 0);
+  inCheck_.assign(numFaces_, 0);
   windowLevel_.assign(numFaces_, -1);
   batchClaim_.assign(numFaces_, 0);
   psOwner_.assign(numFaces_, -1);
@@ -261,6 +274,10 @@ Status Splitter::prepare() {
   sides_.assign(g, {});
   for (int32_t k = 0; k < g; ++k) computeSides(k);
   reserved_.assign(g, {});
+  starOwner_ = seedOwner_;
+  starOf_ = faceSeed_;
+  clean_.assign(g, {});
+  cleanRequired_.assign(g, 1);
   if (in_.reserveHandles) reserveHandles();
   return Status::success();
 }
@@ -292,7 +309,18 @@ Status Splitter::run() {
                                              std::to_string(comps.components[0].genus()) + " but " +
                                              std::to_string(g) + " terminal cycles were given");
   }
-
+  {
+    std::vector<int32_t> broken;
+    checkIndependence_ = independent(whole.faces, whole.terminals, 1, broken);
+    if (in_.seedCutFallback) lostCleanHandles(whole.terminals, 0, broken);
+    else broken = whole.terminals;  // the clean-handle invariant guards the seed cut only
+    for (int32_t k : broken) cleanRequired_[k] = 0;
+    if (in_.seedCutFallback && !broken.empty() && in_.trace)
+      out_.trace.push_back(std::to_string(broken.size()) + " terminals have no strip apart from the other stars");
+    if (!checkIndependence_ && in_.trace)
+      out_.trace.push_back("the terminals' complement is not connected (" + std::to_string(broken.size()) +
+                           " bands fall apart): independence test off");
+  }
 
   std::deque<Region> work;
   work.push_back(std::move(whole));
@@ -323,6 +351,14 @@ Status Splitter::run() {
       }
       appendCutChains(outcome.cutEdges[k]);
     }
+    // Reservations the new tori cut into are void (possible only once T dropped them).
+    for (const auto& terms : outcome.sinkTerminals)
+      for (int32_t k : terms)
+        for (int32_t f : reserved_[k])
+          if (regionOf_[f] == -1) {
+            dropReservation(k);
+            break;
+          }
     for (size_t c = 0; c < outcome.sinkParts.size(); ++c) {
       Region next;
       next.id = nextRegionId_++;
@@ -352,13 +388,22 @@ Status Splitter::splitRegion(const Region& region, SplitOutcome& outcome) {
       if (!first) ++out_.stats.retries;
       first = false;
       std::string why;
-      if (trySplit(region, i, margin, outcome, why)) {
+      if (trySplit(region, i, margin, false, outcome, why)) {
         return Status::success();
       }
       lastWhy = "terminal " + std::to_string(i) + " (window margin " +
                 (margin < 0 ? std::string("unbounded") : std::to_string(margin)) + "): " + why;
     }
   }
+  if (in_.seedCutFallback)
+    for (int32_t i : region.terminals) {
+      std::string why;
+      if (trySplit(region, i, kUnboundedMargin, true, outcome, why)) {
+        ++out_.stats.seedCuts;
+        return Status::success();
+      }
+      lastWhy = "terminal " + std::to_string(i) + " (seed cut): " + why;
+    }
   return fail(Code::SplitFailed, "no valid split of the region with terminals {" + [&] {
     std::string s;
     for (size_t k = 0; k < region.terminals.size(); ++k) s += (k ? "," : "") + std::to_string(region.terminals[k]);
@@ -518,21 +563,126 @@ void Splitter::reserveHandles() {
   }
 }
 
-bool Splitter::findStrip(const Region& region, int32_t i, bool insideCell, bool touchT, std::vector<int32_t>& strip) {
+bool Splitter::findStrip(const Region& region, int32_t i, bool insideCell, bool touchT, const std::vector<int32_t>& owner,
+                         std::vector<int32_t>& strip) {
   // At split time (no reserved handle): faces of the region outside S and T that
-  // touch no vertex of another terminal's seed in this region (unless touchT).
+  // touch no vertex of another terminal's seed in this region nor of an earlier
+  // cut (unless touchT: a strip touching the region's border splits the seed's
+  // contact with the rest into arcs, and the seed alone is then no valid cut);
+  // `owner` is seedOwner_ (stars and reserved handles) or starOwner_ (stars only).
   const int32_t rid = region.id;
   auto allowed = [&](int32_t f) {
     if (regionOf_[f] != rid || isS_[f] || isT_[f]) return false;
     if (insideCell && voronoi_[f] != i) return false;
     if (touchT) return true;
     for (int c = 0; c < 3; ++c) {
-      const int32_t o = seedOwner_[mesh_.corner(f, c)];
-      if (o == -2 || (o >= 0 && o != i && terminalRegion_[o] == rid)) return false;
+      const int32_t v = mesh_.corner(f, c);
+      const int32_t o = owner[v];
+      if (onOldCut_[v] || o == -2 || (o >= 0 && o != i && terminalRegion_[o] == rid)) return false;
     }
     return true;
   };
   return shortestStrip(i, allowed, strip, nullptr);
+}
+
+bool Splitter::independent(const std::vector<int32_t>& faces, const std::vector<int32_t>& terminals, int32_t parts,
+                           std::vector<int32_t>& broken) {
+  // The invariant each region keeps (spec §6.4, made exact): in a region of
+  // genus k holding k terminals, the two sides of every band stay joined once
+  // all the stars are removed. Then the terminals are independent and each
+  // still has a handle (a strip between the sides of its band) inside the
+  // region, so the region can be split again. Genus bookkeeping alone misses a
+  // cut whose P_s took the only handle of a terminal left in P_t (that band
+  // then bounds together with the cut).
+  // `faces` are the `parts` components of P_t that hold `terminals`; true when
+  // every band's sides meet and there is one side-carrying piece per part.
+  // `broken` gets the terminals whose sides fall apart. Pockets that touch no
+  // band side (faces enclosed by stars) do not count.
+  broken.clear();
+  std::vector<int32_t> rest;
+  rest.reserve(faces.size());
+  for (int32_t f : faces) inCheck_[f] = 1;
+  for (int32_t k : terminals)
+    for (int32_t f : starFaces_[k]) inCheck_[f] = 0;
+  for (int32_t f : faces)
+    if (inCheck_[f]) rest.push_back(f);
+  analyzer_->analyze(rest, [&](int32_t f) { return inCheck_[f] != 0; });
+  const std::vector<int32_t>& compOf = analyzer_->componentOf();
+  std::vector<int32_t> pieces;
+  for (int32_t k : terminals) {
+    int32_t first = -1;
+    bool ok = !sides_[k].empty();
+    for (const std::vector<int32_t>& side : sides_[k]) {
+      int32_t c = -1;
+      for (int32_t f : side)
+        if (inCheck_[f]) {
+          c = compOf[f];
+          break;
+        }
+      if (c < 0 || (first >= 0 && c != first)) ok = false;
+      if (first < 0) first = c;
+      if (c >= 0) pieces.push_back(c);
+    }
+    if (!ok) broken.push_back(k);
+  }
+  for (int32_t f : faces) inCheck_[f] = 0;
+  std::sort(pieces.begin(), pieces.end());
+  pieces.erase(std::unique(pieces.begin(), pieces.end()), pieces.end());
+  return broken.empty() && static_cast<int32_t>(pieces.size()) == parts;
+}
+
+void Splitter::dropReservation(int32_t k) {
+  // A torus cut off earlier took part of k's reserved handle: k gets a strip at
+  // split time instead. Owners of the handle's vertices are recomputed from
+  // the seeds still standing.
+  std::vector<int32_t> handle = std::move(reserved_[k]);
+  reserved_[k].clear();
+  for (int32_t f : handle)
+    if (faceSeed_[f] == k) faceSeed_[f] = -1;
+  for (int32_t f : handle)
+    for (int c = 0; c < 3; ++c) {
+      const int32_t v = mesh_.corner(f, c);
+      int32_t o = -1;
+      forEachOutgoing(he_, v, [&](int32_t h) {
+        const int32_t s = faceSeed_[faceOf(h)];
+        if (s >= 0) o = (o == -1 || o == s) ? s : -2;
+      });
+      seedOwner_[v] = o;
+    }
+}
+
+bool Splitter::cleanFace(int32_t f, int32_t k, int32_t rid) const {
+  // Face f may carry a clean handle of terminal k in what stays of region rid
+  // (faces of rid outside P_s, marked by inPs_): every corner is an interior
+  // vertex of that rest (vClean_, set by lostCleanHandles) and touches no other star.
+  if (regionOf_[f] != rid || inPs_[f] || starOf_[f] >= 0) return false;
+  for (int c = 0; c < 3; ++c) {
+    const int32_t v = mesh_.corner(f, c);
+    if (!vClean_[v] || (starOwner_[v] != -1 && starOwner_[v] != k)) return false;
+  }
+  return true;
+}
+
+void Splitter::lostCleanHandles(const std::vector<int32_t>& terminals, int32_t rid, std::vector<int32_t>& lost) {
+  // The stronger invariant behind the seed cut: every terminal of a region keeps
+  // a strip apart from the other stars and from the region's border. Then its
+  // seed (band + strip) alone is always a valid torus to cut off, so the split
+  // can always finish. Strips are cached and re-routed only when a cut broke them.
+  lost.clear();
+  const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
+  vClean_.assign(nv, 1);
+  for (int32_t v = 0; v < nv; ++v)
+    if (he_.vertexHalfedge[v] < 0 || he_.twin[he_.vertexHalfedge[v]] < 0) vClean_[v] = 0;
+  for (int32_t f = 0; f < numFaces_; ++f)
+    if (regionOf_[f] != rid || inPs_[f])
+      for (int c = 0; c < 3; ++c) vClean_[mesh_.corner(f, c)] = 0;
+  for (int32_t k : terminals) {
+    if (!cleanRequired_[k]) continue;
+    bool valid = !clean_[k].empty();
+    for (int32_t f : clean_[k]) valid = valid && cleanFace(f, k, rid);
+    if (valid) continue;
+    if (!shortestStrip(k, [&](int32_t f) { return cleanFace(f, k, rid); }, clean_[k], nullptr)) lost.push_back(k);
+  }
 }
 
 void Splitter::buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces) {
@@ -705,6 +855,21 @@ bool Splitter::trySplitBatch(const Region& region, SplitOutcome& outcome) {
       ok = comps.components.size() == 1 && comps.components[0].genus() == 1;
     }
   }
+  int32_t brokenCount = 0;
+  if (ok && checkIndependence_) {
+    // The region invariant for what stays (see independent()).
+    std::vector<int32_t> keptFaces, keptTerminals, broken;
+    int32_t keptParts = 0;
+    for (int32_t c = 0; c < numT; ++c) keptParts += terminalsIn[c] > 0;
+    for (size_t k = 0; k < ptFaces.size(); ++k)
+      if (terminalsIn[ptComp[k]] > 0) keptFaces.push_back(ptFaces[k]);
+    for (int32_t k : region.terminals)
+      if (tCompOfTerminal[k] >= 0) keptTerminals.push_back(k);
+    ok = independent(keptFaces, keptTerminals, keptParts, broken);
+    if (ok && in_.seedCutFallback) lostCleanHandles(keptTerminals, rid, broken);
+    ok = ok && broken.empty();
+    brokenCount = static_cast<int32_t>(broken.size());
+  }
   if (in_.trace)
     out_.trace.push_back("region " + std::to_string(rid) + " (" + std::to_string(region.faces.size()) +
                          " faces, genus " + std::to_string(genusR) + "): batch of " + std::to_string(picked.size()) +
@@ -715,7 +880,7 @@ bool Splitter::trySplitBatch(const Region& region, SplitOutcome& outcome) {
                              d += " [" + std::to_string(tComps.components[c].faces) + "f g" +
                                   std::to_string(tComps.components[c].genus()) + " t" + std::to_string(terminalsIn[c]) + "]";
                            return d;
-                         }());
+                         }() + (brokenCount ? " (" + std::to_string(brokenCount) + " terminals left without a handle)" : ""));
   if (!ok) {
     for (int32_t f : allPs) inPs_[f] = 0;
     return false;
@@ -757,7 +922,8 @@ bool Splitter::trySplitBatch(const Region& region, SplitOutcome& outcome) {
   return true;
 }
 
-bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcome& outcome, std::string& why) {
+bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCut, SplitOutcome& outcome,
+                        std::string& why) {
   const int32_t rid = region.id;
   const int32_t genusR = static_cast<int32_t>(region.terminals.size());
   // S = star(t_i) (+ its handle), T = the other terminals' stars (+ their handles).
@@ -783,35 +949,88 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
   std::string stripNote = reserved_[i].empty() ? "none" : std::to_string(reserved_[i].size()) + " faces reserved";
   // Strip search order: inside the cell, anywhere apart from T, anywhere outside T.
   const std::pair<bool, bool> searches[3] = {{true, false}, {false, false}, {false, true}};
-  for (const auto& [insideCell, touchT] : searches) {
-    if (!reserved_[i].empty()) break;
-    std::vector<int32_t> strip;
-    if (!findStrip(region, i, insideCell, touchT, strip)) continue;
-    if (seedHasGenusOne(i, strip)) {
-      for (int32_t f : strip) isS_[f] = 1;
-      sFaces.insert(sFaces.end(), strip.begin(), strip.end());
-      stripNote = std::to_string(strip.size()) +
-                  (insideCell ? " faces in cell" : touchT ? " faces touching T" : " faces anywhere");
-      break;
+  auto searchStrip = [&](const std::vector<int32_t>& owner, const char* note) {
+    for (const auto& [insideCell, touchT] : searches) {
+      std::vector<int32_t> strip;
+      if (!findStrip(region, i, insideCell, touchT, owner, strip)) continue;
+      if (seedHasGenusOne(i, strip)) {
+        for (int32_t f : strip) isS_[f] = 1;
+        sFaces.insert(sFaces.end(), strip.begin(), strip.end());
+        stripNote = std::to_string(strip.size()) +
+                    (insideCell ? " faces in cell" : touchT ? " faces touching T" : " faces anywhere") + note;
+        return true;
+      }
     }
+    return false;
+  };
+  if (seedCut) {
+    // A seed cut takes the clean strip (apart from the border), not the reservation.
+    for (int32_t f : reserved_[i]) isS_[f] = 0;
+    sFaces = starFaces_[i];
+    for (int32_t f : sFaces) isS_[f] = 1;
+    std::vector<int32_t> lost;
+    if (cleanRequired_[i]) lostCleanHandles({i}, rid, lost);
+    if (cleanRequired_[i] && lost.empty()) {
+      for (int32_t f : clean_[i]) isS_[f] = 1;
+      sFaces.insert(sFaces.end(), clean_[i].begin(), clean_[i].end());
+      stripNote = std::to_string(clean_[i].size()) + " faces, apart from the border";
+    } else {
+      // No clean strip: one that touches the border may still leave a valid
+      // rest; the acceptance test below decides.
+      for (int32_t f : tFaces) isT_[f] = 0;
+      tFaces.clear();
+      for (int32_t k : region.terminals)
+        if (k != i) tFaces.insert(tFaces.end(), starFaces_[k].begin(), starFaces_[k].end());
+      for (int32_t f : tFaces) isT_[f] = 1;
+      stripNote = "none";
+      std::vector<int32_t> strip;
+      for (int pass = 0; pass < 2 && stripNote == "none"; ++pass)
+        if (findStrip(region, i, false, pass == 1, starOwner_, strip) && seedHasGenusOne(i, strip)) {
+          for (int32_t f : strip) isS_[f] = 1;
+          sFaces.insert(sFaces.end(), strip.begin(), strip.end());
+          stripNote = std::to_string(strip.size()) + (pass == 0 ? " faces apart from T" : " faces touching T");
+        }
+      if (stripNote == "none") {
+        why = "no strip for the seed";
+        cleanup();
+        return false;
+      }
+    }
+  }
+  if (reserved_[i].empty() && !seedCut && !searchStrip(seedOwner_, "")) {
+    // The other terminals' reserved handles wall t_i's band in. By the region
+    // invariant a strip exists once only their stars are obstacles: T drops the
+    // handles (a torus that then takes part of one voids that reservation, and
+    // the independence test below keeps every remaining terminal splittable).
+    for (int32_t f : tFaces) isT_[f] = 0;
+    tFaces.clear();
+    for (int32_t k : region.terminals)
+      if (k != i) tFaces.insert(tFaces.end(), starFaces_[k].begin(), starFaces_[k].end());
+    for (int32_t f : tFaces) isT_[f] = 1;
+    searchStrip(starOwner_, " (other handles ignored)");
   }
 
   auto trace = [&](const std::string& line) {
     if (in_.trace) out_.trace.push_back(line);
   };
   trace("region " + std::to_string(rid) + " (" + std::to_string(region.faces.size()) + " faces, genus " +
-        std::to_string(genusR) + "), terminal " + std::to_string(i) + ", margin " + std::to_string(margin) +
-        ": strip " + stripNote);
+        std::to_string(genusR) + "), terminal " + std::to_string(i) +
+        (seedCut ? std::string(", seed cut") : ", margin " + std::to_string(margin)) + ": strip " + stripNote);
   MinCutResult cut;
   std::vector<int32_t> ptFaces, grow, vertices;
   for (int round = 0; round < in_.maxRounds; ++round) {
-    if (out_.stats.maxFlows - regionFlowStart_ >= in_.maxFlowsPerRegion) {
+    if (!seedCut && out_.stats.maxFlows - regionFlowStart_ >= in_.maxFlowsPerRegion) {
       why = "max-flow budget of the region (" + std::to_string(in_.maxFlowsPerRegion) + ") used up";
       cleanup();
       return false;
     }
-    // 2. Max-flow on the window; its outer ring is sink.
-    solveWindow(region, i, margin, sFaces, cut);
+    // 2. Max-flow on the window; its outer ring is sink. A seed cut takes S itself.
+    if (seedCut) {
+      cut.finite = true;
+      cut.sourceSide = sFaces;
+    } else {
+      solveWindow(region, i, margin, sFaces, cut);
+    }
     if (!cut.finite) {
       why = "source and sink are joined by uncuttable edges";
       cleanup();
@@ -851,7 +1070,7 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
 
     // Cut edges (between P_s and P_t inside R) and their pieces (components through shared vertices).
     std::vector<int32_t> cutEdges;
-    std::vector<int32_t> cutPs, cutPt;  // per cut edge: adjacent side components
+    std::vector<int32_t> cutPs, cutPt, cutFace;  // per cut edge: adjacent side components, its P_s face
     for (size_t k = 0; k < psFaces.size(); ++k) {
       const int32_t f = psFaces[k];
       for (int j = 0; j < 3; ++j) {
@@ -859,6 +1078,7 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
         if (t < 0 || regionOf_[faceOf(t)] != rid || inPs_[faceOf(t)]) continue;
         cutEdges.push_back(he_.edge[3 * f + j]);
         cutPs.push_back(psComp[k]);
+        cutFace.push_back(f);
         cutPt.push_back(tCompOf[faceOf(t)]);
       }
     }
@@ -877,14 +1097,61 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
         if (k != i) outcome.sinkTerminals[tCompOf[starFaces_[k][0]]].push_back(k);
       std::sort(cutEdges.begin(), cutEdges.end());
       outcome.cutEdges = {cutEdges};
-      cleanup();
-      return true;
+      // 4b. Independence (the region invariant) of what stays; this analysis
+      //     overwrites tCompOf, which is not read after it.
+      std::vector<int32_t> sinkTerms, broken;
+      for (int32_t k : region.terminals)
+        if (k != i) sinkTerms.push_back(k);
+      if (!checkIndependence_ || independent(ptFaces, sinkTerms, numT, broken)) {
+        // A seed cut needs only its own clean strip: a terminal left without one
+        // can still be the last of its region, which needs no cut.
+        if (in_.seedCutFallback && !seedCut) lostCleanHandles(sinkTerms, rid, broken);  // inPs_ still marks P_s
+        if (broken.empty()) {
+          cleanup();
+          return true;
+        }
+      }
+      if (seedCut) {
+        why = broken.empty() ? std::string("the bands split what stays into more pieces than parts")
+                             : "the seed takes the only handle of terminal " + std::to_string(broken[0]);
+        cleanup();
+        return false;
+      }
+      // 6'. P_s took the only handle of the broken terminals: give each a strip
+      //     outside S to T, so the next cut leaves it in P_t.
+      size_t grown = 0;
+      // A few per round: each search may cross the whole region, and one strip
+      // often restores the others' handles too.
+      if (broken.size() > 3) broken.resize(3);
+      for (int32_t k : broken) {
+        std::vector<int32_t> strip;
+        auto allowedFor = [&](int32_t f) { return regionOf_[f] == rid && !isS_[f] && !isT_[f]; };
+        if (!findStrip(region, k, false, false, starOwner_, strip) && !shortestStrip(k, allowedFor, strip, nullptr))
+          continue;
+        for (int32_t f : strip) {
+          isT_[f] = 1;
+          tFaces.push_back(f);
+        }
+        ++grown;
+      }
+      ++out_.stats.growthRounds;
+      trace("    P_t keeps " + std::to_string(broken.size()) + " terminal(s) without a (clean) handle; gave T " +
+            std::to_string(grown) + " strip(s), T now " + std::to_string(tFaces.size()));
+      if (grown == 0) {
+        why = broken.empty() ? std::string("the bands split what stays into more pieces than parts")
+                             : "the cut takes the only handle of terminal " + std::to_string(broken[0]) +
+                                   " and no other is free";
+        cleanup();
+        return false;
+      }
+      continue;
     }
     // 5a. Sink components without a terminal are dead ends the window's outer
     //     ring cut off (they cannot occur in an unrestricted min-cut): give them to S.
     bool deadEnds = false;
     for (int32_t c = 0; c < numT; ++c) deadEnds = deadEnds || terminalsIn[c] == 0;
     if (deadEnds) {
+      const size_t before = sFaces.size();
       for (int32_t f : ptFaces)
         if (terminalsIn[tCompOf[f]] == 0 && !isS_[f] && !isT_[f]) {
           isS_[f] = 1;
@@ -892,9 +1159,22 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
         }
       ++out_.stats.growthRounds;
       trace("    sink components without a terminal; grew S to " + std::to_string(sFaces.size()));
+      if (sFaces.size() == before) {
+        // The dead ends are all seed faces (T grown over them earlier): the same cut would come back.
+        why = "stalled: a sink component without a terminal holds only seed faces (round " +
+              std::to_string(round + 1) + ")";
+        cleanup();
+        return false;
+      }
       continue;
     }
 
+    if (seedCut) {
+      why = "the seed itself is no torus with a valid rest (genus(P_s)=" + std::to_string(genusPs) +
+            ", genus(P_t)=" + std::to_string(genusPt) + ")";
+      cleanup();
+      return false;
+    }
     // 5b. Non-separating pieces: bridges of the hypergraph (side components, pieces).
     const int32_t numS = static_cast<int32_t>(sComps.components.size());
     std::vector<int32_t> pieceOfCut(cutEdges.size());
@@ -977,6 +1257,32 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, SplitOutcom
         vertices.push_back(edgeTail(mesh_, he_, cutEdges[c]));
         vertices.push_back(edgeHead(mesh_, he_, cutEdges[c]));
       }
+    if (!growSource) {
+      // 6a. P_s has its genus and joins P_t through several loops: a tube of the
+      //     sink side runs through P_s. A shortest path inside P_s (outside S)
+      //     from one non-separating piece to another is that tube's core; giving
+      //     it to T closes the tube on the sink side in one step, where growing
+      //     T by the whole side component shrinks P_s only by a ring per round.
+      std::vector<int32_t> from, to, path;
+      const int32_t p0 = nonSeparating[0];
+      for (size_t c = 0; c < cutEdges.size(); ++c) {
+        const int32_t p = pieceOfCut[c];
+        if (!std::binary_search(nonSeparating.begin(), nonSeparating.end(), p)) continue;
+        (p == p0 ? from : to).push_back(cutFace[c]);
+      }
+      auto inside = [&](int32_t f) { return inPs_[f] && !isS_[f] && !isT_[f]; };
+      if (!to.empty() && pathSearch_.shortestPath(from, to, inside, [&](int32_t h) { return in_.capacity[he_.edge[h]]; },
+                                                  path, nullptr)) {
+        for (int32_t f : path) {
+          isT_[f] = 1;
+          tFaces.push_back(f);
+        }
+        ++out_.stats.growthRounds;
+        trace("    " + std::to_string(numPieces) + " pieces, " + std::to_string(nonSeparating.size()) +
+              " non-separating; gave T a path of " + std::to_string(path.size()) + " faces through P_s");
+        continue;
+      }
+    }
     starOfVertices(vertices, rid, grow);
     if (growSource) {
       for (size_t k = 0; k < psFaces.size(); ++k)

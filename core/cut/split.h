@@ -40,6 +40,11 @@ struct SplitInput {
   // Split several terminals of a region at once when their windows are apart
   // (one analysis of the rest for all of them); falls back to one at a time.
   bool batch = true;
+  // Last resort when every min-cut attempt on a region fails: cut off the
+  // source's seed itself (its band plus one handle strip, the thinnest torus
+  // there is). Always valid when the strip keeps apart from the other seeds, so
+  // the split completes; such tori are counted in SplitStats::seedCuts.
+  bool seedCutFallback = false;
   bool trace = false;    // fill SplitResult::trace with one line per attempt and round
 };
 
@@ -48,6 +53,7 @@ struct SplitStats {
   int growthRounds = 0;    // Algorithm 2 rounds that grew S or T
   int retries = 0;         // attempts with a larger window or another source
   long long flowNodes = 0; // total nodes over all max-flow graphs
+  int seedCuts = 0;        // tori cut off as their seed (SplitInput::seedCutFallback)
 };
 
 struct SplitResult {

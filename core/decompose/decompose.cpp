@@ -69,7 +69,7 @@ struct LevelOutcome {
 };
 
 Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, DecomposeResult& r,
-                      const StageProgress& progress, LevelOutcome& outcome) {
+                      const StageProgress& progress, LevelOutcome& outcome, bool lastLevel) {
   auto report = [&](const char* stage, double f) {
     if (progress) progress(stage, f);
   };
@@ -198,11 +198,13 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     in.terminals = terminals;
     in.disjoint = options.disjoint;
     in.trace = options.trace;
+    in.seedCutFallback = lastLevel;  // no finer mesh will be tried: take the thin torus rather than fail
     SplitResult split;
     st = splitIntoTori(in, split);
     dc.maxFlows = split.stats.maxFlows;
     dc.growthRounds = split.stats.growthRounds;
     dc.retries = split.stats.retries;
+    dc.seedCuts = split.stats.seedCuts;
     for (std::string& line : split.trace) r.trace.push_back("component " + std::to_string(ci) + ": " + line);
     r.timings.decomp += msSince(t0);
     if (!st.ok()) {
@@ -246,7 +248,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       attempt.options = options;
       attempt.timings = r.timings;
       LevelOutcome outcome;
-      st = decomposeLevel(current, options, attempt, progress, outcome);
+      st = decomposeLevel(current, options, attempt, progress, outcome, level >= options.maxRefinements);
       if (st.ok() || !outcome.needRefine || level >= options.maxRefinements) {
         const auto warnings = r.warnings;
         auto trace = std::move(r.trace);

@@ -43,6 +43,7 @@ struct DecomposedComponent {
   int32_t iterations = 0, goodCycles = 0;
   int32_t terminalsFromBasis = 0, terminalsExtracted = 0;
   int32_t maxFlows = 0, growthRounds = 0, retries = 0;
+  int32_t seedCuts = 0;  // tori cut off as their seed (the split's last resort, on the last refinement level)
 };
 
 struct DecomposeResult {

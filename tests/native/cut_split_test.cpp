@@ -313,5 +313,37 @@ TEST_P(GridPlateSplit, EveryHoleGetsItsOwnTorus) {
 INSTANTIATE_TEST_SUITE_P(Grids, GridPlateSplit,
                          ::testing::Values(GridCase{4, 4, 4, 2}, GridCase{8, 8, 6, 2}, GridCase{8, 8, 19, 4}));
 
+// The last resort: with no max-flow allowed at all, every torus is cut off as
+// its seed (band + a strip apart from the other bands and the region's border).
+class SeedCutSplit : public ::testing::TestWithParam<GridCase> {};
+
+TEST_P(SeedCutSplit, SeedCutsAloneGiveOneTorusPerHole) {
+  const GridCase gc = GetParam();
+  const Plate p = plateWithTerminals(makeGridPlate(gc.rows, gc.cols, gc.s, gc.nz), gc.rows, gc.cols);
+  SplitInput in = lengthCapacities(p);
+  in.maxFlowsPerRegion = 0;
+  in.batch = false;
+  in.seedCutFallback = true;
+  SplitResult r;
+  const Status st = splitIntoTori(in, r);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expectTori(p, r);
+  EXPECT_EQ(r.stats.maxFlows, 0);
+  EXPECT_EQ(r.stats.seedCuts, gc.rows * gc.cols - 1);
+}
+
+TEST_P(SeedCutSplit, WithoutTheFallbackNoFlowBudgetMeansFailure) {
+  const GridCase gc = GetParam();
+  const Plate p = plateWithTerminals(makeGridPlate(gc.rows, gc.cols, gc.s, gc.nz), gc.rows, gc.cols);
+  SplitInput in = lengthCapacities(p);
+  in.maxFlowsPerRegion = 0;
+  in.batch = false;
+  SplitResult r;
+  EXPECT_EQ(splitIntoTori(in, r).code, Code::SplitFailed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Grids, SeedCutSplit,
+                         ::testing::Values(GridCase{1, 2, 4, 2}, GridCase{3, 3, 4, 2}, GridCase{4, 4, 6, 2}));
+
 }  // namespace
 }  // namespace toricut
