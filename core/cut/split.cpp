@@ -11,7 +11,20 @@
 //     everything outside collapsed into the sink; margins grow on retry;
 //   * touching mode restricts the graph to the region (the paper's weight 0 at
 //     old cut boundaries), disjoint mode makes edges at old cuts expensive (§6.6);
-//   * int64 capacities, so cuts are exact and identical native and in WASM (§14).
+//   * int64 capacities, so cuts are exact and identical native and in WASM (§14);
+//   * the region invariant, checked on every accepted cut: in what stays, the
+//     two sides of every remaining band are still joined once all bands are
+//     removed (the terminals stay independent and each keeps a handle), so
+//     the rest can always be split again; a cut that breaks it gives T a
+//     strip for the terminal it robbed and is solved again;
+//   * when reserved handles wall the source's band in, T keeps only the other
+//     bands (a torus that then cuts into a reservation voids it);
+//   * a cut joined to P_t through several non-separating loops gives T the
+//     shortest path through P_s between two of them (the core of the sink's
+//     tube through P_s) instead of growing T by a whole side component;
+//   * last resort, on the last refinement level only: the seed cut, P_s = the
+//     band plus a strip apart from the other bands and the region's border
+//     (a thin torus, but always a valid one where such a strip exists).
 #include "cut/split.h"
 
 #include <algorithm>
@@ -115,7 +128,6 @@ class Splitter {
   std::vector<std::vector<std::vector<int32_t>>> sides_;  // per terminal: faces across each star boundary loop
   std::vector<std::vector<int32_t>> reserved_;    // per terminal: its reserved handle strip (may be empty)
   std::vector<std::vector<int32_t>> clean_;       // per terminal: a strip apart from other stars and region borders
-  std::vector<uint8_t> cleanRequired_;            // per terminal: had a clean strip on the whole surface
   std::vector<uint8_t> vClean_;                   // per vertex: interior to the rest of the region (lostCleanHandles)
   std::vector<int32_t> faceSeed_;                 // per face: terminal whose star or strip holds it, -1
   std::vector<int32_t> starOf_;                   // per face: terminal whose star holds it, -1
@@ -277,7 +289,6 @@ Status Splitter::prepare() {
   starOwner_ = seedOwner_;
   starOf_ = faceSeed_;
   clean_.assign(g, {});
-  cleanRequired_.assign(g, 1);
   if (in_.reserveHandles) reserveHandles();
   return Status::success();
 }
@@ -312,11 +323,6 @@ Status Splitter::run() {
   {
     std::vector<int32_t> broken;
     checkIndependence_ = independent(whole.faces, whole.terminals, 1, broken);
-    if (in_.seedCutFallback) lostCleanHandles(whole.terminals, 0, broken);
-    else broken = whole.terminals;  // the clean-handle invariant guards the seed cut only
-    for (int32_t k : broken) cleanRequired_[k] = 0;
-    if (in_.seedCutFallback && !broken.empty() && in_.trace)
-      out_.trace.push_back(std::to_string(broken.size()) + " terminals have no strip apart from the other stars");
     if (!checkIndependence_ && in_.trace)
       out_.trace.push_back("the terminals' complement is not connected (" + std::to_string(broken.size()) +
                            " bands fall apart): independence test off");
@@ -664,10 +670,11 @@ bool Splitter::cleanFace(int32_t f, int32_t k, int32_t rid) const {
 }
 
 void Splitter::lostCleanHandles(const std::vector<int32_t>& terminals, int32_t rid, std::vector<int32_t>& lost) {
-  // The stronger invariant behind the seed cut: every terminal of a region keeps
-  // a strip apart from the other stars and from the region's border. Then its
-  // seed (band + strip) alone is always a valid torus to cut off, so the split
-  // can always finish. Strips are cached and re-routed only when a cut broke them.
+  // The seed cut's strip: apart from the other stars and from the region's
+  // border. Then the seed (band + strip) alone is a valid torus to cut off: the
+  // rest is the region minus an arc between two of its holes, so it stays
+  // connected and keeps every other band's sides joined. Strips are cached per
+  // terminal and re-routed only when a cut broke them.
   lost.clear();
   const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
   vClean_.assign(nv, 1);
@@ -677,7 +684,6 @@ void Splitter::lostCleanHandles(const std::vector<int32_t>& terminals, int32_t r
     if (regionOf_[f] != rid || inPs_[f])
       for (int c = 0; c < 3; ++c) vClean_[mesh_.corner(f, c)] = 0;
   for (int32_t k : terminals) {
-    if (!cleanRequired_[k]) continue;
     bool valid = !clean_[k].empty();
     for (int32_t f : clean_[k]) valid = valid && cleanFace(f, k, rid);
     if (valid) continue;
@@ -866,8 +872,6 @@ bool Splitter::trySplitBatch(const Region& region, SplitOutcome& outcome) {
     for (int32_t k : region.terminals)
       if (tCompOfTerminal[k] >= 0) keptTerminals.push_back(k);
     ok = independent(keptFaces, keptTerminals, keptParts, broken);
-    if (ok && in_.seedCutFallback) lostCleanHandles(keptTerminals, rid, broken);
-    ok = ok && broken.empty();
     brokenCount = static_cast<int32_t>(broken.size());
   }
   if (in_.trace)
@@ -969,8 +973,8 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
     sFaces = starFaces_[i];
     for (int32_t f : sFaces) isS_[f] = 1;
     std::vector<int32_t> lost;
-    if (cleanRequired_[i]) lostCleanHandles({i}, rid, lost);
-    if (cleanRequired_[i] && lost.empty()) {
+    lostCleanHandles({i}, rid, lost);
+    if (lost.empty()) {
       for (int32_t f : clean_[i]) isS_[f] = 1;
       sFaces.insert(sFaces.end(), clean_[i].begin(), clean_[i].end());
       stripNote = std::to_string(clean_[i].size()) + " faces, apart from the border";
@@ -1103,13 +1107,8 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
       for (int32_t k : region.terminals)
         if (k != i) sinkTerms.push_back(k);
       if (!checkIndependence_ || independent(ptFaces, sinkTerms, numT, broken)) {
-        // A seed cut needs only its own clean strip: a terminal left without one
-        // can still be the last of its region, which needs no cut.
-        if (in_.seedCutFallback && !seedCut) lostCleanHandles(sinkTerms, rid, broken);  // inPs_ still marks P_s
-        if (broken.empty()) {
-          cleanup();
-          return true;
-        }
+        cleanup();
+        return true;
       }
       if (seedCut) {
         why = broken.empty() ? std::string("the bands split what stays into more pieces than parts")
