@@ -1013,7 +1013,6 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
     for (int32_t f : tFaces) isT_[f] = 1;
     searchStrip(starOwner_, " (other handles ignored)");
   }
-
   auto trace = [&](const std::string& line) {
     if (in_.trace) out_.trace.push_back(line);
   };
@@ -1151,11 +1150,20 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
     for (int32_t c = 0; c < numT; ++c) deadEnds = deadEnds || terminalsIn[c] == 0;
     if (deadEnds) {
       const size_t before = sFaces.size();
+      bool tShrank = false;
       for (int32_t f : ptFaces)
-        if (terminalsIn[tCompOf[f]] == 0 && !isS_[f] && !isT_[f]) {
+        if (terminalsIn[tCompOf[f]] == 0 && !isS_[f]) {
+          // Faces T grew over that no longer reach a terminal go to S as well.
+          if (isT_[f]) {
+            if (starOf_[f] >= 0) continue;
+            isT_[f] = 0;
+            tShrank = true;
+          }
           isS_[f] = 1;
           sFaces.push_back(f);
         }
+      if (tShrank) tFaces.erase(std::remove_if(tFaces.begin(), tFaces.end(), [&](int32_t f) { return !isT_[f]; }),
+                                tFaces.end());
       ++out_.stats.growthRounds;
       trace("    sink components without a terminal; grew S to " + std::to_string(sFaces.size()));
       if (sFaces.size() == before) {
