@@ -15,7 +15,7 @@ using FlowArc = boost::graph_traits<FlowGraph>::edge_descriptor;
 }  // namespace
 
 DualMinCut::DualMinCut(const Mesh& mesh, const Halfedges& he)
-    : mesh_(mesh), he_(he), localOf_(mesh.numTriangles(), -1), heArc_(mesh.triangles.size(), -1) {}
+    : he_(he), localOf_(mesh.numTriangles(), -1), heArc_(mesh.triangles.size(), -1) {}
 
 void DualMinCut::run(const std::vector<int32_t>& nodes, const std::vector<FlowRole>& role, MinCutResult& out) {
   const int32_t n = static_cast<int32_t>(nodes.size());

@@ -41,7 +41,6 @@ class DualMinCut {
  private:
   void run(const std::vector<int32_t>& nodes, const std::vector<FlowRole>& role, MinCutResult& out);
 
-  const Mesh& mesh_;
   const Halfedges& he_;
   std::vector<int32_t> localOf_;   // per face: index in `nodes`, -1 otherwise (reset after each solve)
   std::vector<int32_t> heArc_;     // per halfedge: its arc in the current graph

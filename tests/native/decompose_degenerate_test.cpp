@@ -200,7 +200,9 @@ TEST(DecomposeDegenerate, CorpusDecomposeEntriesGiveTheirExpectedCodes) {
     const Status status = decompose(mesh, DecomposeOptions{}, result);
     EXPECT_EQ(codeName(status.code), expect) << file << ": " << status.message;
     EXPECT_FALSE(status.message.empty() && !status.ok()) << file << ": a failure says why";
-    if (status.ok()) EXPECT_TRUE(result.certificate.ok) << file;
+    if (status.ok()) {
+      EXPECT_TRUE(result.certificate.ok) << file;
+    }
     ++checked;
   }
   EXPECT_GE(checked, 4);
