@@ -205,6 +205,10 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     dc.growthRounds = split.stats.growthRounds;
     dc.retries = split.stats.retries;
     dc.seedCuts = split.stats.seedCuts;
+    if (split.stats.seedCuts > 0)
+      r.warnings.push_back("component " + std::to_string(ci) + ": " + std::to_string(split.stats.seedCuts) +
+                           " tori were cut off as their seed (band plus one handle strip: thin, but valid) because "
+                           "no min-cut was accepted for them");
     for (std::string& line : split.trace) r.trace.push_back("component " + std::to_string(ci) + ": " + line);
     r.timings.decomp += msSince(t0);
     if (!st.ok()) {
@@ -250,11 +254,12 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       LevelOutcome outcome;
       st = decomposeLevel(current, options, attempt, progress, outcome, level >= options.maxRefinements);
       if (st.ok() || !outcome.needRefine || level >= options.maxRefinements) {
-        const auto warnings = r.warnings;
+        auto warnings = r.warnings;  // earlier levels' refinement notes first, then this level's
+        warnings.insert(warnings.end(), attempt.warnings.begin(), attempt.warnings.end());
         auto trace = std::move(r.trace);
         trace.insert(trace.end(), attempt.trace.begin(), attempt.trace.end());
         r = std::move(attempt);
-        r.warnings = warnings;
+        r.warnings = std::move(warnings);
         r.trace = std::move(trace);
         r.refinementLevels = level;
         break;
