@@ -440,9 +440,13 @@ function showResult(result, elapsedMs) {
   const refined = result.refinementLevels > 0
     ? ` The mesh was too coarse to cut: the core subdivided it ${result.refinementLevels}× (1→4), and the view shows the refined mesh.`
     : '';
+  const seedCuts = (result.components || []).reduce((n, c) => n + (c.seedCuts || 0), 0);
+  const thin = seedCuts > 0
+    ? ` ${seedCuts} ${seedCuts === 1 ? 'torus is a thin band' : 'tori are thin bands'} round ${seedCuts === 1 ? 'its' : 'their'} tunnel: no min-cut was found there, so the core cut off the smallest valid torus.`
+    : '';
   $('timings').textContent = (total !== null
     ? `Core time: ${formatSeconds(total)} (preprocessing ${formatSeconds(t.pre)}, cycles ${formatSeconds(t.cycles)}, cuts ${formatSeconds(t.decomp)}, check ${formatSeconds(t.verify)}).`
-    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined;
+    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined + thin;
 
   renderLegend(parts, resultParts);
   $('result-panel').hidden = false;
