@@ -317,12 +317,18 @@ INSTANTIATE_TEST_SUITE_P(Grids, GridPlateSplit,
 // its seed (band + a strip apart from the other bands and the region's border).
 class SeedCutSplit : public ::testing::TestWithParam<GridCase> {};
 
-TEST_P(SeedCutSplit, SeedCutsAloneGiveOneTorusPerHole) {
-  const GridCase gc = GetParam();
-  const Plate p = plateWithTerminals(makeGridPlate(gc.rows, gc.cols, gc.s, gc.nz), gc.rows, gc.cols);
+// The grid's split input with no max-flow budget (and so no batches either).
+SplitInput noFlowBudget(const Plate& p) {
   SplitInput in = lengthCapacities(p);
   in.maxFlowsPerRegion = 0;
   in.batch = false;
+  return in;
+}
+
+TEST_P(SeedCutSplit, SeedCutsAloneGiveOneTorusPerHole) {
+  const GridCase gc = GetParam();
+  const Plate p = plateWithTerminals(makeGridPlate(gc.rows, gc.cols, gc.s, gc.nz), gc.rows, gc.cols);
+  SplitInput in = noFlowBudget(p);
   in.seedCutFallback = true;
   SplitResult r;
   const Status st = splitIntoTori(in, r);
@@ -335,11 +341,8 @@ TEST_P(SeedCutSplit, SeedCutsAloneGiveOneTorusPerHole) {
 TEST_P(SeedCutSplit, WithoutTheFallbackNoFlowBudgetMeansFailure) {
   const GridCase gc = GetParam();
   const Plate p = plateWithTerminals(makeGridPlate(gc.rows, gc.cols, gc.s, gc.nz), gc.rows, gc.cols);
-  SplitInput in = lengthCapacities(p);
-  in.maxFlowsPerRegion = 0;
-  in.batch = false;
   SplitResult r;
-  EXPECT_EQ(splitIntoTori(in, r).code, Code::SplitFailed);
+  EXPECT_EQ(splitIntoTori(noFlowBudget(p), r).code, Code::SplitFailed);
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, SeedCutSplit,
