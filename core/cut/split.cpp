@@ -39,6 +39,7 @@
 #include "cut/dual_dijkstra.h"
 #include "cut/face_topology.h"
 #include "cut/min_cut.h"
+#include "cut/strip_routing.h"
 
 namespace toricut {
 
@@ -103,6 +104,9 @@ class Splitter {
   void buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces);
   void starOfVertices(const std::vector<int32_t>& vertices, int32_t regionId, std::vector<int32_t>& faces);
   void appendCutChains(const std::vector<int32_t>& cutEdges);
+  bool cutsUncuttable(const std::vector<int32_t>& edges) const {
+    return std::any_of(edges.begin(), edges.end(), [&](int32_t e) { return quantCap_[e] < 0; });
+  }
 
   const SplitInput& in_;
   const Mesh& mesh_;
@@ -491,8 +495,11 @@ void Splitter::reserveHandles() {
   // genus bookkeeping forces acceptance at the first round: an early torus can
   // no longer take a handle that a later terminal needs (spec §6.5 "stealing").
   // Longest handles are routed first: they have the fewest alternatives.
-  // Terminals left without a handle are routed again allowing contact with
-  // other handles (not with other stars); the rest get a strip at split time.
+  // When one at a time leaves terminals without a handle (the first handles
+  // wall in later ones: hole fields), all are routed at once by negotiated
+  // congestion (strip_routing.h), kept if that places more. Terminals still
+  // without a handle are routed again allowing contact with other handles (not
+  // with other stars); the rest get a strip at split time.
   const int32_t g = static_cast<int32_t>(in_.terminals.size());
   // access[f]: -1 any terminal's handle may use face f, k >= 0 only k's, -2 none.
   // Kept per face (updated around each new handle) so the searches test one value.
@@ -522,6 +529,25 @@ void Splitter::reserveHandles() {
       order.emplace_back(-length, i);
   }
   std::sort(order.begin(), order.end());
+  auto reserve = [&](int32_t i, const std::vector<int32_t>& strip) {
+    reserved_[i] = strip;
+    if (in_.trace) {
+      std::string line = "handle " + std::to_string(i) + ":";
+      for (int32_t f : strip) line += " " + std::to_string(f);
+      out_.trace.push_back(line);
+    }
+    for (int32_t f : strip) {
+      faceSeed_[f] = i;
+      for (int c = 0; c < 3; ++c) {
+        int32_t& o = seedOwner_[mesh_.corner(f, c)];
+        o = (o == -1 || o == i) ? i : -2;
+      }
+    }
+    for (int32_t f : strip)
+      for (int c = 0; c < 3; ++c)
+        forEachOutgoing(he_, mesh_.corner(f, c), [&](int32_t h) { access[faceOf(h)] = accessOf(faceOf(h), seedOwner_); });
+  };
+  const std::vector<int32_t> starSeed = faceSeed_;
   std::vector<int32_t> strip;
   // Levels: apart from every other seed; touching other handles; touching anything
   // (only face-disjoint: seeds may then share an edge, which the cut separates).
@@ -530,8 +556,12 @@ void Splitter::reserveHandles() {
     auto allowed = [&](int32_t f) {
       return faceSeed_[f] < 0 && (level == 2 || acc[f] == -1 || acc[f] == i_);
     };
+    int32_t routed = 0;
     for (const auto& [negLength, i] : order) {
-      if (!reserved_[i].empty()) continue;
+      if (!reserved_[i].empty()) {
+        ++routed;
+        continue;
+      }
       i_ = i;
       // More obstacles never shorten a path: if the free shortest handle is
       // still unobstructed it is the answer, and the search is skipped.
@@ -549,23 +579,40 @@ void Splitter::reserveHandles() {
         if (in_.trace) out_.trace.push_back("no handle for terminal " + std::to_string(i) + ": seed genus is not 1");
         continue;
       }
-      reserved_[i] = strip;
-      if (in_.trace) {
-        std::string line = "handle " + std::to_string(i) + ":";
-        for (int32_t f : strip) line += " " + std::to_string(f);
-        out_.trace.push_back(line);
-      }
-      for (int32_t f : strip) {
-        faceSeed_[f] = i;
-        for (int c = 0; c < 3; ++c) {
-          int32_t& o = seedOwner_[mesh_.corner(f, c)];
-          o = (o == -1 || o == i) ? i : -2;
-        }
-      }
-      for (int32_t f : strip)
-        for (int c = 0; c < 3; ++c)
-          forEachOutgoing(he_, mesh_.corner(f, c), [&](int32_t h) { access[faceOf(h)] = accessOf(faceOf(h), seedOwner_); });
+      reserve(i, strip);
+      ++routed;
     }
+    if (level > 0 || routed == static_cast<int32_t>(order.size())) continue;
+    // One after the other, the first handles walled in later ones: route all of
+    // them at once (negotiated congestion) and keep that if it places more.
+    std::vector<StripNet> nets(g);
+    std::vector<int32_t> netOrder;
+    for (const auto& [negLength, i] : order) {
+      nets[i].from = sides_[i][0];
+      for (size_t k = 1; k < sides_[i].size(); ++k)
+        nets[i].to.insert(nets[i].to.end(), sides_[i][k].begin(), sides_[i][k].end());
+      netOrder.push_back(i);
+    }
+    const StripRouting joint = routeStripsApart(
+        mesh_, he_, nets, netOrder,
+        [&](int32_t k, int32_t f) { return starSeed[f] < 0 && (accessStars[f] == -1 || accessStars[f] == k); },
+        [&](int32_t k, int32_t h) {
+          const int32_t f = faceOf(he_.twin[h]);
+          return in_.capacity[he_.edge[h]] * (voronoi_[f] != k ? nearOtherBand_[f] : 1.0);
+        });
+    std::vector<int32_t> placed;
+    for (int32_t i : netOrder)
+      if (!joint.strips[i].empty() && seedHasGenusOne(i, joint.strips[i])) placed.push_back(i);
+    if (in_.trace)
+      out_.trace.push_back("joint handle routing: " + std::to_string(placed.size()) + " of " +
+                           std::to_string(netOrder.size()) + " apart after " + std::to_string(joint.rounds) +
+                           " rounds (one at a time: " + std::to_string(routed) + ")");
+    if (static_cast<int32_t>(placed.size()) <= routed) continue;
+    faceSeed_ = starSeed;
+    seedOwner_ = starOwner;
+    for (int32_t i = 0; i < g; ++i) reserved_[i].clear();
+    for (int32_t f = 0; f < numFaces_; ++f) access[f] = accessStars[f];
+    for (int32_t i : placed) reserve(i, joint.strips[i]);
   }
 }
 
@@ -923,6 +970,11 @@ bool Splitter::trySplitBatch(const Region& region, SplitOutcome& outcome) {
   }
   for (const auto& ps : outcome.sourceFaces)
     for (int32_t f : ps) inPs_[f] = 0;
+  for (const auto& edges : outcome.cutEdges)
+    if (cutsUncuttable(edges)) {
+      if (in_.trace) out_.trace.push_back("  the batch cuts an uncuttable edge (a cone over a boundary); rejected");
+      return false;
+    }
   return true;
 }
 
@@ -1067,9 +1119,10 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
       genusPt += tComps.components[c].genus();
       sinkOk = sinkOk && terminalsIn[c] >= 1 && tComps.components[c].genus() == terminalsIn[c];
     }
-    // 4. Acceptance (§6.4).
-    const bool accepted = sComps.components.size() == 1 && genusPs == 1 && inPs_[starFaces_[i][0]] && sinkOk &&
-                          genusPs + genusPt == genusR;
+    // 4. Acceptance (§6.4); a cut along an uncuttable edge (a boundary's cone:
+    //    boundaries stay inside parts) is rejected too, see cutsUncuttable below.
+    bool accepted = sComps.components.size() == 1 && genusPs == 1 && inPs_[starFaces_[i][0]] && sinkOk &&
+                    genusPs + genusPt == genusR;
 
     // Cut edges (between P_s and P_t inside R) and their pieces (components through shared vertices).
     std::vector<int32_t> cutEdges;
@@ -1085,6 +1138,7 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
         cutPt.push_back(tCompOf[faceOf(t)]);
       }
     }
+    accepted = accepted && !cutsUncuttable(cutEdges);
     trace("  round " + std::to_string(round) + ": window " + std::to_string(windowFaces_.size()) + ", |P_s| " +
           std::to_string(psFaces.size()) + " in " + std::to_string(sComps.components.size()) + " comps, genus " +
           std::to_string(genusPs) + "; P_t " + std::to_string(numT) + " comps, genus " + std::to_string(genusPt) +
