@@ -23,7 +23,7 @@ struct DecomposeOptions {
   double beta = 0.5;     // eq. (1): weight of the min-curvature term (cuts along concave creases)
   bool disjoint = false; // cuts may not touch earlier cuts (best effort, Chambers et al.)
   int maxIterations = 6; // Algorithm 1 iterations (the paper: 5g)
-  int maxRefinements = 2;
+  int maxRefinements = 3;
   bool trace = false;    // fill DecomposeResult::trace with the min-cut stage's diagnostics
 };
 
