@@ -593,20 +593,36 @@ void Splitter::reserveHandles() {
         nets[i].to.insert(nets[i].to.end(), sides_[i][k].begin(), sides_[i][k].end());
       netOrder.push_back(i);
     }
-    const StripRouting joint = routeStripsApart(
-        mesh_, he_, nets, netOrder,
-        [&](int32_t k, int32_t f) { return starSeed[f] < 0 && (accessStars[f] == -1 || accessStars[f] == k); },
-        [&](int32_t k, int32_t h) {
-          const int32_t f = faceOf(he_.twin[h]);
-          return in_.capacity[he_.edge[h]] * (voronoi_[f] != k ? nearOtherBand_[f] : 1.0);
-        });
+    auto cost = [&](int32_t k, int32_t h) {
+      const int32_t f = faceOf(he_.twin[h]);
+      return in_.capacity[he_.edge[h]] * (voronoi_[f] != k ? nearOtherBand_[f] : 1.0);
+    };
     std::vector<int32_t> placed;
-    for (int32_t i : netOrder)
-      if (!joint.strips[i].empty() && seedHasGenusOne(i, joint.strips[i])) placed.push_back(i);
-    if (in_.trace)
-      out_.trace.push_back("joint handle routing: " + std::to_string(placed.size()) + " of " +
-                           std::to_string(netOrder.size()) + " apart after " + std::to_string(joint.rounds) +
-                           " rounds (one at a time: " + std::to_string(routed) + ")");
+    StripRouting joint;
+    // Apart from the other strips and stars first; if that leaves some out,
+    // strips that only keep off each other's faces (as level 2 below allows).
+    for (const StripsApart apart : {StripsApart::ByVertex, StripsApart::ByFace}) {
+      StripRouting r = routeStripsApart(
+          mesh_, he_, nets, netOrder,
+          [&](int32_t k, int32_t f) {
+            return starSeed[f] < 0 &&
+                   (apart == StripsApart::ByFace || accessStars[f] == -1 || accessStars[f] == k);
+          },
+          cost, 30, apart);
+      std::vector<int32_t> ok;
+      for (int32_t i : netOrder)
+        if (!r.strips[i].empty() && seedHasGenusOne(i, r.strips[i])) ok.push_back(i);
+      if (in_.trace)
+        out_.trace.push_back(std::string("joint handle routing (") +
+                             (apart == StripsApart::ByVertex ? "apart" : "face-disjoint") + "): " +
+                             std::to_string(ok.size()) + " of " + std::to_string(netOrder.size()) + " after " +
+                             std::to_string(r.rounds) + " rounds (one at a time: " + std::to_string(routed) + ")");
+      if (ok.size() > placed.size()) {
+        placed = std::move(ok);
+        joint = std::move(r);
+      }
+      if (placed.size() == netOrder.size()) break;
+    }
     if (static_cast<int32_t>(placed.size()) <= routed) continue;
     faceSeed_ = starSeed;
     seedOwner_ = starOwner;

@@ -13,16 +13,20 @@ namespace toricut {
 StripRouting routeStripsApart(const Mesh& mesh, const Halfedges& he, const std::vector<StripNet>& nets,
                               const std::vector<int32_t>& order,
                               const std::function<bool(int32_t, int32_t)>& allowed,
-                              const std::function<double(int32_t, int32_t)>& cost, int maxRounds) {
+                              const std::function<double(int32_t, int32_t)>& cost, int maxRounds,
+                              StripsApart apart) {
   const size_t n = nets.size();
+  const bool byVertex = apart == StripsApart::ByVertex;
+  const size_t numResources = byVertex ? mesh.numVertices() : mesh.numTriangles();
   StripRouting out;
   out.strips.assign(n, {});
   DualPathSearch search(he);
-  std::vector<int32_t> use(mesh.numVertices(), 0);          // strips touching each vertex
-  std::vector<double> history(mesh.numVertices(), 0.0);     // rounds each vertex was contested
-  std::vector<std::vector<int32_t>> vertices(n);            // per net: its strip's vertices
+  std::vector<int32_t> use(numResources, 0);       // strips on each vertex (face)
+  std::vector<double> history(numResources, 0.0);  // rounds each was contested
+  std::vector<std::vector<int32_t>> vertices(n);   // per net: the vertices (faces) its strip holds
   double presentFactor = 0.5;
   auto faceFactor = [&](int32_t f) {
+    if (!byVertex) return (1.0 + history[f]) * (1.0 + presentFactor * use[f]);
     double h = 0.0, p = 0.0;
     for (int c = 0; c < 3; ++c) {
       const int32_t v = mesh.corner(f, c);
@@ -43,7 +47,10 @@ StripRouting routeStripsApart(const Mesh& mesh, const Halfedges& he, const std::
         [&](int32_t h) { return cost(k, h) * faceFactor(faceOf(he.twin[h])); }, strip, nullptr);
     if (!found) return;
     for (int32_t f : strip)
-      for (int c = 0; c < 3; ++c) vertices[k].push_back(mesh.corner(f, c));
+      if (byVertex)
+        for (int c = 0; c < 3; ++c) vertices[k].push_back(mesh.corner(f, c));
+      else
+        vertices[k].push_back(f);
     std::sort(vertices[k].begin(), vertices[k].end());
     vertices[k].erase(std::unique(vertices[k].begin(), vertices[k].end()), vertices[k].end());
     for (int32_t v : vertices[k]) ++use[v];
@@ -71,7 +78,7 @@ StripRouting routeStripsApart(const Mesh& mesh, const Halfedges& he, const std::
   }
   out.contested = static_cast<int>(std::count_if(use.begin(), use.end(), [](int32_t u) { return u > 1; }));
   if (out.contested > 0) {  // keep the strips that are apart, first come first kept
-    std::vector<uint8_t> taken(mesh.numVertices(), 0);
+    std::vector<uint8_t> taken(numResources, 0);
     for (int32_t k : order) {
       const bool free = std::none_of(vertices[k].begin(), vertices[k].end(), [&](int32_t v) { return taken[v]; });
       if (!free) {

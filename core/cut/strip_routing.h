@@ -22,10 +22,14 @@ struct StripNet {
   std::vector<int32_t> from, to;  // faces: a strip runs from one of `from` to one of `to`
 };
 
+// What two strips may not share: a vertex (apart, the default) or a face (they
+// may touch along edges and at vertices).
+enum class StripsApart { ByVertex, ByFace };
+
 struct StripRouting {
   std::vector<std::vector<int32_t>> strips;  // per net: its faces (sorted), empty when not routed
   int rounds = 0;     // negotiation rounds run
-  int contested = 0;  // vertices still shared when it stopped (0: all strips apart)
+  int contested = 0;  // vertices (faces) still shared when it stopped (0: all strips apart)
 };
 
 // allowed(net, f): hard limits per net; cost(net, h) > 0: the price of the step
@@ -34,6 +38,7 @@ struct StripRouting {
 StripRouting routeStripsApart(const Mesh& mesh, const Halfedges& he, const std::vector<StripNet>& nets,
                               const std::vector<int32_t>& order,
                               const std::function<bool(int32_t, int32_t)>& allowed,
-                              const std::function<double(int32_t, int32_t)>& cost, int maxRounds = 30);
+                              const std::function<double(int32_t, int32_t)>& cost, int maxRounds = 30,
+                              StripsApart apart = StripsApart::ByVertex);
 
 }  // namespace toricut

@@ -92,3 +92,20 @@ TEST(StripRouting, ANetWithNoPathStaysEmptyAndDoesNotBlockTheOthers) {
   EXPECT_TRUE(r.strips[1].empty());  // even faces alone are not edge-connected
   EXPECT_EQ(r.contested, 0);
 }
+
+TEST(StripRouting, StripsInNeighbouringRowsAreFaceDisjointButNotApart) {
+  const Grid grid(10, 2);  // two rows of cells: they share the middle vertex row
+  std::vector<StripNet> nets(2);
+  nets[0] = {grid.column(0), grid.column(grid.nx - 1)};
+  nets[1] = {grid.cell(0, 1), grid.cell(grid.nx - 1, 1)};
+  auto allowed = [&](int32_t k, int32_t f) { return k == 0 || grid.row(f) == 1; };
+  auto cost = [](int32_t, int32_t) { return 1.0; };
+  const StripRouting byFace = routeStripsApart(grid.mesh, grid.he, nets, {0, 1}, allowed, cost, 30, StripsApart::ByFace);
+  EXPECT_EQ(byFace.contested, 0);
+  ASSERT_FALSE(byFace.strips[0].empty());
+  ASSERT_FALSE(byFace.strips[1].empty());
+  for (int32_t f : byFace.strips[0]) EXPECT_EQ(grid.row(f), 0);
+  const StripRouting byVertex = routeStripsApart(grid.mesh, grid.he, nets, {0, 1}, allowed, cost, 30);
+  EXPECT_GT(byVertex.contested, 0);
+  EXPECT_TRUE(byVertex.strips[0].empty() != byVertex.strips[1].empty());  // only one is kept
+}
