@@ -616,7 +616,8 @@ void Splitter::reserveHandles() {
         out_.trace.push_back(std::string("joint handle routing (") +
                              (apart == StripsApart::ByVertex ? "apart" : "face-disjoint") + "): " +
                              std::to_string(ok.size()) + " of " + std::to_string(netOrder.size()) + " after " +
-                             std::to_string(r.rounds) + " rounds (one at a time: " + std::to_string(routed) + ")");
+                             std::to_string(r.rounds) + " rounds, " + std::to_string(r.contested) +
+                             " still shared (one at a time: " + std::to_string(routed) + ")");
       if (ok.size() > placed.size()) {
         placed = std::move(ok);
         joint = std::move(r);
@@ -1035,6 +1036,14 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
     }
     return false;
   };
+  // T = the other terminals' stars alone (their reserved handles dropped).
+  auto tStarsOnly = [&] {
+    for (int32_t f : tFaces) isT_[f] = 0;
+    tFaces.clear();
+    for (int32_t k : region.terminals)
+      if (k != i) tFaces.insert(tFaces.end(), starFaces_[k].begin(), starFaces_[k].end());
+    for (int32_t f : tFaces) isT_[f] = 1;
+  };
   if (seedCut) {
     // A seed cut takes the clean strip (apart from the border), not the reservation.
     for (int32_t f : reserved_[i]) isS_[f] = 0;
@@ -1049,11 +1058,7 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
     } else {
       // No clean strip: one that touches the border may still leave a valid
       // rest; the acceptance test below decides.
-      for (int32_t f : tFaces) isT_[f] = 0;
-      tFaces.clear();
-      for (int32_t k : region.terminals)
-        if (k != i) tFaces.insert(tFaces.end(), starFaces_[k].begin(), starFaces_[k].end());
-      for (int32_t f : tFaces) isT_[f] = 1;
+      tStarsOnly();
       stripNote = "none";
       std::vector<int32_t> strip;
       for (int pass = 0; pass < 2 && stripNote == "none"; ++pass)
@@ -1074,11 +1079,7 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
     // invariant a strip exists once only their stars are obstacles: T drops the
     // handles (a torus that then takes part of one voids that reservation, and
     // the independence test below keeps every remaining terminal splittable).
-    for (int32_t f : tFaces) isT_[f] = 0;
-    tFaces.clear();
-    for (int32_t k : region.terminals)
-      if (k != i) tFaces.insert(tFaces.end(), starFaces_[k].begin(), starFaces_[k].end());
-    for (int32_t f : tFaces) isT_[f] = 1;
+    tStarsOnly();
     searchStrip(starOwner_, " (other handles ignored)");
   }
   auto trace = [&](const std::string& line) {
