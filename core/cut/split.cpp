@@ -22,7 +22,7 @@
 //   * a cut joined to P_t through several non-separating loops gives T the
 //     shortest path through P_s between two of them (the core of the sink's
 //     tube through P_s) instead of growing T by a whole side component;
-//   * last resort, on the last refinement level only: the seed cut, P_s = the
+//   * last resort, when decompose allows it (from refinement level 2 on): the seed cut, P_s = the
 //     band plus a strip apart from the other bands and the region's border
 //     (a thin torus, but always a valid one where such a strip exists).
 #include "cut/split.h"
@@ -104,9 +104,6 @@ class Splitter {
   void buildWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces);
   void starOfVertices(const std::vector<int32_t>& vertices, int32_t regionId, std::vector<int32_t>& faces);
   void appendCutChains(const std::vector<int32_t>& cutEdges);
-  bool cutsUncuttable(const std::vector<int32_t>& edges) const {
-    return std::any_of(edges.begin(), edges.end(), [&](int32_t e) { return quantCap_[e] < 0; });
-  }
 
   const SplitInput& in_;
   const Mesh& mesh_;
@@ -630,6 +627,7 @@ void Splitter::reserveHandles() {
     for (int32_t i = 0; i < g; ++i) reserved_[i].clear();
     for (int32_t f = 0; f < numFaces_; ++f) access[f] = accessStars[f];
     for (int32_t i : placed) reserve(i, joint.strips[i]);
+    out_.stats.jointHandles = static_cast<int>(placed.size());
   }
 }
 
@@ -987,11 +985,6 @@ bool Splitter::trySplitBatch(const Region& region, SplitOutcome& outcome) {
   }
   for (const auto& ps : outcome.sourceFaces)
     for (int32_t f : ps) inPs_[f] = 0;
-  for (const auto& edges : outcome.cutEdges)
-    if (cutsUncuttable(edges)) {
-      if (in_.trace) out_.trace.push_back("  the batch cuts an uncuttable edge (a cone over a boundary); rejected");
-      return false;
-    }
   return true;
 }
 
@@ -1136,10 +1129,9 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
       genusPt += tComps.components[c].genus();
       sinkOk = sinkOk && terminalsIn[c] >= 1 && tComps.components[c].genus() == terminalsIn[c];
     }
-    // 4. Acceptance (§6.4); a cut along an uncuttable edge (a boundary's cone:
-    //    boundaries stay inside parts) is rejected too, see cutsUncuttable below.
-    bool accepted = sComps.components.size() == 1 && genusPs == 1 && inPs_[starFaces_[i][0]] && sinkOk &&
-                    genusPs + genusPt == genusR;
+    // 4. Acceptance (§6.4).
+    const bool accepted = sComps.components.size() == 1 && genusPs == 1 && inPs_[starFaces_[i][0]] && sinkOk &&
+                          genusPs + genusPt == genusR;
 
     // Cut edges (between P_s and P_t inside R) and their pieces (components through shared vertices).
     std::vector<int32_t> cutEdges;
@@ -1155,7 +1147,6 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
         cutPt.push_back(tCompOf[faceOf(t)]);
       }
     }
-    accepted = accepted && !cutsUncuttable(cutEdges);
     trace("  round " + std::to_string(round) + ": window " + std::to_string(windowFaces_.size()) + ", |P_s| " +
           std::to_string(psFaces.size()) + " in " + std::to_string(sComps.components.size()) + " comps, genus " +
           std::to_string(genusPs) + "; P_t " + std::to_string(numT) + " comps, genus " + std::to_string(genusPt) +

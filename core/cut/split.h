@@ -54,6 +54,7 @@ struct SplitStats {
   int retries = 0;         // attempts with a larger window or another source
   long long flowNodes = 0; // total nodes over all max-flow graphs
   int seedCuts = 0;        // tori cut off as their seed (SplitInput::seedCutFallback)
+  int jointHandles = 0;    // handles reserved by joint routing (0: one at a time sufficed or did better)
 };
 
 struct SplitResult {

@@ -69,7 +69,7 @@ struct LevelOutcome {
 };
 
 Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, DecomposeResult& r,
-                      const StageProgress& progress, LevelOutcome& outcome, bool lastLevel) {
+                      const StageProgress& progress, LevelOutcome& outcome, bool seedCutFallback) {
   auto report = [&](const char* stage, double f) {
     if (progress) progress(stage, f);
   };
@@ -198,13 +198,14 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     in.terminals = terminals;
     in.disjoint = options.disjoint;
     in.trace = options.trace;
-    in.seedCutFallback = lastLevel;  // no finer mesh will be tried: take the thin torus rather than fail
+    in.seedCutFallback = seedCutFallback;
     SplitResult split;
     st = splitIntoTori(in, split);
     dc.maxFlows = split.stats.maxFlows;
     dc.growthRounds = split.stats.growthRounds;
     dc.retries = split.stats.retries;
     dc.seedCuts = split.stats.seedCuts;
+    dc.jointHandles = split.stats.jointHandles;
     if (split.stats.seedCuts > 0)
       r.warnings.push_back("component " + std::to_string(ci) + ": " + std::to_string(split.stats.seedCuts) +
                            " tori were cut off as their seed (band plus one handle strip: thin, but valid) because "
@@ -252,7 +253,10 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       attempt.options = options;
       attempt.timings = r.timings;
       LevelOutcome outcome;
-      st = decomposeLevel(current, options, attempt, progress, outcome, level >= options.maxRefinements);
+      // Thin seed-cut tori rather than fail: on the last level, and from the second
+      // refinement on (a third one multiplies the mesh by 64 and rarely avoids them).
+      const bool seedCuts = level >= std::min(2, options.maxRefinements);
+      st = decomposeLevel(current, options, attempt, progress, outcome, seedCuts);
       if (st.ok() || !outcome.needRefine || level >= options.maxRefinements) {
         auto warnings = r.warnings;  // earlier levels' refinement notes first, then this level's
         warnings.insert(warnings.end(), attempt.warnings.begin(), attempt.warnings.end());

@@ -43,7 +43,8 @@ struct DecomposedComponent {
   int32_t iterations = 0, goodCycles = 0;
   int32_t terminalsFromBasis = 0, terminalsExtracted = 0;
   int32_t maxFlows = 0, growthRounds = 0, retries = 0;
-  int32_t seedCuts = 0;  // tori cut off as their seed (the split's last resort, on the last refinement level)
+  int32_t seedCuts = 0;  // tori cut off as their seed (the split's last resort, from refinement level 2 on)
+  int32_t jointHandles = 0;  // handles routed jointly (core/cut/strip_routing.h), 0 when one at a time did
 };
 
 struct DecomposeResult {

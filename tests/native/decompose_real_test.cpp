@@ -38,13 +38,31 @@ TEST_P(RealMesh, EveryPartHasGenusOneAndTheCertificateHolds) {
   }
 }
 
+// boeing.off (genus 10, refined once): routed one at a time, the first handle
+// strips wall three terminals in; routed jointly all ten are placed, and every
+// part is a torus.
+TEST(RealMeshHandles, HandlesWalledInOneAtATimeAreRoutedJointly) {
+  const std::string path = toricut::testing::cgalMesh("boeing.off");
+  TORICUT_REQUIRE_CGAL(path);
+  Mesh mesh;
+  ReadInfo info;
+  ASSERT_TRUE(readMeshFile(path, {}, mesh, info).ok());
+  DecomposeResult r;
+  const Status s = decompose(mesh, {}, r);
+  ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+  ASSERT_EQ(r.components.size(), 1u);
+  EXPECT_EQ(r.components[0].jointHandles, 10);
+  ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
+  for (const CertificatePart& p : r.certificate.partList) EXPECT_EQ(p.genus, 1) << "part " << p.label;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Cgal, RealMesh,
     ::testing::Values(RealCase{"eight.off", 2}, RealCase{"3torus.off", 3}, RealCase{"double-torus-example.off", 2},
                       RealCase{"double-torus-3-holes.off", 2}, RealCase{"joint.off", 2}, RealCase{"helmet.off", 3},
                       RealCase{"anchor.off", 4}, RealCase{"femur.off", 2}, RealCase{"elephant.off", 3},
                       RealCase{"couplingdown.off", 9}, RealCase{"turbine.off", 11}, RealCase{"knot2.off", 2},
-                      RealCase{"refined_elephant.off", 3}),
+                      RealCase{"refined_elephant.off", 3}, RealCase{"boeing.off", 10}),
     [](const ::testing::TestParamInfo<RealCase>& i) {
       std::string n = i.param.file;
       n = n.substr(0, n.find('.'));
