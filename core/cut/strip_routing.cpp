@@ -5,6 +5,7 @@
 #include "cut/strip_routing.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "cut/dual_dijkstra.h"
 
@@ -61,6 +62,10 @@ StripRouting routeStripsApart(const Mesh& mesh, const Halfedges& he, const std::
   };
 
   for (int32_t k : order) route(k);
+  // Hopeless instances (more strips than the passages hold) stop once the
+  // number of shared vertices has not improved for kPatience rounds.
+  constexpr int kPatience = 8;
+  int best = std::numeric_limits<int>::max(), stalled = 0;
   for (out.rounds = 0; out.rounds < maxRounds; ++out.rounds) {
     int shared = 0;
     for (size_t v = 0; v < use.size(); ++v)
@@ -69,6 +74,12 @@ StripRouting routeStripsApart(const Mesh& mesh, const Halfedges& he, const std::
         ++shared;
       }
     if (shared == 0) break;
+    if (shared < best) {
+      best = shared;
+      stalled = 0;
+    } else if (++stalled >= kPatience) {
+      break;
+    }
     presentFactor *= 1.6;
     for (int32_t k : order)
       if (!out.strips[k].empty() && contested(k)) {
