@@ -192,9 +192,13 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     in.mesh = &s.mesh;
     in.halfedges = &s.he;
     in.capacity = capacities(s, k, dist, options);
+    // Input boundaries stay inside parts (§6): no edge of a cone face is cut,
+    // neither a spoke nor the boundary edge under it, so each cone lies in one
+    // part together with the faces along its loop, and the part's real faces
+    // have the genus and connectivity the split counted with the cone.
     in.uncuttable.assign(s.he.numEdges(), 0);
-    for (int32_t e = 0; e < s.he.numEdges(); ++e)
-      if (s.isVirtual[edgeTail(s.mesh, s.he, e)] || s.isVirtual[edgeHead(s.mesh, s.he, e)]) in.uncuttable[e] = 1;
+    for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
+      for (int j = 0; j < 3; ++j) in.uncuttable[s.he.edge[3 * f + j]] = 1;
     in.terminals = terminals;
     in.disjoint = options.disjoint;
     in.trace = options.trace;
