@@ -192,13 +192,17 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     in.mesh = &s.mesh;
     in.halfedges = &s.he;
     in.capacity = capacities(s, k, dist, options);
-    // Input boundaries stay inside parts (§6): no edge of a cone face is cut,
-    // neither a spoke nor the boundary edge under it, so each cone lies in one
-    // part together with the faces along its loop, and the part's real faces
-    // have the genus and connectivity the split counted with the cone.
-    in.uncuttable.assign(s.he.numEdges(), 0);
+    // Input boundaries stay inside parts (§6): no edge at a boundary vertex is
+    // cut (nor a spoke), so each cone lies in one part with the whole fan of
+    // every vertex of its loop, and the part's real faces have the genus and
+    // connectivity the split counted with the cone (a cut into a boundary
+    // vertex's fan would leave the real faces pinched there).
+    std::vector<uint8_t> onCone(s.mesh.numVertices(), 0);
     for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
-      for (int j = 0; j < 3; ++j) in.uncuttable[s.he.edge[3 * f + j]] = 1;
+      for (int j = 0; j < 3; ++j) onCone[s.mesh.corner(f, j)] = 1;
+    in.uncuttable.assign(s.he.numEdges(), 0);
+    for (int32_t e = 0; e < s.he.numEdges(); ++e)
+      if (onCone[edgeTail(s.mesh, s.he, e)] || onCone[edgeHead(s.mesh, s.he, e)]) in.uncuttable[e] = 1;
     in.terminals = terminals;
     in.disjoint = options.disjoint;
     in.trace = options.trace;

@@ -63,7 +63,7 @@ INSTANTIATE_TEST_SUITE_P(
                       RealCase{"anchor.off", 4}, RealCase{"femur.off", 2}, RealCase{"elephant.off", 3},
                       RealCase{"couplingdown.off", 9}, RealCase{"turbine.off", 11}, RealCase{"knot2.off", 2},
                       RealCase{"refined_elephant.off", 3}, RealCase{"boeing.off", 10},
-                      RealCase{"elephant-with-holes.off", 3}),
+                      RealCase{"elephant-with-holes.off", 3}, RealCase{"polygon_mesh.off", 4}),
     [](const ::testing::TestParamInfo<RealCase>& i) {
       std::string n = i.param.file;
       n = n.substr(0, n.find('.'));
