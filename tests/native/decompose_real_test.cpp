@@ -20,15 +20,21 @@ struct RealCase {
 
 class RealMesh : public ::testing::TestWithParam<RealCase> {};
 
-TEST_P(RealMesh, EveryPartHasGenusOneAndTheCertificateHolds) {
-  const std::string path = toricut::testing::cgalMesh(GetParam().file);
+// Reads a libcgal-demo mesh and decomposes it with the default options.
+void decomposeCgal(const char* file, DecomposeResult& r) {
+  const std::string path = toricut::testing::cgalMesh(file);
   TORICUT_REQUIRE_CGAL(path);
   Mesh mesh;
   ReadInfo info;
   ASSERT_TRUE(readMeshFile(path, {}, mesh, info).ok());
-  DecomposeResult r;
   const Status s = decompose(mesh, {}, r);
   ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+}
+
+TEST_P(RealMesh, EveryPartHasGenusOneAndTheCertificateHolds) {
+  DecomposeResult r;
+  decomposeCgal(GetParam().file, r);
+  if (::testing::Test::HasFatalFailure() || ::testing::Test::IsSkipped()) return;
   EXPECT_EQ(r.genus, GetParam().genus);
   EXPECT_EQ(r.numParts, GetParam().genus);
   ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
@@ -42,14 +48,9 @@ TEST_P(RealMesh, EveryPartHasGenusOneAndTheCertificateHolds) {
 // strips wall three terminals in; routed jointly all ten are placed, and every
 // part is a torus.
 TEST(RealMeshHandles, HandlesWalledInOneAtATimeAreRoutedJointly) {
-  const std::string path = toricut::testing::cgalMesh("boeing.off");
-  TORICUT_REQUIRE_CGAL(path);
-  Mesh mesh;
-  ReadInfo info;
-  ASSERT_TRUE(readMeshFile(path, {}, mesh, info).ok());
   DecomposeResult r;
-  const Status s = decompose(mesh, {}, r);
-  ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+  decomposeCgal("boeing.off", r);
+  if (::testing::Test::HasFatalFailure() || ::testing::Test::IsSkipped()) return;
   ASSERT_EQ(r.components.size(), 1u);
   EXPECT_EQ(r.components[0].jointHandles, 10);
   ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
