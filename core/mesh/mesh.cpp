@@ -4,8 +4,6 @@
 
 namespace toricut {
 
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-
 Vec3 normalized(const Vec3& a) {
   const double n = norm(a);
   return n > 0 ? (1.0 / n) * a : Vec3{0, 0, 0};
