@@ -1,7 +1,7 @@
 #include "cycles/shortest_loop.h"
 
 #include <algorithm>
-#include <queue>
+#include <limits>
 #include <utility>
 
 #include "cycles/fundamental_cycles.h"
@@ -13,39 +13,106 @@ ShortestLoopFinder::ShortestLoopFinder(const Mesh& mesh, const Halfedges& he, co
       he_(he),
       coords_(coords),
       words_(coords.words()),
+      edgeLength_(he.numEdges()),
       dist_(mesh.numVertices(), 0.0),
       parentHalfedge_(mesh.numVertices(), -1),
       settled_(mesh.numVertices(), 0),
       mark_(mesh.numVertices(), 0),
-      potential_(mesh.numVertices() * static_cast<size_t>(words_), 0) {}
+      potential_(mesh.numVertices() * static_cast<size_t>(words_), 0) {
+  for (int32_t e = 0; e < he.numEdges(); ++e)
+    edgeLength_[e] = norm(mesh.position(edgeHead(mesh, he, e)) - mesh.position(edgeTail(mesh, he, e)));
+}
 
+// The closing edges are examined in the order of the loops they close (ties by
+// halfedge), as if all were collected after the search and sorted, but lazily:
+// each enters a min-heap when its second endpoint is settled, and is examined
+// once no unseen one can close a shorter loop. An unseen closing edge has an
+// endpoint not yet settled, at distance >= d (the distance being settled), so
+// its loop is >= 2d; candidates below 2d (less a few ulps of slack) are final.
+// The first one in target + span ends the search early.
 Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>& allowed, const Gf2Span& span,
                                   const Bits& target, double maxLength) {
   if (r < 0 || r >= static_cast<int32_t>(mesh_.numVertices()) || !allowed(r)) return {};
   const uint32_t s = ++stamp_;
-  auto length = [&](int32_t h) { return norm(mesh_.position(headVertex(mesh_, h)) - mesh_.position(tailVertex(mesh_, h))); };
+  using Item = std::pair<double, int32_t>;
+  const std::greater<Item> later;
+  queue_.clear();
+  closing_.clear();
+  cls_.resize(words_);
   // Dijkstra from r within the allowed region, radius maxLength / 2 (every vertex of
   // a loop through r of length L is within L / 2 of r).
-  std::vector<int32_t> order;
-  using Item = std::pair<double, int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   auto relax = [&](int32_t v, double d, int32_t h) {
     if (mark_[v] != s || d < dist_[v]) {
       mark_[v] = s;
       dist_[v] = d;
       parentHalfedge_[v] = h;
-      queue.push({d, v});
+      queue_.emplace_back(d, v);
+      std::push_heap(queue_.begin(), queue_.end(), later);
     }
   };
+  // Closing edge h (tail < head, both settled, not a tree edge), by the length of its loop.
+  auto addClosing = [&](int32_t h) {
+    const int32_t a = tailVertex(mesh_, h), b = headVertex(mesh_, h);
+    const int32_t e = he_.edge[h];
+    if ((parentHalfedge_[a] >= 0 && he_.edge[parentHalfedge_[a]] == e) ||
+        (parentHalfedge_[b] >= 0 && he_.edge[parentHalfedge_[b]] == e))
+      return;
+    const double loop = dist_[a] + edgeLength_[e] + dist_[b];
+    if (loop <= maxLength) {
+      closing_.emplace_back(loop, h);
+      std::push_heap(closing_.begin(), closing_.end(), later);
+    }
+  };
+  // Whether the loop closed by h lies in target + span; if so, `out` receives it.
+  auto closes = [&](int32_t h, Cycle& out) {
+    const int32_t a = tailVertex(mesh_, h), b = headVertex(mesh_, h);
+    const uint64_t* e = coords_.edgeBits(he_.edge[h]);
+    bool zero = true;
+    for (int32_t w = 0; w < words_; ++w) {
+      cls_[w] = potential_[static_cast<size_t>(a) * words_ + w] ^ potential_[static_cast<size_t>(b) * words_ + w] ^ e[w];
+      zero = zero && cls_[w] == 0;
+      cls_[w] ^= target[w];
+    }
+    if (zero || span.independent(cls_)) return false;  // trivial, or not in target + span
+    // The loop a -> ... -> lca -> ... -> b, closed by the edge (b, a).
+    const uint32_t m = ++stamp_;
+    for (int32_t x = a;; x = tailVertex(mesh_, parentHalfedge_[x])) {
+      mark_[x] = m;
+      if (parentHalfedge_[x] < 0) break;
+    }
+    fromB_.clear();
+    int32_t lca = b;
+    while (mark_[lca] != m) {
+      fromB_.push_back(lca);
+      lca = tailVertex(mesh_, parentHalfedge_[lca]);
+    }
+    out.clear();
+    for (int32_t x = a; x != lca; x = tailVertex(mesh_, parentHalfedge_[x])) out.push_back(x);
+    out.push_back(lca);
+    for (auto it = fromB_.rbegin(); it != fromB_.rend(); ++it) out.push_back(*it);
+    return true;
+  };
+  // Examines the candidates closing loops shorter than `bound`, shortest first.
+  auto drain = [&](double bound, Cycle& out) {
+    while (!closing_.empty() && closing_.front().first < bound) {
+      const int32_t h = closing_.front().second;
+      std::pop_heap(closing_.begin(), closing_.end(), later);
+      closing_.pop_back();
+      if (closes(h, out)) return true;
+    }
+    return false;
+  };
+  Cycle c;
   relax(r, 0.0, -1);
-  while (!queue.empty()) {
-    const double d = queue.top().first;
-    const int32_t v = queue.top().second;
-    queue.pop();
+  while (!queue_.empty()) {
+    const double d = queue_.front().first;
+    const int32_t v = queue_.front().second;
+    std::pop_heap(queue_.begin(), queue_.end(), later);
+    queue_.pop_back();
     if (settled_[v] == s || d > dist_[v]) continue;
     if (d > 0.5 * maxLength) break;
+    if (drain(2 * d * (1 - 1e-12), c)) return c;
     settled_[v] = s;
-    order.push_back(v);
     uint64_t* pv = &potential_[static_cast<size_t>(v) * words_];
     const int32_t ph = parentHalfedge_[v];
     if (ph < 0) {
@@ -57,52 +124,18 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
     }
     forEachOutgoing(he_, v, [&](int32_t h) {
       const int32_t u = headVertex(mesh_, h);
-      if (settled_[u] != s && allowed(u)) relax(u, d + length(h), h);
+      if (settled_[u] != s) {
+        if (allowed(u)) relax(u, d + edgeLength_[he_.edge[h]], h);
+      } else if (v <= u) {
+        addClosing(h);  // v -> u, v the smaller end
+      }
+      // The incoming halfedge of the same face, from a settled smaller end.
+      const int32_t g = prevHalfedge(h);
+      const int32_t w = tailVertex(mesh_, g);
+      if (w < v && settled_[w] == s) addClosing(g);
     });
   }
-  // Closing edges between settled vertices, by the length of the loop they close.
-  std::vector<std::pair<double, int32_t>> closing;
-  for (int32_t a : order)
-    forEachOutgoing(he_, a, [&](int32_t h) {
-      const int32_t b = headVertex(mesh_, h);
-      if (settled_[b] != s || a > b) return;
-      const int32_t e = he_.edge[h];
-      if ((parentHalfedge_[a] >= 0 && he_.edge[parentHalfedge_[a]] == e) ||
-          (parentHalfedge_[b] >= 0 && he_.edge[parentHalfedge_[b]] == e))
-        return;
-      const double loop = dist_[a] + length(h) + dist_[b];
-      if (loop <= maxLength) closing.emplace_back(loop, h);
-    });
-  std::sort(closing.begin(), closing.end());
-  Bits cls(words_);
-  for (const auto& [loop, h] : closing) {
-    const int32_t a = tailVertex(mesh_, h), b = headVertex(mesh_, h);
-    const uint64_t* e = coords_.edgeBits(he_.edge[h]);
-    bool zero = true;
-    for (int32_t w = 0; w < words_; ++w) {
-      cls[w] = potential_[static_cast<size_t>(a) * words_ + w] ^ potential_[static_cast<size_t>(b) * words_ + w] ^ e[w];
-      zero = zero && cls[w] == 0;
-      cls[w] ^= target[w];
-    }
-    if (zero || span.independent(cls)) continue;  // trivial, or not in target + span
-    // The loop a -> ... -> lca -> ... -> b, closed by the edge (b, a).
-    const uint32_t m = ++stamp_;
-    for (int32_t x = a;; x = tailVertex(mesh_, parentHalfedge_[x])) {
-      mark_[x] = m;
-      if (parentHalfedge_[x] < 0) break;
-    }
-    std::vector<int32_t> fromB;
-    int32_t lca = b;
-    while (mark_[lca] != m) {
-      fromB.push_back(lca);
-      lca = tailVertex(mesh_, parentHalfedge_[lca]);
-    }
-    Cycle c;
-    for (int32_t x = a; x != lca; x = tailVertex(mesh_, parentHalfedge_[x])) c.push_back(x);
-    c.push_back(lca);
-    for (auto it = fromB.rbegin(); it != fromB.rend(); ++it) c.push_back(*it);
-    return c;
-  }
+  if (drain(std::numeric_limits<double>::infinity(), c)) return c;
   return {};
 }
 

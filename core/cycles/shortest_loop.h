@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "cycles/homology.h"
@@ -38,11 +39,17 @@ class ShortestLoopFinder {
   const Halfedges& he_;
   const HomologyCoords& coords_;
   int32_t words_ = 0;
+  std::vector<double> edgeLength_;       // per edge
   std::vector<double> dist_;
   std::vector<int32_t> parentHalfedge_;  // halfedge into v from its parent, -1 at the root
   std::vector<uint32_t> settled_, mark_;
   uint32_t stamp_ = 0;
   std::vector<uint64_t> potential_;      // words_ per vertex: class of the tree path from the root
+  // Scratch reused by every call (no per-call allocation): the Dijkstra queue,
+  // the closing-edge candidates (both min-heaps), a class and a path.
+  std::vector<std::pair<double, int32_t>> queue_, closing_;
+  Bits cls_;
+  std::vector<int32_t> fromB_;
 };
 
 }  // namespace toricut
