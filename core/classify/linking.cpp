@@ -269,6 +269,26 @@ bool crossingLinkingNumber(const Polyline& a, const Polyline& b, uint32_t seed, 
   return false;
 }
 
+int64_t roundedLinkingNumber(const Polyline& a, const Polyline& b) {
+  if (a.size() < 2 || b.size() < 2) return 0;
+  const Box ba = boxOf(a), bb = boxOf(b);
+  if (disjoint(ba, bb)) return 0;  // a separating plane exists
+  constexpr size_t kDirectPairs = 256;
+  if (a.size() * b.size() > kDirectPairs) {
+    Box both = ba;
+    for (int c = 0; c < 3; ++c) both.lo[c] = std::min(both.lo[c], bb.lo[c]), both.hi[c] = std::max(both.hi[c], bb.hi[c]);
+    std::mt19937 rng(20130721u);
+    long long x[2] = {0, 0};
+    bool clean = true;
+    for (int f = 0; f < 2 && clean; ++f) {
+      const Frame frame = makeFrame(randomDirection(rng), boxCenter(both));
+      clean = countCrossings(projectPolyline(a, frame), projectPolyline(b, frame), x[f]);
+    }
+    if (clean && x[0] == x[1]) return x[0];
+  }
+  return static_cast<int64_t>(std::round(gaussSum(a, b)));
+}
+
 struct SurfaceIndex::Impl {
   using Point = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
   using Box3 = boost::geometry::model::box<Point>;

@@ -31,6 +31,13 @@ double segmentPairLinking(const Vec3& p1, const Vec3& p2, const Vec3& p3, const 
 // cheap. Returns false when every direction tried was degenerate.
 bool crossingLinkingNumber(const Polyline& a, const Polyline& b, uint32_t seed, int64_t& result);
 
+// round(linkingNumber(a, b)), mostly without the O(|a||b|) sum: the crossing
+// counts in two fixed projections (exact integers; only overlapping segment
+// pairs are visited) when both are clean and agree, else, and for tiny pairs
+// (<= 256 segment pairs), the rounded Gauss sum. For disjoint closed polylines
+// the Gauss sum is the same integer up to round-off.
+int64_t roundedLinkingNumber(const Polyline& a, const Polyline& b);
+
 // Triangle index (a Boost.Geometry R-tree of face boxes), built once per mesh
 // to validate push-offs.
 class SurfaceIndex {

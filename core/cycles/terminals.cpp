@@ -74,8 +74,8 @@ Candidate describe(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3
   const PushOffs p = pushOff(mesh, he, normals, c, index);
   bool zeroRow = true;
   for (const PushOffs& b : basisPush) {
-    out.column.push_back(std::round(linkingNumber(b.outward, p.inward)));
-    if (std::round(linkingNumber(p.outward, b.inward)) != 0) zeroRow = false;
+    out.column.push_back(static_cast<double>(roundedLinkingNumber(b.outward, p.inward)));
+    if (roundedLinkingNumber(p.outward, b.inward) != 0) zeroRow = false;
   }
   out.tunnel = zeroRow;
   out.length = cycleLength(mesh, c);

@@ -71,6 +71,15 @@ TEST(Linking, TorusLinkT24HasLinkingNumberTwo) {
   int64_t crossings = 0;
   ASSERT_TRUE(crossingLinkingNumber(component(0), component(kPi), 11, crossings));
   EXPECT_EQ(static_cast<double>(crossings), std::round(lk));
+  EXPECT_EQ(static_cast<double>(roundedLinkingNumber(component(0), component(kPi))), std::round(lk));
+}
+
+TEST(Linking, RoundedLinkingNumberMatchesTheRoundedGaussSum) {
+  EXPECT_EQ(roundedLinkingNumber(hopfA(), hopfB()), -1);  // 64 x 64 segment pairs: crossing counts
+  EXPECT_EQ(roundedLinkingNumber(hopfB(), hopfA()), -1);
+  EXPECT_EQ(roundedLinkingNumber(hopfA(8), hopfB(8)), -1);  // 64 pairs: the Gauss sum
+  const Polyline far = sample(48, [](double t) { return Vec3{5 + std::cos(t), 0, std::sin(t)}; });
+  EXPECT_EQ(roundedLinkingNumber(hopfA(), far), 0);
 }
 
 TEST(Linking, SegmentPairFormulaMatchesRiemannSumOfTheGaussIntegral) {
@@ -114,6 +123,7 @@ TEST(Linking, CrossingCountAgreesWithGaussSumOnRandomTangledPolygons) {
     int64_t crossings = 0;
     ASSERT_TRUE(crossingLinkingNumber(a, b, 100 + trial, crossings));
     EXPECT_EQ(crossings, static_cast<int64_t>(std::round(lk))) << "trial " << trial;
+    EXPECT_EQ(roundedLinkingNumber(a, b), static_cast<int64_t>(std::round(lk))) << "trial " << trial;
     nonzero += crossings != 0;
   }
   EXPECT_GT(nonzero, 3);  // the sample really contains linked pairs
