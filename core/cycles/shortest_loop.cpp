@@ -58,7 +58,14 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
         (parentHalfedge_[b] >= 0 && he_.edge[parentHalfedge_[b]] == e))
       return;
     const double loop = dist_[a] + edgeLength_[e] + dist_[b];
-    if (loop <= maxLength) {
+    if (!(loop <= maxLength)) return;
+    // A trivial loop (class zero, most closing edges) is never taken: not queued.
+    const uint64_t* pa = &potential_[static_cast<size_t>(a) * words_];
+    const uint64_t* pb = &potential_[static_cast<size_t>(b) * words_];
+    const uint64_t* eb = coords_.edgeBits(e);
+    bool zero = true;
+    for (int32_t w = 0; w < words_ && zero; ++w) zero = (pa[w] ^ pb[w] ^ eb[w]) == 0;
+    if (!zero) {
       closing_.emplace_back(loop, h);
       std::push_heap(closing_.begin(), closing_.end(), later);
     }
@@ -67,13 +74,10 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
   auto closes = [&](int32_t h, Cycle& out) {
     const int32_t a = tailVertex(mesh_, h), b = headVertex(mesh_, h);
     const uint64_t* e = coords_.edgeBits(he_.edge[h]);
-    bool zero = true;
-    for (int32_t w = 0; w < words_; ++w) {
-      cls_[w] = potential_[static_cast<size_t>(a) * words_ + w] ^ potential_[static_cast<size_t>(b) * words_ + w] ^ e[w];
-      zero = zero && cls_[w] == 0;
-      cls_[w] ^= target[w];
-    }
-    if (zero || span.independent(cls_)) return false;  // trivial, or not in target + span
+    for (int32_t w = 0; w < words_; ++w)
+      cls_[w] = potential_[static_cast<size_t>(a) * words_ + w] ^ potential_[static_cast<size_t>(b) * words_ + w] ^
+                e[w] ^ target[w];
+    if (span.independent(cls_)) return false;  // not in target + span (trivial ones were never queued)
     // The loop a -> ... -> lca -> ... -> b, closed by the edge (b, a).
     const uint32_t m = ++stamp_;
     for (int32_t x = a;; x = tailVertex(mesh_, parentHalfedge_[x])) {
