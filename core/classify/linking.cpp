@@ -172,6 +172,9 @@ bool countCrossings(const ProjectedPolyline& A, const ProjectedPolyline& B, long
   while ((ia < A.segs.size() || ib < B.segs.size()) && !degenerate) {
     const bool takeA = ib == B.segs.size() || (ia < A.segs.size() && A.segs[ia].lo <= B.segs[ib].lo);
     const Seg& s = takeA ? A.segs[ia++] : B.segs[ib++];
+    // Past the other curve's u-range: the other list is exhausted (its starts
+    // are all <= its uhi < s.lo) and no open segment of it reaches s.lo.
+    if (s.lo > (takeA ? B.uhi : A.uhi)) break;
     auto expire = [&](std::vector<Seg>& act) {
       act.erase(std::remove_if(act.begin(), act.end(), [&](const Seg& x) { return x.hi < s.lo; }), act.end());
     };
@@ -456,14 +459,21 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
                                                 const SurfaceIndex& index, double* maxRoundingError,
                                                 std::vector<int32_t>* unresolvedPushOffs) {
   const size_t k = cycles.size();
-  std::vector<std::vector<int32_t>> L(k, std::vector<int32_t>(k, 0));
-  if (maxRoundingError) *maxRoundingError = 0;
   if (unresolvedPushOffs) unresolvedPushOffs->assign(k, 0);
   std::vector<PushOffs> offs(k);
-  std::vector<Box> outBox(k), inBox(k);
   for (size_t i = 0; i < k; ++i) {
     offs[i] = pushOff(mesh, he, normals, cycles[i], index);
     if (unresolvedPushOffs) (*unresolvedPushOffs)[i] = offs[i].unresolved;
+  }
+  return linkingMatrix(offs, maxRoundingError);
+}
+
+std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& offs, double* maxRoundingError) {
+  const size_t k = offs.size();
+  std::vector<std::vector<int32_t>> L(k, std::vector<int32_t>(k, 0));
+  if (maxRoundingError) *maxRoundingError = 0;
+  std::vector<Box> outBox(k), inBox(k);
+  for (size_t i = 0; i < k; ++i) {
     outBox[i] = boxOf(offs[i].outward);
     inBox[i] = boxOf(offs[i].inward);
   }

@@ -94,6 +94,10 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
                                                 const SurfaceIndex& index, double* maxRoundingError = nullptr,
                                                 std::vector<int32_t>* unresolvedPushOffs = nullptr);
 
+// The same from push-offs already made (pushOff with an index), e.g. kept for
+// cycles that recur from one call to the next.
+std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& offs, double* maxRoundingError = nullptr);
+
 enum class CycleKind { Tunnel, Handle, Neither };
 // Tunnel: zero row; handle: zero column; else neither (cycles must form a basis).
 std::vector<CycleKind> classifyCycles(const std::vector<std::vector<int32_t>>& linking);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 namespace toricut {
@@ -83,6 +84,20 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
   for (double x : wMin) meanW += x;
   meanW /= std::max<size_t>(1, wMin.size());
 
+  // Push-offs per cycle: the memorised good cycles recur in every iteration's
+  // basis, and a push-off depends on the vertex list alone.
+  std::map<Cycle, PushOffs> pushed;
+  auto linking = [&](const std::vector<Cycle>& cycles, double* maxRoundingError) {
+    std::vector<PushOffs> offs;
+    offs.reserve(cycles.size());
+    for (const Cycle& c : cycles) {
+      auto it = pushed.find(c);
+      if (it == pushed.end()) it = pushed.emplace(c, pushOff(mesh, he, curvature.normal, c, index)).first;
+      offs.push_back(it->second);
+    }
+    return linkingMatrix(offs, maxRoundingError);
+  };
+
   TreeCotree tc(mesh, he, virtualVertex);
   const int32_t root = firstRealVertex(mesh, he, virtualVertex);
   std::vector<Cycle> good;
@@ -99,7 +114,7 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     const std::vector<int32_t> gens = tc.run(w, root);
     last.clear();
     for (int32_t e : gens) last.push_back(tc.generatorCycle(e));
-    const auto L = linkingMatrix(mesh, he, curvature.normal, last, index);
+    const auto L = linking(last, nullptr);
     const auto kinds = classifyCycles(L);
     std::vector<std::pair<double, int32_t>> order;
     for (int32_t i = 0; i < static_cast<int32_t>(last.size()); ++i) {
@@ -131,7 +146,7 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     for (Cycle& c : good) c = tightener.tighten(c);
   }
   out.cycles = std::move(good);
-  out.linking = linkingMatrix(mesh, he, curvature.normal, out.cycles, index, &out.maxRoundingError);
+  out.linking = linking(out.cycles, &out.maxRoundingError);
   out.kinds = classifyCycles(out.linking);
   for (size_t i = 0; i < out.cycles.size(); ++i) {
     const auto& d = out.kinds[i] == CycleKind::Tunnel ? curvature.dMin : curvature.dMax;
