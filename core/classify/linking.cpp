@@ -165,16 +165,26 @@ bool countCrossings(const ProjectedPolyline& A, const ProjectedPolyline& B, long
       sum += cr > 0 ? 1 : -1;
     }
   };
+  // Only segments meeting the other curve's (u, v) box can take part in a test
+  // that is not rejected by the v-interval check: the others are left out.
+  auto near = [](const ProjectedPolyline& P, const ProjectedPolyline& Q) {
+    std::vector<Seg> out;
+    for (const Seg& s : P.segs) {
+      if (s.hi < Q.ulo || s.lo > Q.uhi) continue;
+      const Projected &p0 = P.p[s.index], &p1 = P.p[(s.index + 1) % P.p.size()];
+      if (std::max(p0.v, p1.v) < Q.vlo || Q.vhi < std::min(p0.v, p1.v)) continue;
+      out.push_back(s);
+    }
+    return out;
+  };
+  const std::vector<Seg> segsA = near(A, B), segsB = near(B, A);
   // Sweep along u over the merged, presorted segment lists: each new segment is
   // tested against the other curve's segments whose u-interval is still open.
   std::vector<Seg> activeA, activeB;
   size_t ia = 0, ib = 0;
-  while ((ia < A.segs.size() || ib < B.segs.size()) && !degenerate) {
-    const bool takeA = ib == B.segs.size() || (ia < A.segs.size() && A.segs[ia].lo <= B.segs[ib].lo);
-    const Seg& s = takeA ? A.segs[ia++] : B.segs[ib++];
-    // Past the other curve's u-range: the other list is exhausted (its starts
-    // are all <= its uhi < s.lo) and no open segment of it reaches s.lo.
-    if (s.lo > (takeA ? B.uhi : A.uhi)) break;
+  while ((ia < segsA.size() || ib < segsB.size()) && !degenerate) {
+    const bool takeA = ib == segsB.size() || (ia < segsA.size() && segsA[ia].lo <= segsB[ib].lo);
+    const Seg& s = takeA ? segsA[ia++] : segsB[ib++];
     auto expire = [&](std::vector<Seg>& act) {
       act.erase(std::remove_if(act.begin(), act.end(), [&](const Seg& x) { return x.hi < s.lo; }), act.end());
     };
