@@ -5,9 +5,6 @@
 #include <cmath>
 #include <new>
 #include <string>
-#include <system_error>
-#include <thread>
-#include <utility>
 
 #include "classify/linking.h"
 #include "curvature/curvature.h"
@@ -66,36 +63,6 @@ std::vector<double> capacities(const Surface& s, const Curvature& k, const std::
   return cap;
 }
 
-// One background build (a thread where the platform has them), joined at the
-// latest when the builder goes out of scope.
-class HeatBuilder {
- public:
-  HeatBuilder() = default;
-  HeatBuilder(const HeatBuilder&) = delete;
-  HeatBuilder& operator=(const HeatBuilder&) = delete;
-  ~HeatBuilder() { join(); }
-  // Runs `work` on a new thread; false (nothing started) when there is none.
-  template <class Work>
-  bool start(Work&& work) {
-#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
-    return false;
-#else
-    try {
-      worker_ = std::thread(std::forward<Work>(work));
-      return true;
-    } catch (const std::system_error&) {
-      return false;
-    }
-#endif
-  }
-  void join() {
-    if (worker_.joinable()) worker_.join();
-  }
-
- private:
-  std::thread worker_;
-};
-
 struct LevelOutcome {
   bool needRefine = false;
   std::string refineReason;
@@ -145,16 +112,6 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     report("curvature", frac(0));
     const Curvature k = computeCurvature(s.mesh, s.he, 1);
     r.timings.pre += msSince(t0);
-
-    // The heat-method operators (§5.4) depend on the surface alone, not on the
-    // terminals: with genus >= 2 they are factorised on a second thread while
-    // the cycles are found (both only read the surface). Joined before the
-    // geodesics are needed, and on every way out of this scope.
-    HeatGeodesics heat;
-    Status heatStatus;
-    bool heatBuilt = false;
-    HeatBuilder heatBuilder;
-    if (info.genus >= 2) heatBuilt = heatBuilder.start([&]() noexcept { heatStatus = heat.build(s.mesh, s.he); });
 
     t0 = Clock::now();
     report("cycles", frac(0.1));
@@ -224,9 +181,8 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
       }
     t0 = Clock::now();
     report("geodesics", frac(0.5));
-    heatBuilder.join();
-    if (!heatBuilt) heatStatus = heat.build(s.mesh, s.he);
-    if (!(st = heatStatus).ok()) return st;
+    HeatGeodesics heat;
+    if (!(st = heat.build(s.mesh, s.he)).ok()) return st;
     std::vector<int32_t> sources;
     for (const Cycle& t : terminals) sources.insert(sources.end(), t.begin(), t.end());
     const std::vector<double> dist = heat.distance(sources);
