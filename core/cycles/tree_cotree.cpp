@@ -2,25 +2,24 @@
 
 #include <algorithm>
 #include <limits>
-#include <queue>
 #include <utility>
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/graph/kruskal_min_spanning_tree.hpp>
 #include <boost/property_map/property_map.hpp>
 
 namespace toricut {
 
 namespace {
-// The primal is a directed CSR graph with both arcs of every edge (Dijkstra);
-// the dual is one arc per interior edge (Kruskal only reads the arc list).
+// Directed CSR graphs: the primal has both arcs of every edge (Dijkstra), the
+// dual one arc per interior edge (Kruskal only reads the edge list).
 using Csr = boost::compressed_sparse_row_graph<boost::directedS>;
 }  // namespace
 
 struct TreeCotree::Graphs {
-  Csr primal;
+  Csr primal, dual;
   std::vector<int32_t> primalArcEdge, dualArcEdge;  // CSR arc index -> mesh edge
-  std::vector<std::pair<int32_t, int32_t>> dualArcs;  // dual arc (face, face), sorted by source face
 };
 
 int32_t findEdge(const Mesh& mesh, const Halfedges& he, int32_t a, int32_t b) {
@@ -84,47 +83,8 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
     dEdge[i] = graphs_->dualArcEdge[dorder[i]];
   }
   graphs_->dualArcEdge = std::move(dEdge);
-  graphs_->dualArcs.resize(dsorted.size());
-  for (size_t i = 0; i < dsorted.size(); ++i)
-    graphs_->dualArcs[i] = {static_cast<int32_t>(dsorted[i].first), static_cast<int32_t>(dsorted[i].second)};
+  graphs_->dual = Csr(boost::edges_are_sorted, dsorted.begin(), dsorted.end(), mesh.numTriangles());
 }
-
-namespace {
-int32_t findSet(std::vector<int32_t>& parent, int32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
-// Kruskal's minimum spanning forest as Boost.Graph's kruskal_minimum_spanning_tree
-// runs it (a std::priority_queue of all arcs in index order, popped by key), with
-// the key stored next to the arc instead of looked up: the same comparisons, so
-// the same pop order and, among equal keys, the same choices. inForest[i] = 1
-// for the arcs taken.
-void kruskal(int32_t numNodes, const std::vector<std::pair<int32_t, int32_t>>& arcs, const std::vector<double>& key,
-             std::vector<uint8_t>& inForest) {
-  using Item = std::pair<double, uint32_t>;
-  struct Greater {
-    bool operator()(const Item& a, const Item& b) const { return a.first > b.first; }
-  };
-  std::vector<Item> items;
-  items.reserve(arcs.size());
-  std::priority_queue<Item, std::vector<Item>, Greater> queue(Greater{}, std::move(items));
-  for (uint32_t i = 0; i < arcs.size(); ++i) queue.push({key[i], i});
-  std::vector<int32_t> parent(numNodes), rank(numNodes, 0);
-  for (int32_t x = 0; x < numNodes; ++x) parent[x] = x;
-  inForest.assign(arcs.size(), 0);
-  while (!queue.empty()) {
-    const uint32_t i = queue.top().second;
-    queue.pop();
-    int32_t u = findSet(parent, arcs[i].first), v = findSet(parent, arcs[i].second);
-    if (u == v) continue;
-    inForest[i] = 1;
-    if (rank[u] < rank[v]) std::swap(u, v);
-    parent[v] = u;
-    if (rank[u] == rank[v]) ++rank[u];
-  }
-}
-}  // namespace
 
 TreeCotree::~TreeCotree() = default;
 
@@ -178,11 +138,12 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
     else if (!forcedGenerator.empty() && forcedGenerator[e]) key[i] = 1e299;
     else key[i] = -sigma[e];
   }
-  std::vector<uint8_t> taken;
-  kruskal(static_cast<int32_t>(mesh_.numTriangles()), g.dualArcs, key, taken);
+  std::vector<boost::graph_traits<Csr>::edge_descriptor> cotree;
+  cotree.reserve(mesh_.numTriangles());
+  boost::kruskal_minimum_spanning_tree(g.dual, std::back_inserter(cotree),
+                                       boost::weight_map(boost::make_iterator_property_map(key.begin(), boost::get(boost::edge_index, g.dual))));
   std::vector<uint8_t> inCotree(ne, 0);
-  for (size_t i = 0; i < taken.size(); ++i)
-    if (taken[i]) inCotree[g.dualArcEdge[i]] = 1;
+  for (const auto& d : cotree) inCotree[g.dualArcEdge[d.idx]] = 1;  // CSR edge descriptors carry their index
 
   std::vector<int32_t> generators;
   for (int32_t e : g.dualArcEdge)
