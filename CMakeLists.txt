@@ -34,8 +34,19 @@ if(EMSCRIPTEN)
       file(CREATE_LINK ${target} ${TORICUT_SHIM}/${name} SYMBOLIC)
     endif()
   endforeach()
-  add_compile_options(-fexceptions)
-  add_link_options(-fexceptions)
+  # C++ exceptions: "wasm" (native WebAssembly exception handling,
+  # -fwasm-exceptions; Node >= 17, every current browser) or "js" (emscripten's
+  # JS-based unwinding, for older runtimes). JS unwinding routes every call
+  # that may throw through a JS trampoline: on an idle 2-core machine the
+  # 220k/g2 case ran 4.3 s with it and 2.5 s with wasm exceptions.
+  set(TORICUT_WASM_EXCEPTIONS wasm CACHE STRING "wasm or js")
+  if(TORICUT_WASM_EXCEPTIONS STREQUAL "wasm")
+    set(TORICUT_EH_FLAG -fwasm-exceptions)
+  else()
+    set(TORICUT_EH_FLAG -fexceptions)
+  endif()
+  add_compile_options(${TORICUT_EH_FLAG})
+  add_link_options(${TORICUT_EH_FLAG})
   set(TORICUT_THIRD_PARTY_INCLUDES ${TORICUT_SHIM})
 else()
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
