@@ -36,9 +36,8 @@ if(EMSCRIPTEN)
   endforeach()
   # C++ exceptions: "wasm" (native WebAssembly exception handling,
   # -fwasm-exceptions; Node >= 17, every current browser) or "js" (emscripten's
-  # JS-based unwinding, for older runtimes). JS unwinding routes every call
-  # that may throw through a JS trampoline: on an idle 2-core machine the
-  # 220k/g2 case ran 4.3 s with it and 2.5 s with wasm exceptions.
+  # JS-based unwinding, for older runtimes, which routes every call that may
+  # throw through a JS trampoline; docs/benchmark.md has the cost).
   set(TORICUT_WASM_EXCEPTIONS wasm CACHE STRING "wasm or js")
   set_property(CACHE TORICUT_WASM_EXCEPTIONS PROPERTY STRINGS wasm js)
   if(TORICUT_WASM_EXCEPTIONS STREQUAL "wasm")

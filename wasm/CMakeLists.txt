@@ -28,7 +28,6 @@ message(STATUS "toricut_wasm: decompose() export ${has_decompose}")
 
 target_link_options(toricut_wasm PRIVATE
   --bind
-  ${TORICUT_EH_FLAG}           # the core reports std::bad_alloc as Status; catching needs it
   -sMODULARIZE=1
   -sEXPORT_ES6=1
   # Not "node": with EXPORT_ES6 the node branch uses __dirname and breaks under

@@ -444,9 +444,13 @@ function showResult(result, elapsedMs) {
   const thin = seedCuts > 0
     ? ` ${seedCuts} ${seedCuts === 1 ? 'torus is a thin band' : 'tori are thin bands'} round ${seedCuts === 1 ? 'its' : 'their'} tunnel: no min-cut was found there, so the core cut off the smallest valid torus.`
     : '';
+  const seedFills = (result.components || []).reduce((n, c) => n + (c.seedFills || 0), 0);
+  const filled = seedFills > 0
+    ? ` ${seedFills} ${seedFills === 1 ? 'torus is' : 'tori are'} the nearest-seed cells of ${seedFills === 1 ? 'its' : 'their'} band and handle: no min-cut was accepted there, and such cells are tori by topology alone.`
+    : '';
   $('timings').textContent = (total !== null
     ? `Core time: ${formatSeconds(total)} (preprocessing ${formatSeconds(t.pre)}, cycles ${formatSeconds(t.cycles)}, cuts ${formatSeconds(t.decomp)}, check ${formatSeconds(t.verify)}).`
-    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined + thin;
+    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined + thin + filled;
 
   renderLegend(parts, resultParts);
   $('result-panel').hidden = false;

@@ -24,7 +24,10 @@
 //     tube through P_s) instead of growing T by a whole side component;
 //   * last resort, when decompose allows it (from refinement level 2 on): the seed cut, P_s = the
 //     band plus a strip apart from the other bands and the region's border
-//     (a thin torus, but always a valid one where such a strip exists).
+//     (a thin torus, but always a valid one where such a strip exists);
+//   * after that, the seed fill: when every terminal of the region has a seed
+//     that is a one-holed torus, pairwise face-disjoint, the region becomes the
+//     seeds' geodesic-Voronoi cells, each of genus 1 by topology alone.
 #include "cut/split.h"
 
 #include <algorithm>
@@ -87,6 +90,8 @@ class Splitter {
   Status splitRegion(const Region& region, SplitOutcome& outcome);
   bool trySplit(const Region& region, int32_t i, int margin, bool seedCut, SplitOutcome& outcome, std::string& why);
   bool trySplitBatch(const Region& region, SplitOutcome& outcome);
+  bool fillFromSeeds(const Region& region, SplitOutcome& outcome, std::string& why);
+  bool cleanSeed(const std::vector<int32_t>& seed);
   void solveWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces,
                    MinCutResult& cut);
   void computeSides(int32_t i);
@@ -128,6 +133,7 @@ class Splitter {
   std::vector<uint8_t> onOldCut_;                 // per vertex: lies on an accepted cut (region borders)
   std::vector<std::vector<std::vector<int32_t>>> sides_;  // per terminal: faces across each star boundary loop
   std::vector<std::vector<int32_t>> reserved_;    // per terminal: its reserved handle strip (may be empty)
+  std::vector<std::vector<int32_t>> firstReserved_;  // reserved_ as reserveHandles left it (for the seed fill)
   std::vector<std::vector<int32_t>> clean_;       // per terminal: a strip apart from other stars and region borders
   std::vector<uint8_t> vClean_;                   // per vertex: interior to the rest of the region (lostCleanHandles)
   std::vector<int32_t> faceSeed_;                 // per face: terminal whose star or strip holds it, -1
@@ -291,6 +297,7 @@ Status Splitter::prepare() {
   starOf_ = faceSeed_;
   clean_.assign(g, {});
   if (in_.reserveHandles) reserveHandles();
+  firstReserved_ = reserved_;
   return Status::success();
 }
 
@@ -411,6 +418,14 @@ Status Splitter::splitRegion(const Region& region, SplitOutcome& outcome) {
       }
       lastWhy = "terminal " + std::to_string(i) + " (seed cut): " + why;
     }
+  if (in_.seedFillFallback) {
+    std::string why;
+    if (fillFromSeeds(region, outcome, why)) {
+      out_.stats.seedFills += static_cast<int>(region.terminals.size());
+      return Status::success();
+    }
+    lastWhy += "; seed fill: " + why;
+  }
   return fail(Code::SplitFailed, "no valid split of the region with terminals {" + [&] {
     std::string s;
     for (size_t k = 0; k < region.terminals.size(); ++k) s += (k ? "," : "") + std::to_string(region.terminals[k]);
@@ -1386,6 +1401,145 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
   why = "no acceptable cut after " + std::to_string(in_.maxRounds) + " rounds";
   cleanup();
   return false;
+}
+
+bool Splitter::cleanSeed(const std::vector<int32_t>& seed) {
+  // A one-holed torus embedded without pinches: one component of genus 1 with
+  // one boundary loop, and as many wedges as distinct vertices.
+  for (int32_t f : seed) inStrip_[f] = 1;
+  const FaceSetComponents comps = analyzer_->analyze(seed, [&](int32_t f) { return inStrip_[f] == 1; });
+  for (int32_t f : seed) inStrip_[f] = 0;
+  if (comps.components.size() != 1) return false;
+  const PartTopology& p = comps.components[0];
+  if (p.genus() != 1 || p.boundaryLoops != 1) return false;
+  std::vector<int32_t> vertices;
+  for (int32_t f : seed)
+    for (int c = 0; c < 3; ++c) vertices.push_back(mesh_.corner(f, c));
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return static_cast<int32_t>(vertices.size()) == p.vertices;
+}
+
+bool Splitter::fillFromSeeds(const Region& region, SplitOutcome& outcome, std::string& why) {
+  // The fallback that needs no min-cut (not in the paper; README "Seed fill"): when
+  // each of the region's k terminals has a seed (band plus handle strip) that
+  // is a one-holed torus, the seeds pairwise face-disjoint, the region minus
+  // the seeds is planar (replacing a one-holed torus by a disk lowers the genus
+  // by exactly one, k times, from k to 0). So any split of the region into k
+  // connected parts holding one seed each gives k parts of genus 1: a planar
+  // piece glued to one one-holed torus along its boundary loop. The parts are
+  // the seeds' geodesic-Voronoi cells; each is still checked below.
+  const int32_t rid = region.id;
+  const int32_t k = static_cast<int32_t>(region.terminals.size());
+  std::vector<int32_t> label(numFaces_, -1);  // region-local scratch: faces claimed by a seed
+  std::vector<std::vector<int32_t>> seeds(k);
+  std::vector<int32_t> missing;
+  for (int32_t j = 0; j < k; ++j) {
+    const int32_t t = region.terminals[j];
+    seeds[j] = starFaces_[t];
+    const auto& strip = !reserved_[t].empty() ? reserved_[t] : firstReserved_[t];
+    seeds[j].insert(seeds[j].end(), strip.begin(), strip.end());
+    std::sort(seeds[j].begin(), seeds[j].end());
+    seeds[j].erase(std::unique(seeds[j].begin(), seeds[j].end()), seeds[j].end());
+    bool ok = !strip.empty() && cleanSeed(seeds[j]);
+    for (int32_t f : seeds[j]) ok = ok && regionOf_[f] == rid;
+    if (!ok) {
+      seeds[j] = starFaces_[t];
+      missing.push_back(j);
+    }
+  }
+  auto claim = [&](int32_t j) {
+    for (int32_t f : seeds[j]) {
+      if (label[f] >= 0 && label[f] != j) return false;
+      label[f] = j;
+    }
+    return true;
+  };
+  for (int32_t j = 0; j < k; ++j)
+    if (!claim(j)) {
+      why = "seeds of terminals " + std::to_string(region.terminals[label[seeds[j][0]]]) + " and " +
+            std::to_string(region.terminals[j]) + " overlap";
+      return false;
+    }
+  // Terminals without a usable seed get a strip now, face-disjoint from every seed.
+  for (int32_t j : missing) {
+    const int32_t t = region.terminals[j];
+    std::vector<int32_t> strip;
+    const bool found = shortestStrip(
+        t, [&](int32_t f) { return regionOf_[f] == rid && label[f] < 0; }, strip, nullptr);
+    std::vector<int32_t> seed = seeds[j];
+    seed.insert(seed.end(), strip.begin(), strip.end());
+    std::sort(seed.begin(), seed.end());
+    if (!found || !cleanSeed(seed)) {
+      why = "terminal " + std::to_string(t) + " has no handle strip apart from the other seeds";
+      return false;
+    }
+    seeds[j] = std::move(seed);
+    claim(j);
+  }
+  // Voronoi cells: edges that may not be cut (cone spokes, input boundaries)
+  // cost nothing, so a cone lands in one cell (checked below).
+  std::vector<Vec3> centroid(numFaces_);
+  for (int32_t f : region.faces)
+    centroid[f] = (1.0 / 3.0) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
+                                 mesh_.position(mesh_.corner(f, 2)));
+  std::vector<int32_t> sources, sourceLabels;
+  for (int32_t j = 0; j < k; ++j)
+    for (int32_t f : seeds[j]) {
+      sources.push_back(f);
+      sourceLabels.push_back(j);
+    }
+  dijkstra_.run(
+      sources, sourceLabels,
+      [&](int32_t f) { return regionOf_[f] == rid && label[f] < 0; },
+      [&](int32_t h) {
+        return quantCap_[he_.edge[h]] < 0 ? 0.0 : norm(centroid[faceOf(he_.twin[h])] - centroid[faceOf(h)]);
+      },
+      [](int32_t) { return false; });
+  std::vector<std::vector<int32_t>> parts(k);
+  for (int32_t f : region.faces) {
+    const int32_t j = label[f] >= 0 ? label[f] : dijkstra_.label(f);
+    if (j < 0) {
+      why = "face " + std::to_string(f) + " is not reached from any seed";
+      return false;
+    }
+    label[f] = j;
+    parts[j].push_back(f);
+  }
+  std::vector<int32_t> cutEdges;
+  for (int32_t f : region.faces)
+    for (int c = 0; c < 3; ++c) {
+      const int32_t h = 3 * f + c, t = he_.twin[h];
+      if (t < 0 || regionOf_[faceOf(t)] != rid || label[faceOf(t)] == label[f] || h > t) continue;
+      if (quantCap_[he_.edge[h]] < 0) {
+        why = "an uncuttable edge (input boundary) lies between two cells";
+        return false;
+      }
+      cutEdges.push_back(he_.edge[h]);
+    }
+  for (int32_t j = 0; j < k; ++j) {
+    const FaceSetComponents comps = analyzer_->analyze(parts[j], [&](int32_t f) {
+      return regionOf_[f] == rid && label[f] == j;
+    });
+    if (comps.components.size() != 1 || comps.components[0].genus() != 1) {
+      why = "the cell of terminal " + std::to_string(region.terminals[j]) + " has " +
+            std::to_string(comps.components.size()) + " component(s) of genus " +
+            std::to_string(comps.components.empty() ? 0 : comps.components[0].genus());
+      return false;
+    }
+  }
+  std::sort(cutEdges.begin(), cutEdges.end());
+  outcome = SplitOutcome{};
+  for (int32_t j = 0; j < k; ++j) {
+    outcome.sources.push_back(region.terminals[j]);
+    outcome.sourceFaces.push_back(std::move(parts[j]));
+    outcome.cutEdges.push_back(j == 0 ? cutEdges : std::vector<int32_t>{});
+  }
+  if (in_.trace)
+    out_.trace.push_back("region " + std::to_string(rid) + " (" + std::to_string(region.faces.size()) +
+                         " faces, genus " + std::to_string(k) + "): filled from its seeds (" +
+                         std::to_string(missing.size()) + " strips found now)");
+  return true;
 }
 
 void Splitter::appendCutChains(const std::vector<int32_t>& cutEdges) {

@@ -45,6 +45,10 @@ struct SplitInput {
   // there is). Always valid when the strip keeps apart from the other seeds, so
   // the split completes; such tori are counted in SplitStats::seedCuts.
   bool seedCutFallback = false;
+  // After that: split the region into the geodesic-Voronoi cells of its seeds
+  // (each seed a one-holed torus, pairwise face-disjoint). Valid by topology
+  // whenever such seeds exist; not min-cuts. Counted in SplitStats::seedFills.
+  bool seedFillFallback = true;
   bool trace = false;    // fill SplitResult::trace with one line per attempt and round
 };
 
@@ -54,6 +58,7 @@ struct SplitStats {
   int retries = 0;         // attempts with a larger window or another source
   long long flowNodes = 0; // total nodes over all max-flow graphs
   int seedCuts = 0;        // tori cut off as their seed (SplitInput::seedCutFallback)
+  int seedFills = 0;       // tori that are Voronoi cells of their seeds (SplitInput::seedFillFallback)
   int jointHandles = 0;    // handles reserved by joint routing (0: one at a time sufficed or did better)
 };
 

@@ -207,6 +207,7 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     in.disjoint = options.disjoint;
     in.trace = options.trace;
     in.seedCutFallback = seedCutFallback;
+    in.seedFillFallback = seedCutFallback;  // the same last resorts, in this order
     SplitResult split;
     st = splitIntoTori(in, split);
     dc.maxFlows = split.stats.maxFlows;
@@ -214,6 +215,11 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     dc.retries = split.stats.retries;
     dc.seedCuts = split.stats.seedCuts;
     dc.jointHandles = split.stats.jointHandles;
+    dc.seedFills = split.stats.seedFills;
+    if (split.stats.seedFills > 0)
+      r.warnings.push_back("component " + std::to_string(ci) + ": " + std::to_string(split.stats.seedFills) +
+                           " tori are the geodesic-Voronoi cells of their seeds (valid by topology, not min-cuts) "
+                           "because no min-cut split of their region was accepted");
     if (split.stats.seedCuts > 0)
       r.warnings.push_back("component " + std::to_string(ci) + ": " + std::to_string(split.stats.seedCuts) +
                            " tori were cut off as their seed (band plus one handle strip: thin, but valid) because "

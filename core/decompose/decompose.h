@@ -44,6 +44,7 @@ struct DecomposedComponent {
   int32_t terminalsFromBasis = 0, terminalsExtracted = 0;
   int32_t maxFlows = 0, growthRounds = 0, retries = 0;
   int32_t seedCuts = 0;  // tori cut off as their seed (the split's last resort, from refinement level 2 on)
+  int32_t seedFills = 0;  // tori that are Voronoi cells of their seeds (the split's fallback after seed cuts)
   int32_t jointHandles = 0;  // handles routed jointly (core/cut/strip_routing.h), 0 when one at a time did
 };
 

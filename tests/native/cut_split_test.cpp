@@ -338,11 +338,29 @@ TEST_P(SeedCutSplit, SeedCutsAloneGiveOneTorusPerHole) {
   EXPECT_EQ(r.stats.seedCuts, gc.rows * gc.cols - 1);
 }
 
-TEST_P(SeedCutSplit, WithoutTheFallbackNoFlowBudgetMeansFailure) {
+TEST_P(SeedCutSplit, WithoutAnyFallbackNoFlowBudgetMeansFailure) {
   const GridCase gc = GetParam();
   const Plate p = plateWithTerminals(makeGridPlate(gc.rows, gc.cols, gc.s, gc.nz), gc.rows, gc.cols);
+  SplitInput in = noFlowBudget(p);
+  in.seedFillFallback = false;
   SplitResult r;
-  EXPECT_EQ(splitIntoTori(noFlowBudget(p), r).code, Code::SplitFailed);
+  EXPECT_EQ(splitIntoTori(in, r).code, Code::SplitFailed);
+}
+
+// The fallback after that: the whole surface becomes the geodesic-Voronoi
+// cells of the seeds, which has genus 1 per cell by topology alone.
+TEST_P(SeedCutSplit, VoronoiCellsOfTheSeedsAreOneTorusPerHole) {
+  const GridCase gc = GetParam();
+  const Plate p = plateWithTerminals(makeGridPlate(gc.rows, gc.cols, gc.s, gc.nz), gc.rows, gc.cols);
+  SplitInput in = noFlowBudget(p);
+  ASSERT_TRUE(in.seedFillFallback);
+  SplitResult r;
+  const Status st = splitIntoTori(in, r);
+  ASSERT_TRUE(st.ok()) << st.message;
+  expectTori(p, r);
+  EXPECT_EQ(r.stats.maxFlows, 0);
+  EXPECT_EQ(r.stats.seedCuts, 0);
+  EXPECT_EQ(r.stats.seedFills, gc.rows * gc.cols);
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, SeedCutSplit,
