@@ -125,6 +125,7 @@ class Splitter {
   std::vector<int64_t> quantCap_;                 // per edge, -1 = uncuttable
   std::vector<std::vector<int32_t>> starFaces_;   // per terminal, ascending
   std::vector<std::vector<int32_t>> cellFaces_;   // per terminal: faces of its Voronoi cell, ascending
+  std::vector<Vec3> centroid_;                    // per face (the Voronoi cells' and the seed fill's metric)
   std::vector<int32_t> voronoi_;                  // per face: nearest terminal
   std::vector<double> voronoiDist_;               // per face: distance to that terminal's star
   double halfSeparation_ = 1.0;                   // mean voronoiDist_ on cell borders
@@ -247,10 +248,10 @@ Status Splitter::prepare() {
     }
 
   // Geodesic-Voronoi cells of the terminal bands: dual Dijkstra over centroid distances.
-  std::vector<Vec3> centroid(numFaces_);
+  centroid_.resize(numFaces_);
   for (int32_t f = 0; f < numFaces_; ++f)
-    centroid[f] = (1.0 / 3.0) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
-                                 mesh_.position(mesh_.corner(f, 2)));
+    centroid_[f] = (1.0 / 3.0) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
+                                  mesh_.position(mesh_.corner(f, 2)));
   std::vector<int32_t> sources, labels;
   for (int32_t k = 0; k < g; ++k)
     for (int32_t f : starFaces_[k]) {
@@ -259,7 +260,7 @@ Status Splitter::prepare() {
     }
   dijkstra_.run(
       sources, labels, [](int32_t) { return true; },
-      [&](int32_t h) { return norm(centroid[faceOf(he_.twin[h])] - centroid[faceOf(h)]); },
+      [&](int32_t h) { return norm(centroid_[faceOf(he_.twin[h])] - centroid_[faceOf(h)]); },
       [](int32_t) { return false; });
   voronoi_.assign(numFaces_, -1);
   cellFaces_.assign(g, {});
@@ -1479,10 +1480,6 @@ bool Splitter::fillFromSeeds(const Region& region, SplitOutcome& outcome, std::s
   }
   // Voronoi cells: edges that may not be cut (cone spokes, input boundaries)
   // cost nothing, so a cone lands in one cell (checked below).
-  std::vector<Vec3> centroid(numFaces_);
-  for (int32_t f : region.faces)
-    centroid[f] = (1.0 / 3.0) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
-                                 mesh_.position(mesh_.corner(f, 2)));
   std::vector<int32_t> sources, sourceLabels;
   for (int32_t j = 0; j < k; ++j)
     for (int32_t f : seeds[j]) {
@@ -1493,7 +1490,7 @@ bool Splitter::fillFromSeeds(const Region& region, SplitOutcome& outcome, std::s
       sources, sourceLabels,
       [&](int32_t f) { return regionOf_[f] == rid && label[f] < 0; },
       [&](int32_t h) {
-        return quantCap_[he_.edge[h]] < 0 ? 0.0 : norm(centroid[faceOf(he_.twin[h])] - centroid[faceOf(h)]);
+        return quantCap_[he_.edge[h]] < 0 ? 0.0 : norm(centroid_[faceOf(he_.twin[h])] - centroid_[faceOf(h)]);
       },
       [](int32_t) { return false; });
   std::vector<std::vector<int32_t>> parts(k);
