@@ -55,6 +55,18 @@ constexpr int kUnboundedMargin = -1;
 // Extra cost factor of handle strips right next to another terminal's band.
 constexpr double kNearOtherBand = 4.0;
 
+// Sources of a multi-source search: every face of lists[k], labelled k.
+void labelledSources(const std::vector<std::vector<int32_t>>& lists, std::vector<int32_t>& sources,
+                     std::vector<int32_t>& labels) {
+  sources.clear();
+  labels.clear();
+  for (size_t k = 0; k < lists.size(); ++k)
+    for (int32_t f : lists[k]) {
+      sources.push_back(f);
+      labels.push_back(static_cast<int32_t>(k));
+    }
+}
+
 struct Region {
   int32_t id = 0;
   std::vector<int32_t> faces;      // ascending
@@ -253,11 +265,7 @@ Status Splitter::prepare() {
     centroid_[f] = (1.0 / 3.0) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
                                   mesh_.position(mesh_.corner(f, 2)));
   std::vector<int32_t> sources, labels;
-  for (int32_t k = 0; k < g; ++k)
-    for (int32_t f : starFaces_[k]) {
-      sources.push_back(f);
-      labels.push_back(k);
-    }
+  labelledSources(starFaces_, sources, labels);
   dijkstra_.run(
       sources, labels, [](int32_t) { return true; },
       [&](int32_t h) { return norm(centroid_[faceOf(he_.twin[h])] - centroid_[faceOf(h)]); },
@@ -1481,11 +1489,7 @@ bool Splitter::fillFromSeeds(const Region& region, SplitOutcome& outcome, std::s
   // Voronoi cells: edges that may not be cut (cone spokes, input boundaries)
   // cost nothing, so a cone lands in one cell (checked below).
   std::vector<int32_t> sources, sourceLabels;
-  for (int32_t j = 0; j < k; ++j)
-    for (int32_t f : seeds[j]) {
-      sources.push_back(f);
-      sourceLabels.push_back(j);
-    }
+  labelledSources(seeds, sources, sourceLabels);
   dijkstra_.run(
       sources, sourceLabels,
       [&](int32_t f) { return regionOf_[f] == rid && label[f] < 0; },
