@@ -104,6 +104,7 @@ class Splitter {
   bool trySplitBatch(const Region& region, SplitOutcome& outcome);
   bool fillFromSeeds(const Region& region, SplitOutcome& outcome, std::string& why);
   bool cleanSeed(const std::vector<int32_t>& seed);
+  FaceSetComponents analyzeSeed(const std::vector<int32_t>& seed);  // components of a face set (scratch marks cleared)
   void solveWindow(const Region& region, int32_t i, int margin, const std::vector<int32_t>& sFaces,
                    MinCutResult& cut);
   void computeSides(int32_t i);
@@ -502,10 +503,15 @@ bool Splitter::shortestStrip(int32_t i, Allowed&& allowed, std::vector<int32_t>&
 bool Splitter::seedHasGenusOne(int32_t i, const std::vector<int32_t>& strip) {
   std::vector<int32_t> seed = starFaces_[i];
   seed.insert(seed.end(), strip.begin(), strip.end());
-  for (int32_t f : seed) inStrip_[f] = 1;
-  const FaceSetComponents comps = analyzer_->analyze(seed, [&](int32_t f) { return inStrip_[f] == 1; });
-  for (int32_t f : seed) inStrip_[f] = 0;
+  const FaceSetComponents comps = analyzeSeed(seed);
   return comps.components.size() == 1 && comps.components[0].genus() == 1;
+}
+
+FaceSetComponents Splitter::analyzeSeed(const std::vector<int32_t>& seed) {
+  for (int32_t f : seed) inStrip_[f] = 1;
+  FaceSetComponents comps = analyzer_->analyze(seed, [&](int32_t f) { return inStrip_[f] == 1; });
+  for (int32_t f : seed) inStrip_[f] = 0;
+  return comps;
 }
 
 void Splitter::reserveHandles() {
@@ -1415,9 +1421,7 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
 bool Splitter::cleanSeed(const std::vector<int32_t>& seed) {
   // A one-holed torus embedded without pinches: one component of genus 1 with
   // one boundary loop, and as many wedges as distinct vertices.
-  for (int32_t f : seed) inStrip_[f] = 1;
-  const FaceSetComponents comps = analyzer_->analyze(seed, [&](int32_t f) { return inStrip_[f] == 1; });
-  for (int32_t f : seed) inStrip_[f] = 0;
+  const FaceSetComponents comps = analyzeSeed(seed);
   if (comps.components.size() != 1) return false;
   const PartTopology& p = comps.components[0];
   if (p.genus() != 1 || p.boundaryLoops != 1) return false;
