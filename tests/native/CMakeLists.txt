@@ -15,7 +15,8 @@ foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX MATCH "^[a-z]+" stage ${name})
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/fixtures.cpp
-                         ${CMAKE_CURRENT_SOURCE_DIR}/support/shapes.cpp)
+                         ${CMAKE_CURRENT_SOURCE_DIR}/support/shapes.cpp
+                         ${CMAKE_CURRENT_SOURCE_DIR}/support/part_count.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE tc_${stage} tc_io tc_generate tc_topology tc_verify GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
