@@ -444,7 +444,7 @@ function showResult(result, elapsedMs) {
   const thin = seedCuts > 0
     ? ` ${seedCuts} ${seedCuts === 1 ? 'torus is a thin band' : 'tori are thin bands'} round ${seedCuts === 1 ? 'its' : 'their'} tunnel: no min-cut was found there, so the core cut off the smallest valid torus.`
     : '';
-  const seedFills = (result.components || []).reduce((n, c) => n + (c.seedFills || 0), 0);
+  const seedFills = (result.components || []).reduce((n, c) => n + (c.seedFills || 0) + (c.seedSystem || 0), 0);
   const filled = seedFills > 0
     ? ` ${seedFills} ${seedFills === 1 ? 'torus is' : 'tori are'} the nearest-seed cells of ${seedFills === 1 ? 'its' : 'their'} band and handle: no min-cut was accepted there, and such cells are tori by topology alone.`
     : '';

@@ -74,7 +74,7 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                      {"firstLabel", c.firstLabel}, {"pureTunnels", c.pureTunnels}, {"pureHandles", c.pureHandles},
                      {"neither", c.neither}, {"iterations", c.iterations}, {"goodCycles", c.goodCycles},
                      {"terminalsFromBasis", c.terminalsFromBasis}, {"terminalsExtracted", c.terminalsExtracted},
-                     {"maxFlows", c.maxFlows}, {"growthRounds", c.growthRounds}, {"retries", c.retries}, {"seedCuts", c.seedCuts}, {"seedFills", c.seedFills}, {"jointHandles", c.jointHandles}});
+                     {"maxFlows", c.maxFlows}, {"growthRounds", c.growthRounds}, {"retries", c.retries}, {"seedCuts", c.seedCuts}, {"seedFills", c.seedFills}, {"seedSystem", c.seedSystem}, {"jointHandles", c.jointHandles}});
   j["components"] = std::move(comps);
   j["cuts"] = points(r.mesh, r.cuts);
   j["cutVertices"] = r.cuts;

@@ -20,7 +20,7 @@ int usage() {
                "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
                "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
                "                          [--max-iterations N] [--max-refinements N] [--trace] [--quiet]\n"
-               "  --max-refinements N  1->4 subdivisions allowed when the mesh is too coarse to cut (0..4, default 3)\n"
+               "  --max-refinements N  1->4 subdivisions allowed when the mesh is too coarse to cut (0..4, default 4)\n"
                "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
   return 2;
 }

@@ -31,7 +31,8 @@ ShortestLoopFinder::ShortestLoopFinder(const Mesh& mesh, const Halfedges& he, co
 // its loop is >= 2d; candidates below 2d (less a few ulps of slack) are final.
 // The first one in target + span ends the search early.
 Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>& allowed, const Gf2Span& span,
-                                  const Bits& target, double maxLength) {
+                                  const Bits& target, double maxLength,
+                                  const std::function<bool(int32_t)>* edgeAllowed) {
   if (r < 0 || r >= static_cast<int32_t>(mesh_.numVertices()) || !allowed(r)) return {};
   const uint32_t s = ++stamp_;
   using Item = std::pair<double, int32_t>;
@@ -128,7 +129,8 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
     }
     forEachOutgoing(he_, v, [&](int32_t h) {
       const int32_t u = headVertex(mesh_, h);
-      if (settled_[u] != s) {
+      if (edgeAllowed && !(*edgeAllowed)(he_.edge[h])) {
+      } else if (settled_[u] != s) {
         if (allowed(u)) relax(u, d + edgeLength_[he_.edge[h]], h);
       } else if (v <= u) {
         addClosing(h);  // v -> u, v the smaller end
@@ -136,7 +138,7 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
       // The incoming halfedge of the same face, from a settled smaller end.
       const int32_t g = prevHalfedge(h);
       const int32_t w = tailVertex(mesh_, g);
-      if (w < v && settled_[w] == s) addClosing(g);
+      if (w < v && settled_[w] == s && (!edgeAllowed || (*edgeAllowed)(he_.edge[g]))) addClosing(g);
     });
   }
   if (drain(std::numeric_limits<double>::infinity(), c)) return c;

@@ -25,8 +25,9 @@ class ShortestLoopFinder {
   // Shortest non-trivial simple loop through r over vertices with allowed(v), of
   // length at most maxLength, whose Z2 class lies in target + span (homologous
   // to the target up to the chosen loops). Empty if there is none.
+  // `edgeAllowed`, when given, filters the edges too.
   Cycle through(int32_t r, const std::function<bool(int32_t)>& allowed, const Gf2Span& span, const Bits& target,
-                double maxLength);
+                double maxLength, const std::function<bool(int32_t)>* edgeAllowed = nullptr);
 
   // Starting from loop c: the shortest loop in c's class + span through one of
   // its allowed vertices, then through the far side of each new loop, while it

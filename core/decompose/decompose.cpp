@@ -13,6 +13,7 @@
 #include "cycles/homology.h"
 #include "cycles/terminals.h"
 #include "decompose/cut_pieces.h"
+#include "decompose/seed_system.h"
 #include "decompose/surface.h"
 #include "geodesics/heat.h"
 #include "mesh/subdivide.h"
@@ -63,13 +64,29 @@ std::vector<double> capacities(const Surface& s, const Curvature& k, const std::
   return cap;
 }
 
+// Input boundaries stay inside parts (§6): no edge at a boundary vertex is
+// cut (nor a spoke), so each cone lies in one part with the whole fan of
+// every vertex of its loop, and the part's real faces have the genus and
+// connectivity the split counted with the cone (a cut into a boundary
+// vertex's fan would leave the real faces pinched there).
+std::vector<uint8_t> uncuttableEdges(const Surface& s) {
+  std::vector<uint8_t> onCone(s.mesh.numVertices(), 0);
+  for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
+    for (int j = 0; j < 3; ++j) onCone[s.mesh.corner(f, j)] = 1;
+  std::vector<uint8_t> uncuttable(s.he.numEdges(), 0);
+  for (int32_t e = 0; e < s.he.numEdges(); ++e)
+    if (onCone[edgeTail(s.mesh, s.he, e)] || onCone[edgeHead(s.mesh, s.he, e)]) uncuttable[e] = 1;
+  return uncuttable;
+}
+
 struct LevelOutcome {
   bool needRefine = false;
   std::string refineReason;
 };
 
 Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, DecomposeResult& r,
-                      const StageProgress& progress, LevelOutcome& outcome, bool seedCutFallback) {
+                      const StageProgress& progress, LevelOutcome& outcome, bool seedCutFallback,
+                      bool seedSystemFallback, bool seedSystemStrict, std::vector<int32_t>& carried) {
   auto report = [&](const char* stage, double f) {
     if (progress) progress(stage, f);
   };
@@ -92,6 +109,56 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     return out;
   };
   int32_t nextLabel = 0;
+  // The fallback when the min-cut route fails on component ci (core/decompose/seed_system.h):
+  // on success its parts are labelled and the component is done.
+  // Seeds carried from the level before (per triangle of `mesh`), if any.
+  auto carriedOwner = [&](const Surface& s) {
+    std::vector<int32_t> owner;
+    if (carried.empty()) return owner;
+    owner.assign(s.mesh.numTriangles(), -1);
+    bool any = false;
+    for (int32_t f = 0; f < s.realFaces; ++f) {
+      owner[f] = carried[prep.inputTriangle[s.faceOrigin[f]]];
+      any = any || owner[f] >= 0;
+    }
+    if (!any) owner.clear();
+    return owner;
+  };
+  // 0: failed; 1: done; 2: stalled in strict mode, the seeds so far written to `carried`.
+  auto seedSystem = [&](int32_t ci, const Surface& s, const HomologyCoords& coords, DecomposedComponent& dc,
+                        const std::string& reason) {
+    if (!seedSystemFallback) return 0;
+    const auto t0 = Clock::now();
+    SeedSystemInput in;
+    in.mesh = &s.mesh;
+    in.halfedges = &s.he;
+    in.coords = &coords;
+    in.uncuttable = uncuttableEdges(s);
+    in.genus = dc.genus;
+    in.initialOwner = carriedOwner(s);
+    in.strict = seedSystemStrict;
+    SeedSystemResult seeds;
+    const Status st = splitBySeedSystem(in, seeds);
+    r.timings.decomp += msSince(t0);
+    const std::string name = "component " + std::to_string(ci) + ": ";
+    if (options.trace) r.trace.push_back(name + "seed system: " + (st.ok() ? "done" : st.message));
+    if (!st.ok() && seeds.stalled) {
+      if (carried.empty()) carried.assign(mesh.numTriangles(), -1);
+      for (int32_t f = 0; f < s.realFaces; ++f) carried[prep.inputTriangle[s.faceOrigin[f]]] = seeds.owner[f];
+      return 2;
+    }
+    if (!st.ok()) return 0;
+    dc.seedSystem = seeds.seeds;
+    r.warnings.push_back(name + "the min-cut route failed (" + reason + "); its " + std::to_string(dc.genus) +
+                         " tori are the geodesic-Voronoi cells of disjoint one-holed tori placed one at a time "
+                         "(valid by topology, not min-cuts)");
+    for (const Cycle& t : seeds.terminals) r.terminals.push_back(toWelded(s, t));
+    for (int32_t f = 0; f < s.realFaces; ++f)
+      r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + seeds.faceLabel[f];
+    nextLabel += dc.genus;
+    r.components.push_back(dc);
+    return 1;
+  };
   const int32_t numComp = static_cast<int32_t>(prep.components.size());
   for (int32_t ci = 0; ci < numComp; ++ci) {
     const ComponentInfo& info = prep.components[ci];
@@ -149,6 +216,14 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
       continue;
     }
     report("terminals", frac(0.35));
+    if (!carriedOwner(s).empty()) {
+      const int ss = seedSystem(ci, s, coords, dc, "carried over from the coarser level");
+      if (ss == 1) continue;
+      if (ss == 2) {
+        outcome = {true, "component " + std::to_string(ci) + ": the seed system needs room"};
+        return fail(Code::SplitFailed, "component " + std::to_string(ci) + ": seed system stalled");
+      }
+    }
     std::vector<Cycle> terminals;
     TerminalStats ts;
     st = selectTerminals(s.mesh, s.he, s.isVirtual, k, coords, fc, index, info.genus, terminals, ts);
@@ -156,6 +231,8 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     dc.terminalsExtracted = ts.extracted;
     r.timings.cycles += msSince(t0);
     if (!st.ok()) {
+      const int ss = seedSystem(ci, s, coords, dc, st.message);
+      if (ss == 1) continue;
       outcome = {true, "component " + std::to_string(ci) + ": " + st.message};
       return st;
     }
@@ -192,17 +269,7 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     in.mesh = &s.mesh;
     in.halfedges = &s.he;
     in.capacity = capacities(s, k, dist, options);
-    // Input boundaries stay inside parts (§6): no edge at a boundary vertex is
-    // cut (nor a spoke), so each cone lies in one part with the whole fan of
-    // every vertex of its loop, and the part's real faces have the genus and
-    // connectivity the split counted with the cone (a cut into a boundary
-    // vertex's fan would leave the real faces pinched there).
-    std::vector<uint8_t> onCone(s.mesh.numVertices(), 0);
-    for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
-      for (int j = 0; j < 3; ++j) onCone[s.mesh.corner(f, j)] = 1;
-    in.uncuttable.assign(s.he.numEdges(), 0);
-    for (int32_t e = 0; e < s.he.numEdges(); ++e)
-      if (onCone[edgeTail(s.mesh, s.he, e)] || onCone[edgeHead(s.mesh, s.he, e)]) in.uncuttable[e] = 1;
+    in.uncuttable = uncuttableEdges(s);
     in.terminals = terminals;
     in.disjoint = options.disjoint;
     in.trace = options.trace;
@@ -227,6 +294,8 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     for (std::string& line : split.trace) r.trace.push_back("component " + std::to_string(ci) + ": " + line);
     r.timings.decomp += msSince(t0);
     if (!st.ok()) {
+      const int ss = seedSystem(ci, s, coords, dc, st.message);
+      if (ss == 1) continue;
       outcome = {true, "component " + std::to_string(ci) + ": " + st.message};
       return st;
     }
@@ -261,6 +330,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     r = DecomposeResult{};
     r.options = options;
     Mesh current = welded;
+    std::vector<int32_t> carried;  // seed-system seeds per triangle of `current`, kept across refinement
     Status st;
     for (int level = 0;; ++level) {
       DecomposeResult attempt;
@@ -270,7 +340,11 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       // Thin seed-cut tori rather than fail: on the last level, and from the second
       // refinement on (a third one multiplies the mesh by 64 and rarely avoids them).
       const bool seedCuts = level >= std::min(2, options.maxRefinements);
-      st = decomposeLevel(current, options, attempt, progress, outcome, seedCuts);
+      // The seed system once the mesh has been refined (or cannot be): by then the
+      // min-cut route has failed on the input, and refining again costs 4x.
+      const bool seedSystem = level >= std::min(1, options.maxRefinements);
+      st = decomposeLevel(current, options, attempt, progress, outcome, seedCuts, seedSystem,
+                          level < options.maxRefinements, carried);
       if (st.ok() || !outcome.needRefine || level >= options.maxRefinements) {
         auto warnings = r.warnings;  // earlier levels' refinement notes first, then this level's
         warnings.insert(warnings.end(), attempt.warnings.begin(), attempt.warnings.end());
@@ -286,6 +360,11 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       r.trace.insert(r.trace.end(), attempt.trace.begin(), attempt.trace.end());
       r.warnings.push_back("refined the mesh 1->4 (level " + std::to_string(level + 1) + "): " + outcome.refineReason);
       current = subdivide(current);
+      if (!carried.empty()) {
+        std::vector<int32_t> finer(current.numTriangles());
+        for (size_t t = 0; t < finer.size(); ++t) finer[t] = carried[t / 4];
+        carried = std::move(finer);
+      }
     }
     r.mesh = std::move(current);
     if (!st.ok()) {

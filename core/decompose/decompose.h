@@ -4,7 +4,10 @@
 // capacities -> min-cut splitting (Algorithm 2, all g-1 cuts) -> certificate.
 // Each component of genus g >= 1 becomes g parts of genus 1; genus-0
 // components stay whole (label -1). If a component is too coarse to split,
-// the whole mesh is refined 1->4 (at most twice) and the result says so.
+// the whole mesh is refined 1->4 (up to maxRefinements times) and the result
+// says so. When the min-cut route fails on a refined mesh, the seed system
+// (decompose/seed_system.h) takes the component over, and its seeds are kept
+// across further refinements.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +26,7 @@ struct DecomposeOptions {
   double beta = 0.5;     // eq. (1): weight of the min-curvature term (cuts along concave creases)
   bool disjoint = false; // cuts may not touch earlier cuts (best effort, Chambers et al.)
   int maxIterations = 6; // Algorithm 1 iterations (the paper: 5g)
-  int maxRefinements = 3;
+  int maxRefinements = 4;  // the min-cut route rarely needs more than 2; the seed system may need 4
   bool trace = false;    // fill DecomposeResult::trace with the min-cut stage's diagnostics
 };
 
@@ -45,6 +48,7 @@ struct DecomposedComponent {
   int32_t maxFlows = 0, growthRounds = 0, retries = 0;
   int32_t seedCuts = 0;  // tori cut off as their seed (the split's last resort, from refinement level 2 on)
   int32_t seedFills = 0;  // tori that are Voronoi cells of their seeds (the split's fallback after seed cuts)
+  int32_t seedSystem = 0;  // tori from the seed system (decompose/seed_system.h) when the min-cut route failed
   int32_t jointHandles = 0;  // handles routed jointly (core/cut/strip_routing.h), 0 when one at a time did
 };
 

@@ -1,0 +1,542 @@
+#include "decompose/seed_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <new>
+#include <queue>
+#include <utility>
+
+#include "cut/dual_dijkstra.h"
+#include "cut/face_topology.h"
+#include "cycles/fundamental_cycles.h"
+#include "cycles/shortest_loop.h"
+
+namespace toricut {
+
+namespace {
+
+// Cost factors of a strip face that shares a vertex with another seed, and of
+// one whose every vertex is next to a seed (strips packed that tight through a
+// neck leave it no vertex for a later loop to pass).
+constexpr double kOnSeed = 1000.0;
+constexpr double kNearSeed = 1.0;
+
+class SeedBuilder {
+ public:
+  SeedBuilder(const SeedSystemInput& in, SeedSystemResult& out)
+      : in_(in),
+        mesh_(*in.mesh),
+        he_(*in.halfedges),
+        numFaces_(static_cast<int32_t>(in.mesh->numTriangles())),
+        out_(out),
+        loops_(*in.mesh, *in.halfedges, *in.coords),
+        dijkstra_(*in.halfedges) {}
+
+  Status run();
+
+ private:
+  bool touches(const std::vector<uint8_t>& flag, int32_t f) const {
+    return flag[mesh_.corner(f, 0)] || flag[mesh_.corner(f, 1)] || flag[mesh_.corner(f, 2)];
+  }
+  bool buildSeed(const Cycle& a, std::vector<int32_t>& seed, const std::vector<uint8_t>* within = nullptr);
+  bool cleanSeed(const std::vector<int32_t>& seed);
+  void closeGaps(std::vector<int32_t>& seed);
+  int32_t restGenus(const std::vector<int32_t>& seed);
+  void place(int32_t k, const std::vector<int32_t>& seed);
+  bool fill(std::string& why);
+  double crossing(int32_t h) const { return norm(centroid_[faceOf(he_.twin[h])] - centroid_[faceOf(h)]); }
+
+  const SeedSystemInput& in_;
+  const Mesh& mesh_;
+  const Halfedges& he_;
+  const int32_t numFaces_;
+  SeedSystemResult& out_;
+  ShortestLoopFinder loops_;
+  DualDijkstra dijkstra_;
+  FaceTopologyContext topoCtx_;
+  std::unique_ptr<FaceSetAnalyzer> analyzer_;
+
+  std::vector<int32_t> owner_;   // per face: seed index, -1 in the rest
+  std::vector<uint8_t> forbidden_;  // per vertex: on an uncuttable edge (no seed face may touch it)
+  std::vector<uint8_t> blocked_;  // per vertex: on a seed or forbidden
+  std::vector<uint8_t> allowed_;  // per vertex: no face of its star is in a seed or touches a forbidden vertex
+  std::vector<uint8_t> apart_;    // per vertex: it and its ring unblocked (its star keeps off every seed)
+  std::vector<uint8_t> forbiddenNear_;  // per vertex: a face of its star touches a forbidden vertex
+  std::vector<uint8_t> side_;     // per face, scratch: 1 left of the loop, 2 right, 3 both
+  std::vector<uint8_t> inSet_;    // per face, scratch
+  std::vector<Vec3> centroid_;
+};
+
+// The band of loop a (every face at one of its vertices), its two sides, and a
+// shortest dual path from the left side to the right through free faces.
+bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const std::vector<uint8_t>* within) {
+  seed.clear();
+  const size_t n = a.size();
+  if (n < 3) return false;
+  std::vector<int32_t> band;
+  bool ok = true;
+  for (size_t j = 0; j < n && ok; ++j) {
+    const int32_t v = a[j], next = a[(j + 1) % n], prev = a[(j + n - 1) % n];
+    int32_t out = -1, back = -1;
+    forEachOutgoing(he_, v, [&](int32_t h) {
+      if (headVertex(mesh_, h) == next) out = h;
+      if (headVertex(mesh_, h) == prev) back = h;
+    });
+    if (out < 0 || back < 0) return false;
+    // Around v from v->next to v->prev: the faces left of the loop (the face of a
+    // halfedge lies on its left); from v->prev back to v->next: the right.
+    uint8_t s = 1;
+    int32_t h = out;
+    do {
+      const int32_t f = faceOf(h);
+      if (owner_[f] < 0) {  // a loop vertex on a seed's border: its faces in the rest
+        if (side_[f] == 0) band.push_back(f);
+        side_[f] |= s;
+      }
+      h = he_.twin[prevHalfedge(h)];
+      if (h < 0) {
+        ok = false;
+        break;
+      }
+      if (h == back) s = 2;
+    } while (h != out);
+  }
+  for (int32_t f : band) ok = ok && side_[f] != 3;
+  std::vector<int32_t> left, strip;
+  for (int32_t f : band)
+    if (side_[f] == 1) left.push_back(f);
+  int32_t end = -1;
+  if (ok && !left.empty()) {
+    auto nextToRight = [&](int32_t f) {
+      if (side_[f] != 0) return false;
+      for (int c = 0; c < 3; ++c) {
+        const int32_t t = he_.twin[3 * f + c];
+        if (t >= 0 && side_[faceOf(t)] == 2) return true;
+      }
+      return false;
+    };
+    // The strip may run next to other seeds (sharing vertices, never faces), at
+    // a price, where the rest's only passage is that narrow.
+    end = dijkstra_.run(
+        left, {},
+        [&](int32_t f) {
+          return side_[f] == 0 && owner_[f] < 0 && !touches(forbidden_, f) &&
+                 (!within || (*within)[f]);
+        },
+        [&](int32_t h) {
+          const int32_t f = faceOf(he_.twin[h]);
+          return crossing(h) * (touches(blocked_, f) ? kOnSeed : !touches(apart_, f) ? kNearSeed : 1.0);
+        },
+        nextToRight);
+    for (int32_t f = end; f >= 0 && side_[f] == 0; f = dijkstra_.pred(f)) strip.push_back(f);
+  }
+  for (int32_t f : band) side_[f] = 0;
+  if (!ok || end < 0) return false;
+  seed = std::move(band);
+  seed.insert(seed.end(), strip.begin(), strip.end());
+  std::sort(seed.begin(), seed.end());
+  closeGaps(seed);
+  return true;
+}
+
+// Where the seed and the seeds before it leave the rest pinched at a vertex (two
+// or more arcs of its fan between them), the seed takes all but the largest arc:
+// a pinch would cost the rest a handle.
+void SeedBuilder::closeGaps(std::vector<int32_t>& seed) {
+  for (int32_t f : seed) inSet_[f] = 1;
+  std::vector<int32_t> work;
+  for (int32_t f : seed)
+    for (int c = 0; c < 3; ++c) work.push_back(mesh_.corner(f, c));
+  std::vector<int32_t> fan, arcStart;
+  for (size_t w = 0; w < work.size() && w < 4 * seed.size() + 64; ++w) {
+    const int32_t v = work[w];
+    if (forbidden_[v]) continue;
+    fan.clear();
+    forEachOutgoing(he_, v, [&](int32_t h) { fan.push_back(faceOf(h)); });
+    auto rest = [&](int32_t f) { return owner_[f] < 0 && !inSet_[f]; };
+    // Rotate so the fan starts at a face not in the rest, then cut it into arcs.
+    const size_t n = fan.size();
+    size_t first = n;
+    for (size_t i = 0; i < n && first == n; ++i)
+      if (!rest(fan[i])) first = i;
+    if (first == n) continue;
+    std::rotate(fan.begin(), fan.begin() + first, fan.end());
+    std::vector<std::pair<size_t, size_t>> arcs;  // [begin, end) in fan
+    for (size_t i = 0; i < n;) {
+      if (!rest(fan[i])) {
+        ++i;
+        continue;
+      }
+      size_t j = i;
+      while (j < n && rest(fan[j])) ++j;
+      arcs.emplace_back(i, j);
+      i = j;
+    }
+    if (arcs.size() < 2) continue;
+    size_t keep = 0;
+    for (size_t a = 1; a < arcs.size(); ++a)
+      if (arcs[a].second - arcs[a].first > arcs[keep].second - arcs[keep].first) keep = a;
+    for (size_t a = 0; a < arcs.size(); ++a) {
+      if (a == keep) continue;
+      for (size_t i = arcs[a].first; i < arcs[a].second; ++i) {
+        const int32_t f = fan[i];
+        if (touches(forbidden_, f)) continue;
+        inSet_[f] = 1;
+        seed.push_back(f);
+        for (int c = 0; c < 3; ++c) work.push_back(mesh_.corner(f, c));
+      }
+    }
+  }
+  for (int32_t f : seed) inSet_[f] = 0;
+  std::sort(seed.begin(), seed.end());
+}
+
+// A one-holed torus embedded without pinches: one component of genus 1 with one
+// boundary loop, and as many wedges as distinct vertices.
+bool SeedBuilder::cleanSeed(const std::vector<int32_t>& seed) {
+  for (int32_t f : seed) inSet_[f] = 1;
+  const FaceSetComponents comps = analyzer_->analyze(seed, [&](int32_t f) { return inSet_[f] == 1; });
+  for (int32_t f : seed) inSet_[f] = 0;
+  if (comps.components.size() != 1) return false;
+  const PartTopology& p = comps.components[0];
+  if (p.genus() != 1 || p.boundaryLoops != 1) return false;
+  std::vector<int32_t> vertices;
+  for (int32_t f : seed)
+    for (int c = 0; c < 3; ++c) vertices.push_back(mesh_.corner(f, c));
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return static_cast<int32_t>(vertices.size()) == p.vertices;
+}
+
+// Genus of the rest once `seed` is taken too (summed over its components).
+int32_t SeedBuilder::restGenus(const std::vector<int32_t>& seed) {
+  for (int32_t f : seed) inSet_[f] = 1;
+  std::vector<int32_t> rest;
+  for (int32_t f = 0; f < numFaces_; ++f)
+    if (owner_[f] < 0 && !inSet_[f]) rest.push_back(f);
+  const FaceSetComponents comps =
+      analyzer_->analyze(rest, [&](int32_t f) { return owner_[f] < 0 && !inSet_[f]; });
+  for (int32_t f : seed) inSet_[f] = 0;
+  int32_t genus = 0;
+  for (const PartTopology& p : comps.components) genus += p.genus();
+  return genus;
+}
+
+void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
+  for (int32_t f : seed) owner_[f] = k;
+  for (int32_t f : seed)
+    for (int c = 0; c < 3; ++c) {
+      const int32_t v = mesh_.corner(f, c);
+      blocked_[v] = 1;
+      allowed_[v] = apart_[v] = 0;
+      forEachOutgoing(he_, v, [&](int32_t h) { apart_[headVertex(mesh_, h)] = 0; });
+    }
+}
+
+// The rest goes to the nearest seed (dual Dijkstra on centroid distance; edges
+// that may not be cut cost nothing, so a cone stays in one cell).
+bool SeedBuilder::fill(std::string& why) {
+  std::vector<int32_t> sources, labels;
+  for (int32_t f = 0; f < numFaces_; ++f)
+    if (owner_[f] >= 0) {
+      sources.push_back(f);
+      labels.push_back(owner_[f]);
+    }
+  dijkstra_.run(
+      sources, labels, [&](int32_t) { return true; },
+      [&](int32_t h) { return in_.uncuttable[he_.edge[h]] ? 0.0 : crossing(h); }, [](int32_t) { return false; });
+  const int32_t g = in_.genus;
+  std::vector<std::vector<int32_t>> parts(g);
+  out_.faceLabel.assign(numFaces_, -1);
+  for (int32_t f = 0; f < numFaces_; ++f) {
+    const int32_t k = owner_[f] >= 0 ? owner_[f] : dijkstra_.label(f);
+    if (k < 0) {
+      why = "face " + std::to_string(f) + " is not reached from any seed";
+      return false;
+    }
+    out_.faceLabel[f] = k;
+    parts[k].push_back(f);
+  }
+  for (int32_t e = 0; e < he_.numEdges(); ++e) {
+    const int32_t h = he_.edgeHalfedge[e], t = he_.twin[h];
+    if (in_.uncuttable[e] && t >= 0 && out_.faceLabel[faceOf(h)] != out_.faceLabel[faceOf(t)]) {
+      why = "an edge that may not be cut (input boundary) lies between two cells";
+      return false;
+    }
+  }
+  for (int32_t k = 0; k < g; ++k) {
+    const FaceSetComponents comps =
+        analyzer_->analyze(parts[k], [&](int32_t f) { return out_.faceLabel[f] == k; });
+    if (comps.components.size() != 1 || comps.components[0].genus() != 1) {
+      why = "the cell of seed " + std::to_string(k) + " has " + std::to_string(comps.components.size()) +
+            " component(s) of genus " + std::to_string(comps.components.empty() ? 0 : comps.components[0].genus());
+      return false;
+    }
+  }
+  return true;
+}
+
+Status SeedBuilder::run() {
+  const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
+  const int32_t g = in_.genus;
+  if (g < 1 || static_cast<int32_t>(in_.uncuttable.size()) != he_.numEdges())
+    return fail(Code::InvalidArgument, "splitBySeedSystem: genus or uncuttable flags missing");
+  buildFaceTopologyContext(mesh_, he_, topoCtx_);
+  analyzer_ = std::make_unique<FaceSetAnalyzer>(topoCtx_);
+  owner_.assign(numFaces_, -1);
+  side_.assign(numFaces_, 0);
+  inSet_.assign(numFaces_, 0);
+  centroid_.resize(numFaces_);
+  for (int32_t f = 0; f < numFaces_; ++f)
+    centroid_[f] = (1.0 / 3) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
+                                mesh_.position(mesh_.corner(f, 2)));
+  blocked_.assign(nv, 0);
+  for (int32_t e = 0; e < he_.numEdges(); ++e)
+    if (in_.uncuttable[e]) blocked_[edgeTail(mesh_, he_, e)] = blocked_[edgeHead(mesh_, he_, e)] = 1;
+  forbidden_ = blocked_;
+  allowed_.assign(nv, 0);
+  apart_.assign(nv, 0);
+  forbiddenNear_.assign(nv, 0);
+  std::vector<int32_t> free;
+  for (int32_t v = 0; v < nv; ++v) {
+    bool ok = !blocked_[v] && he_.vertexHalfedge[v] >= 0;
+    forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && !blocked_[headVertex(mesh_, h)]; });
+    allowed_[v] = apart_[v] = ok;
+    bool near = forbidden_[v] != 0;
+    forEachOutgoing(he_, v, [&](int32_t h) { near = near || forbidden_[headVertex(mesh_, h)]; });
+    forbiddenNear_[v] = near;
+  }
+  Gf2Span everything;  // every class counts: any non-trivial loop is a candidate
+  for (int32_t b = 0; b < in_.coords->rank(); ++b) {
+    Bits unit(in_.coords->words(), 0);
+    unit[b / 64] |= uint64_t{1} << (b % 64);
+    everything.add(unit);
+  }
+  const Bits zero(in_.coords->words(), 0);
+  if (!in_.initialOwner.empty()) {
+    if (static_cast<int32_t>(in_.initialOwner.size()) != numFaces_)
+      return fail(Code::InvalidArgument, "splitBySeedSystem: initialOwner has the wrong size");
+    std::vector<std::vector<int32_t>> given;
+    for (int32_t f = 0; f < numFaces_; ++f) {
+      const int32_t k = in_.initialOwner[f];
+      if (k < 0) continue;
+      if (k >= g) return fail(Code::InvalidArgument, "splitBySeedSystem: initialOwner names seed " + std::to_string(k));
+      if (static_cast<int32_t>(given.size()) <= k) given.resize(k + 1);
+      given[k].push_back(f);
+    }
+    // Each given seed is built again inside itself, from its shortest loop: on a
+    // refined mesh it is then about half as wide, and the rest gains the room.
+    std::vector<uint8_t> within(numFaces_, 0);
+    std::vector<int32_t> shrunk;
+    for (size_t k = 0; k < given.size(); ++k) {
+      if (given[k].empty() || !cleanSeed(given[k]))
+        return fail(Code::InvalidArgument, "splitBySeedSystem: given seed " + std::to_string(k) + " is not a one-holed torus");
+      for (int32_t f : given[k]) within[f] = 1;
+      const std::function<bool(int32_t)> inside = [&](int32_t v) {
+        bool ok = he_.vertexHalfedge[v] >= 0 && !blocked_[v];
+        forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && within[faceOf(h)]; });
+        return ok;
+      };
+      std::vector<Cycle> tried;
+      for (size_t i = 0; i < given[k].size() && tried.size() < 24; i += 1 + given[k].size() / 24) {
+        Cycle c = loops_.through(mesh_.corner(given[k][i], 0), inside, everything, zero,
+                                 std::numeric_limits<double>::infinity());
+        if (!c.empty()) tried.push_back(std::move(c));
+      }
+      std::sort(tried.begin(), tried.end(),
+                [&](const Cycle& x, const Cycle& y) { return cycleLength(mesh_, x) < cycleLength(mesh_, y); });
+      Cycle used;
+      for (const Cycle& c : tried)
+        if (buildSeed(c, shrunk, &within) && shrunk.size() < given[k].size() &&
+            std::all_of(shrunk.begin(), shrunk.end(), [&](int32_t f) { return within[f] != 0; }) &&
+            cleanSeed(shrunk)) {
+          used = c;
+          break;
+        }
+      for (int32_t f : given[k]) within[f] = 0;
+      if (used.empty()) shrunk = given[k];
+      place(static_cast<int32_t>(k), shrunk);
+      out_.terminals.push_back(used);  // empty: found inside the seed at the end
+      ++out_.seeds;
+    }
+  }
+  // Sample roots, spread evenly over the vertex order; each keeps its shortest
+  // non-trivial loop. Loops only grow as seeds are placed (the allowed region
+  // shrinks), so a cached loop that is still free is still the shortest through
+  // its root: the queue is lazy, as in greedy set cover.
+  // When every root is spent (covered by seeds, or its loops are), the free
+  // vertices are sampled again, until a round places no seed.
+  const size_t want = std::max<size_t>(64, static_cast<size_t>(in_.samplesPerGenus) * (g - out_.seeds));
+  std::vector<int32_t> roots;
+  // Loops keep their band a vertex apart from every seed while they can (a seed
+  // touching another pinches the rest there, which often costs it a handle);
+  // once no such loop is left, bands may touch seeds (checked all the same).
+  // Last, loops may run through the seeds' border vertices along edges of the
+  // rest, their band the rest's faces there (a thin handle of the rest between
+  // two seeds has no other vertex).
+  int mode = 0;  // 0 apart, 1 touching, 2 along borders
+  const std::function<bool(int32_t)> allowed = [&](int32_t v) {
+    if (mode == 0) return apart_[v] != 0;
+    if (mode == 1) return allowed_[v] != 0;
+    bool ok = !forbiddenNear_[v], some = false;
+    forEachOutgoing(he_, v, [&](int32_t h) { some = some || owner_[faceOf(h)] < 0; });
+    return ok && some;
+  };
+  const std::function<bool(int32_t)> restEdge = [&](int32_t e) {
+    const int32_t h = he_.edgeHalfedge[e];
+    return owner_[faceOf(h)] < 0 && he_.twin[h] >= 0 && owner_[faceOf(he_.twin[h])] < 0;
+  };
+  auto loopValid = [&](const Cycle& c) {
+    if (!std::all_of(c.begin(), c.end(), allowed)) return false;
+    if (mode < 2) return true;
+    for (size_t j = 0; j < c.size(); ++j) {
+      int32_t e = -1;
+      forEachOutgoing(he_, c[j], [&](int32_t h) {
+        if (headVertex(mesh_, h) == c[(j + 1) % c.size()]) e = he_.edge[h];
+      });
+      if (e < 0 || !restEdge(e)) return false;
+    }
+    return true;
+  };
+  std::vector<Cycle> loop;
+  using Item = std::pair<double, int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  auto refresh = [&](int32_t s) {
+    loop[s] = loops_.through(roots[s], allowed, everything, zero, std::numeric_limits<double>::infinity(),
+                             mode == 2 ? &restEdge : nullptr);
+    if (!loop[s].empty()) queue.emplace(cycleLength(mesh_, loop[s]), s);
+  };
+  // Roots spread evenly over the free vertices, and at least one in every
+  // component of them (a small island round an unused hole counts too).
+  std::vector<uint8_t> reached(nv, 0);
+  std::vector<int32_t> stack;
+  auto sample = [&] {
+    std::vector<int32_t> free;
+    for (int32_t v = 0; v < nv; ++v)
+      if (allowed(v)) free.push_back(v);
+    const size_t stride = std::max<size_t>(1, free.size() / want);
+    roots.clear();
+    std::fill(reached.begin(), reached.end(), 0);
+    for (size_t i = 0; i < free.size(); ++i) {
+      const int32_t r = free[i];
+      if (reached[r] && i % stride != 0) continue;
+      roots.push_back(r);
+      if (reached[r]) continue;
+      reached[r] = 1;
+      stack.assign(1, r);
+      while (!stack.empty()) {
+        const int32_t v = stack.back();
+        stack.pop_back();
+        forEachOutgoing(he_, v, [&](int32_t h) {
+          const int32_t u = headVertex(mesh_, h);
+          if (!reached[u] && allowed(u)) {
+            reached[u] = 1;
+            stack.push_back(u);
+          }
+        });
+      }
+    }
+    loop.assign(roots.size(), Cycle{});
+    for (size_t s = 0; s < roots.size(); ++s) refresh(static_cast<int32_t>(s));
+  };
+  std::vector<int32_t> seed;
+  int32_t seedsAtSampling = -1;
+  while (out_.seeds < g) {
+    if (queue.empty() && seedsAtSampling < out_.seeds) {
+      seedsAtSampling = out_.seeds;
+      sample();
+    }
+    if (queue.empty() && in_.strict) {
+      out_.owner = owner_;
+      out_.stalled = true;
+      return fail(Code::SplitFailed, "seed system: " + std::to_string(out_.seeds) + " of " + std::to_string(g) +
+                                         " one-holed tori placed apart; no room for another (" +
+                                         std::to_string(out_.rejected) + " candidates rejected)");
+    }
+    while (queue.empty() && mode < 2) {
+      ++mode;
+      sample();
+    }
+    if (queue.empty())
+      return fail(Code::SplitFailed, "seed system: " + std::to_string(out_.seeds) + " of " + std::to_string(g) +
+                                         " disjoint one-holed tori placed; the rest has no free non-trivial loop (" +
+                                         std::to_string(out_.rejected) + " candidates rejected)");
+    // The next few free candidates, shortest loops first; of those whose seed is
+    // clean, the smallest seed is tried (a long strip crowds the rest).
+    std::vector<int32_t> picks;
+    while (!queue.empty() && static_cast<int32_t>(picks.size()) < in_.candidatesPerSeed) {
+      const int32_t s = queue.top().second;
+      queue.pop();
+      if (loopValid(loop[s]))
+        picks.push_back(s);
+      else
+        refresh(s);
+    }
+    int32_t best = -1;
+    std::vector<int32_t> bestSeed;
+    for (int32_t s : picks) {
+      const bool b1 = buildSeed(loop[s], seed);
+      const bool b2 = b1 && cleanSeed(seed);
+      if (!b2) {
+        ++out_.rejected;  // no clean seed round this root's loop: the root is dropped
+        continue;
+      }
+      if (best < 0 || seed.size() < bestSeed.size()) {
+        if (best >= 0) queue.emplace(cycleLength(mesh_, loop[best]), best);
+        best = s;
+        bestSeed = seed;
+      } else {
+        queue.emplace(cycleLength(mesh_, loop[s]), s);
+      }
+    }
+    if (best < 0) continue;
+    const int32_t rg = restGenus(bestSeed);
+    if (rg == g - out_.seeds - 1) {
+      place(out_.seeds, bestSeed);
+      out_.terminals.push_back(loop[best]);
+      ++out_.seeds;
+    } else {
+      ++out_.rejected;  // the seed would pinch the rest (costing it a handle): dropped
+    }
+  }
+  // Seeds given at the start: a loop of each, through a vertex inside it.
+  for (int32_t k = 0; k < g; ++k) {
+    if (!out_.terminals[k].empty()) continue;
+    const std::function<bool(int32_t)> inside = [&](int32_t v) {
+      bool ok = he_.vertexHalfedge[v] >= 0;
+      forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && owner_[faceOf(h)] == k; });
+      return ok;
+    };
+    for (int32_t f = 0, tries = 0; f < numFaces_ && out_.terminals[k].empty() && tries < 64; ++f) {
+      if (owner_[f] != k || !inside(mesh_.corner(f, 0))) continue;
+      ++tries;
+      out_.terminals[k] =
+          loops_.through(mesh_.corner(f, 0), inside, everything, zero, std::numeric_limits<double>::infinity());
+    }
+    if (out_.terminals[k].empty())
+      return fail(Code::SplitFailed, "seed system: no loop found inside given seed " + std::to_string(k));
+  }
+  out_.owner = owner_;
+  std::string why;
+  if (!fill(why)) return fail(Code::SplitFailed, "seed system: " + why);
+  return Status::success();
+}
+
+}  // namespace
+
+Status splitBySeedSystem(const SeedSystemInput& in, SeedSystemResult& out) {
+  out = SeedSystemResult{};
+  if (!in.mesh || !in.halfedges || !in.coords)
+    return fail(Code::InvalidArgument, "splitBySeedSystem: mesh, halfedges or coordinates missing");
+  try {
+    SeedBuilder builder(in, out);
+    return builder.run();
+  } catch (const std::bad_alloc&) {
+    return fail(Code::OutOfMemory, "splitBySeedSystem: out of memory");
+  }
+}
+
+}  // namespace toricut
