@@ -27,7 +27,7 @@ import { fileURLToPath } from 'node:url';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 
 function parseArgs(argv) {
-  const o = { runs: 3, quick: false, cases: null, folder: null, timeout: 600, bin: null,
+  const o = { runs: 3, quick: false, cases: null, folder: null, timeout: 1800, bin: null,
               wasmDir: path.join(root, 'web', 'wasm'), wasm: true, writeDoc: false, meshes: null, merge: false };
   for (let i = 0; i < argv.length; ++i) {
     const a = argv[i];

@@ -364,14 +364,14 @@ int usage() {
                "  LIST: comma-separated case names or groups: quick, table1, tris, genus, big, real,\n"
                "        folder, all (default: table1,tris,genus,real,folder)\n"
                "  --meshes DIR: where cheese.off, turbine.off, refined_elephant.off are\n"
-               "        (default .cache/cgal/data/meshes); --timeout per case (default 600 s)\n");
+               "        (default .cache/cgal/data/meshes); --timeout per case (default 1800 s: cheese.off takes ~9 min natively)\n");
   return 2;
 }
 
 }  // namespace
 
 int runBench(int argc, char** argv) {
-  int runs = 3, timeoutSeconds = 600;
+  int runs = 3, timeoutSeconds = 1800;
   bool quick = false, list = false;
   std::string casesArg = "table1,tris,genus,real,folder", folder, jsonOut;
   std::string meshDir = ".cache/cgal/data/meshes";
