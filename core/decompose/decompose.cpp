@@ -109,8 +109,6 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     return out;
   };
   int32_t nextLabel = 0;
-  // The fallback when the min-cut route fails on component ci (core/decompose/seed_system.h):
-  // on success its parts are labelled and the component is done.
   // Seeds carried from the level before (per triangle of `mesh`), if any.
   auto carriedOwner = [&](const Surface& s) {
     std::vector<int32_t> owner;
@@ -124,7 +122,9 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     if (!any) owner.clear();
     return owner;
   };
-  // 0: failed; 1: done; 2: stalled in strict mode, the seeds so far written to `carried`.
+  // The fallback when the min-cut route fails on component ci (core/decompose/seed_system.h).
+  // 0: failed; 1: done (its parts labelled); 2: stalled for room (strict mode, below the
+  // last level), the seeds so far written to `carried` for the next, refined level.
   auto seedSystem = [&](int32_t ci, const Surface& s, const HomologyCoords& coords, DecomposedComponent& dc,
                         const std::string& reason) {
     if (!seedSystemFallback) return 0;
@@ -341,7 +341,9 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       // refinement on (a third one multiplies the mesh by 64 and rarely avoids them).
       const bool seedCuts = level >= std::min(2, options.maxRefinements);
       // The seed system once the mesh has been refined (or cannot be): by then the
-      // min-cut route has failed on the input, and refining again costs 4x.
+      // min-cut route has failed on the input, and refining again costs 4x. Below
+      // the last level it stops when out of room and its seeds carry over; on the
+      // last level its seeds may also touch earlier ones.
       const bool seedSystem = level >= std::min(1, options.maxRefinements);
       st = decomposeLevel(current, options, attempt, progress, outcome, seedCuts, seedSystem,
                           level < options.maxRefinements, carried);
