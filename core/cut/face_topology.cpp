@@ -46,4 +46,20 @@ PartTopology partTopology(const Mesh& mesh, const Halfedges& he, const std::vect
   return total;
 }
 
+bool isEmbeddedOneHoledTorus(FaceSetAnalyzer& analyzer, const Mesh& mesh, const std::vector<int32_t>& faces,
+                             std::vector<uint8_t>& mark) {
+  for (int32_t f : faces) mark[f] = 1;
+  const FaceSetComponents comps = analyzer.analyze(faces, [&](int32_t f) { return mark[f] == 1; });
+  for (int32_t f : faces) mark[f] = 0;
+  if (comps.components.size() != 1) return false;
+  const PartTopology& p = comps.components[0];
+  if (p.genus() != 1 || p.boundaryLoops != 1) return false;
+  std::vector<int32_t> vertices;
+  for (int32_t f : faces)
+    for (int c = 0; c < 3; ++c) vertices.push_back(mesh.corner(f, c));
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return static_cast<int32_t>(vertices.size()) == p.vertices;
+}
+
 }  // namespace toricut

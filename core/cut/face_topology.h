@@ -142,4 +142,10 @@ FaceSetComponents FaceSetAnalyzer::analyze(const std::vector<int32_t>& faces, Me
   return out;
 }
 
+// Whether `faces` (distinct ids) are a one-holed torus embedded without pinches:
+// one component of genus 1 with one boundary loop, and as many wedges as
+// distinct vertices. `mark` is per-face scratch, all zero, and left so.
+bool isEmbeddedOneHoledTorus(FaceSetAnalyzer& analyzer, const Mesh& mesh, const std::vector<int32_t>& faces,
+                             std::vector<uint8_t>& mark);
+
 }  // namespace toricut

@@ -1419,18 +1419,7 @@ bool Splitter::trySplit(const Region& region, int32_t i, int margin, bool seedCu
 }
 
 bool Splitter::cleanSeed(const std::vector<int32_t>& seed) {
-  // A one-holed torus embedded without pinches: one component of genus 1 with
-  // one boundary loop, and as many wedges as distinct vertices.
-  const FaceSetComponents comps = analyzeSeed(seed);
-  if (comps.components.size() != 1) return false;
-  const PartTopology& p = comps.components[0];
-  if (p.genus() != 1 || p.boundaryLoops != 1) return false;
-  std::vector<int32_t> vertices;
-  for (int32_t f : seed)
-    for (int c = 0; c < 3; ++c) vertices.push_back(mesh_.corner(f, c));
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  return static_cast<int32_t>(vertices.size()) == p.vertices;
+  return isEmbeddedOneHoledTorus(*analyzer_, mesh_, seed, inStrip_);
 }
 
 bool Splitter::fillFromSeeds(const Region& region, SplitOutcome& outcome, std::string& why) {

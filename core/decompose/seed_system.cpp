@@ -197,18 +197,7 @@ void SeedBuilder::closeGaps(std::vector<int32_t>& seed) {
 // A one-holed torus embedded without pinches: one component of genus 1 with one
 // boundary loop, and as many wedges as distinct vertices.
 bool SeedBuilder::cleanSeed(const std::vector<int32_t>& seed) {
-  for (int32_t f : seed) inSet_[f] = 1;
-  const FaceSetComponents comps = analyzer_->analyze(seed, [&](int32_t f) { return inSet_[f] == 1; });
-  for (int32_t f : seed) inSet_[f] = 0;
-  if (comps.components.size() != 1) return false;
-  const PartTopology& p = comps.components[0];
-  if (p.genus() != 1 || p.boundaryLoops != 1) return false;
-  std::vector<int32_t> vertices;
-  for (int32_t f : seed)
-    for (int c = 0; c < 3; ++c) vertices.push_back(mesh_.corner(f, c));
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  return static_cast<int32_t>(vertices.size()) == p.vertices;
+  return isEmbeddedOneHoledTorus(*analyzer_, mesh_, seed, inSet_);
 }
 
 // Genus of the rest once `seed` is taken too (summed over its components).
