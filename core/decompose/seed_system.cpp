@@ -18,11 +18,8 @@ namespace toricut {
 
 namespace {
 
-// Cost factors of a strip face that shares a vertex with another seed, and of
-// one whose every vertex is next to a seed (strips packed that tight through a
-// neck leave it no vertex for a later loop to pass).
+// Cost factor of a strip face that shares a vertex with another seed.
 constexpr double kOnSeed = 1000.0;
-constexpr double kNearSeed = 1.0;
 
 class SeedBuilder {
  public:
@@ -128,7 +125,7 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
         },
         [&](int32_t h) {
           const int32_t f = faceOf(he_.twin[h]);
-          return crossing(h) * (touches(blocked_, f) ? kOnSeed : !touches(apart_, f) ? kNearSeed : 1.0);
+          return crossing(h) * (touches(blocked_, f) ? kOnSeed : 1.0);
         },
         nextToRight);
     for (int32_t f = end; f >= 0 && side_[f] == 0; f = dijkstra_.pred(f)) strip.push_back(f);
