@@ -124,8 +124,14 @@ TEST(IoRealFiles, SharedMeshesMatchTheirStatsCounts) {
       EXPECT_EQ(info.triangles, triangles) << name;
       continue;
     }
-    EXPECT_EQ(info.fileVertices, entry["raw_V"].get<int64_t>()) << name;
     EXPECT_EQ(info.fileFaces, entry["raw_F"].get<int64_t>()) << name;
+    // The newer entries (hole-fields/: no "T") count vertices after their own
+    // weld and give F, the triangles kept, without a duplicate count.
+    if (!entry.contains("T")) {
+      EXPECT_EQ(info.triangles, entry["F"].get<int64_t>() + entry.value("degenerate_faces", int64_t{0})) << name;
+      continue;
+    }
+    EXPECT_EQ(info.fileVertices, entry["raw_V"].get<int64_t>()) << name;
     // stats.json drops degenerate and duplicate faces and counts only referenced vertices.
     EXPECT_EQ(info.triangles, entry["T"].get<int64_t>() + entry["degenerate_faces"].get<int64_t>() +
                                   entry["duplicate_faces"].get<int64_t>())
