@@ -33,11 +33,11 @@ PositionKey keyOf(const Vec3& p) {
 
 }  // namespace
 
-Mesh subdivide(const Mesh& mesh) {
-  Mesh out;
-  out.positions = mesh.positions;
+RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
+  RefinedMesh out;
+  out.mesh.positions = mesh.positions;
   const size_t nt = mesh.numTriangles();
-  // One midpoint per undirected edge: sort the 3F corner keys, number unique edges.
+  // Undirected edges: sort the 3F corner keys, number the unique edges.
   struct Key {
     int32_t lo, hi;
     size_t slot;
@@ -52,33 +52,79 @@ Mesh subdivide(const Mesh& mesh) {
   std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
     return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.slot < y.slot;
   });
+  std::vector<int32_t> edgeOf(3 * nt), firstKey;  // per corner slot: its edge; per edge: its first key
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (i == 0 || keys[i].lo != keys[i - 1].lo || keys[i].hi != keys[i - 1].hi)
+      firstKey.push_back(static_cast<int32_t>(i));
+    edgeOf[keys[i].slot] = static_cast<int32_t>(firstKey.size() - 1);
+  }
+  std::vector<std::vector<int32_t>> facesOf(firstKey.size());
+  for (size_t i = 0; i < keys.size(); ++i) facesOf[edgeOf[keys[i].slot]].push_back(static_cast<int32_t>(keys[i].slot / 3));
+  // Red triangles and their closure: two split edges make a triangle red.
+  std::vector<uint8_t> red(nt, 0), split(firstKey.size(), 0);
+  std::vector<int32_t> work;
+  for (size_t t = 0; t < nt; ++t)
+    if (t < redIn.size() && redIn[t]) work.push_back(static_cast<int32_t>(t));
+  auto splitCount = [&](size_t t) { return split[edgeOf[3 * t]] + split[edgeOf[3 * t + 1]] + split[edgeOf[3 * t + 2]]; };
+  while (!work.empty()) {
+    const int32_t t = work.back();
+    work.pop_back();
+    if (red[t]) continue;
+    red[t] = 1;
+    for (int i = 0; i < 3; ++i) {
+      const int32_t e = edgeOf[3 * t + i];
+      if (split[e]) continue;
+      split[e] = 1;
+      for (int32_t u : facesOf[e])
+        if (!red[u] && splitCount(u) >= 2) work.push_back(u);
+    }
+  }
+  // Midpoints, in edge order.
   std::unordered_set<PositionKey, PositionHash> taken;
   taken.reserve(mesh.numVertices() + keys.size() / 2);
   for (size_t v = 0; v < mesh.numVertices(); ++v) taken.insert(keyOf(mesh.position(static_cast<int32_t>(v))));
-  std::vector<int32_t> midpoint(3 * nt, -1);
+  std::vector<int32_t> midpoint(firstKey.size(), -1);
   int32_t next = static_cast<int32_t>(mesh.numVertices());
-  for (size_t i = 0; i < keys.size();) {
-    const Vec3 a = mesh.position(keys[i].lo), b = mesh.position(keys[i].hi);
+  for (size_t e = 0; e < firstKey.size(); ++e) {
+    if (!split[e]) continue;
+    const Key& k = keys[firstKey[e]];
+    const Vec3 a = mesh.position(k.lo), b = mesh.position(k.hi);
     Vec3 p = 0.5 * (a + b);
     // Slide a colliding midpoint to 1/2 + k/4096 of its edge (k = 1, -1, 2, -2, ...).
-    for (int k = 1; !taken.insert(keyOf(p)).second && k <= 4000; ++k) {
-      const double t = 0.5 + (k % 2 ? 1 : -1) * ((k + 1) / 2) / 4096.0;
-      p = a + t * (b - a);
+    for (int j = 1; !taken.insert(keyOf(p)).second && j <= 4000; ++j) {
+      const double s = 0.5 + (j % 2 ? 1 : -1) * ((j + 1) / 2) / 4096.0;
+      p = a + s * (b - a);
     }
-    out.positions.insert(out.positions.end(), p.begin(), p.end());
-    size_t j = i;
-    while (j < keys.size() && keys[j].lo == keys[i].lo && keys[j].hi == keys[i].hi) midpoint[keys[j++].slot] = next;
-    ++next;
-    i = j;
+    out.mesh.positions.insert(out.mesh.positions.end(), p.begin(), p.end());
+    midpoint[e] = next++;
   }
-  out.triangles.reserve(12 * nt);
+  out.mesh.triangles.reserve(3 * nt);
+  auto emit = [&](size_t t, std::initializer_list<int32_t> corners) {
+    out.mesh.triangles.insert(out.mesh.triangles.end(), corners);
+    for (size_t k = 0; k < corners.size() / 3; ++k) out.parent.push_back(static_cast<int32_t>(t));
+  };
   for (size_t t = 0; t < nt; ++t) {
-    const int32_t a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
-    const int32_t ab = midpoint[3 * t], bc = midpoint[3 * t + 1], ca = midpoint[3 * t + 2];
-    const int32_t tris[12] = {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca};
-    out.triangles.insert(out.triangles.end(), tris, tris + 12);
+    const int32_t c[3] = {mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)};
+    const int32_t m[3] = {midpoint[edgeOf[3 * t]], midpoint[edgeOf[3 * t + 1]], midpoint[edgeOf[3 * t + 2]]};
+    if (red[t]) {
+      ++out.red;
+      emit(t, {c[0], m[0], m[2], m[0], c[1], m[1], m[2], m[1], c[2], m[0], m[1], m[2]});
+      continue;
+    }
+    int i = 0;
+    while (i < 3 && m[i] < 0) ++i;
+    if (i == 3) {
+      emit(t, {c[0], c[1], c[2]});
+      continue;
+    }
+    ++out.green;  // edge i (corners i, i+1) split: two halves from its midpoint to corner i+2
+    emit(t, {c[i], m[i], c[(i + 2) % 3], m[i], c[(i + 1) % 3], c[(i + 2) % 3]});
   }
   return out;
+}
+
+Mesh subdivide(const Mesh& mesh) {
+  return refineLocally(mesh, std::vector<uint8_t>(mesh.numTriangles(), 1)).mesh;
 }
 
 }  // namespace toricut

@@ -1,6 +1,10 @@
-// Uniform 1->4 midpoint subdivision: the paper's "subdivide the mesh" when a
-// min-cut stalls (Algorithm 2, §5.2), and the generators' resolution knob.
+// Midpoint subdivision: the paper's "subdivide the mesh" when a min-cut stalls
+// (Algorithm 2, §5.2), made local (red-green refinement, Bank, Sherman &
+// Weiser 1983), and uniform as the generators' resolution knob.
 #pragma once
+
+#include <cstdint>
+#include <vector>
 
 #include "mesh/mesh.h"
 
@@ -14,5 +18,19 @@ namespace toricut {
 // self-touching surface, or rounding) is slid along its own edge until it is
 // unique, so the refined mesh survives an exact weld with the same topology.
 Mesh subdivide(const Mesh& mesh);
+
+// Local refinement: every triangle with red[t] != 0 is split 1->4 as above;
+// the closure keeps the mesh conforming: a triangle with two or three split
+// edges is split 1->4 too (repeated until none is left), one with a single
+// split edge is bisected from that edge's midpoint to the opposite corner
+// (green). Children keep their parent's orientation and follow each other in
+// parent order; parent[t'] is the input triangle that child t' lies in. With
+// every triangle red this is subdivide(), same vertices and triangles.
+struct RefinedMesh {
+  Mesh mesh;
+  std::vector<int32_t> parent;  // per triangle of mesh
+  int32_t red = 0, green = 0;   // triangles split 1->4 (closure included) and bisected
+};
+RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& red);
 
 }  // namespace toricut
