@@ -1,5 +1,6 @@
 #include "api/decompose_json.h"
 
+#include <algorithm>
 #include <new>
 #include <nlohmann/json.hpp>
 
@@ -48,6 +49,27 @@ json points(const Mesh& m, const std::vector<std::vector<int32_t>>& loops) {
   }
   return out;
 }
+double boundingBoxDiagonal(const Mesh& m) {
+  if (m.numVertices() == 0) return 0.0;
+  Vec3 lo = m.position(0), hi = lo;
+  for (size_t v = 1; v < m.numVertices(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], m.position(v)[k]);
+      hi[k] = std::max(hi[k], m.position(v)[k]);
+    }
+  return norm(hi - lo);
+}
+
+// Total length of the borders between parts (closed loops include their closing edge).
+double cutLength(const Mesh& m, const std::vector<std::vector<int32_t>>& cuts, const std::vector<uint8_t>& closed) {
+  double length = 0.0;
+  for (size_t c = 0; c < cuts.size(); ++c) {
+    const auto& p = cuts[c];
+    for (size_t j = 0; j + 1 < p.size(); ++j) length += norm(m.position(p[j + 1]) - m.position(p[j]));
+    if (c < closed.size() && closed[c] && p.size() > 2) length += norm(m.position(p.front()) - m.position(p.back()));
+  }
+  return length;
+}
 }  // namespace
 
 std::string resultToJson(const Status& status, const DecomposeResult& r, const ReadInfo& info,
@@ -74,8 +96,10 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                      {"firstLabel", c.firstLabel}, {"pureTunnels", c.pureTunnels}, {"pureHandles", c.pureHandles},
                      {"neither", c.neither}, {"iterations", c.iterations}, {"goodCycles", c.goodCycles},
                      {"terminalsFromBasis", c.terminalsFromBasis}, {"terminalsExtracted", c.terminalsExtracted},
-                     {"maxFlows", c.maxFlows}, {"growthRounds", c.growthRounds}, {"retries", c.retries}, {"seedCuts", c.seedCuts}, {"seedFills", c.seedFills}, {"seedSystem", c.seedSystem}, {"jointHandles", c.jointHandles}});
+                     {"seedSource", {{"terminals", c.seedsFromTerminals}, {"loops", c.seedsFromLoops}}},
+                     {"maxFlows", c.maxFlows}});
   j["components"] = std::move(comps);
+  j["measures"] = {{"bboxDiagonal", boundingBoxDiagonal(r.mesh)}, {"cutLength", cutLength(r.mesh, r.cuts, r.cutClosed)}};
   j["cuts"] = points(r.mesh, r.cuts);
   j["cutVertices"] = r.cuts;
   j["cutsClosed"] = r.cutClosed;
@@ -104,7 +128,8 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                   {"maxRefinements", request.options.maxRefinements}};
   j["refined"] = r.refinementLevels > 0;
   j["refinementLevels"] = r.refinementLevels;
-  if (r.refinementLevels > 0) j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}};
+  if (r.refinementLevels > 0)
+    j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}, {"inputTriangle", r.inputTriangle}};
   j["warnings"] = r.warnings;
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "cut/face_topology.h"
+#include "topology/face_topology.h"
 #include "cycles/tree_cotree.h"
 
 namespace toricut {

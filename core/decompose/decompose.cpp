@@ -8,13 +8,13 @@
 
 #include "classify/linking.h"
 #include "curvature/curvature.h"
-#include "cut/split.h"
 #include "cycles/fundamental_cycles.h"
 #include "cycles/homology.h"
 #include "cycles/terminals.h"
 #include "decompose/cut_pieces.h"
-#include "decompose/seed_system.h"
-#include "decompose/surface.h"
+#include "partition/partition.h"
+#include "seeds/seeds.h"
+#include "topology/surface.h"
 #include "geodesics/heat.h"
 #include "mesh/subdivide.h"
 #include "topology/prepare.h"
@@ -26,7 +26,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-// Eq. (1) of the paper (§5.4), corrected (spec algorithm.md §6.1): a cost
+// Eq. (1) of the paper (§5.4), corrected (docs/algorithm.md, "Capacities"): a cost
 // density times length, w = (l/lbar)(1 + alpha(1 - dhat) + beta khat). The
 // paper's "+alpha*dist" would attract cuts to the tunnels; we want them in the
 // middle between tunnels and along concave creases (small khat).
@@ -79,19 +79,164 @@ std::vector<uint8_t> uncuttableEdges(const Surface& s) {
   return uncuttable;
 }
 
+// Seeds kept across a refinement: per triangle of the current mesh, the seed
+// that holds it (-1 none), and how each seed was made.
+struct Carried {
+  std::vector<int32_t> owner;
+  std::vector<SeedSource> source;
+};
+
+// What one refinement level did, and what the next one needs: the triangles to
+// split, those of the seeds placed so far in the component where g seeds did
+// not fit (all of it if none was placed). Each seed is then rebuilt inside its
+// own split faces, about half as wide, and the rest gains the room it gave up
+// (docs/algorithm.md, "Local refinement").
 struct LevelOutcome {
   bool needRefine = false;
   std::string refineReason;
+  std::vector<uint8_t> red;
 };
 
+std::string componentName(int32_t ci) { return "component " + std::to_string(ci) + ": "; }
+
+// The trace lines of the terminals: length and centroid of each loop.
+void traceLoops(const Mesh& mesh, const std::string& name, const char* what,
+                const std::vector<std::vector<int32_t>>& loops, std::vector<std::string>& trace) {
+  for (size_t t = 0; t < loops.size(); ++t) {
+    Vec3 c{0, 0, 0};
+    double length = 0;
+    for (size_t j = 0; j < loops[t].size(); ++j) {
+      const Vec3 p = mesh.position(loops[t][j]);
+      c = c + (1.0 / loops[t].size()) * p;
+      length += norm(mesh.position(loops[t][(j + 1) % loops[t].size()]) - p);
+    }
+    trace.push_back(name + what + " " + std::to_string(t) + ": " + std::to_string(loops[t].size()) +
+                    " vertices, length " + std::to_string(length) + ", centroid (" + std::to_string(c[0]) + ", " +
+                    std::to_string(c[1]) + ", " + std::to_string(c[2]) + ")");
+  }
+}
+
+// One component of genus >= 1: Algorithm 1's basis, the seeds, the cuts. On
+// success `faceLabel` (per face of s) holds parts 0..g-1 and `loops` one seed
+// loop per part; on a failure for lack of room `carry` holds the seeds so far
+// (owner per face of s), which a refinement keeps.
+struct ComponentRun {
+  std::vector<int32_t> faceLabel;
+  std::vector<std::vector<int32_t>> loops;
+  Carried carry;
+};
+
+Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& options,
+                          const Carried& carried, bool lastLevel, DecomposedComponent& dc,
+                          DecomposeResult& r, ComponentRun& run, const std::function<void(const char*, double)>& report,
+                          const std::function<std::vector<int32_t>(const Cycle&)>& toWelded) {
+  const std::string name = componentName(ci);
+  auto t0 = Clock::now();
+  report("curvature", 0);
+  const Curvature k = computeCurvature(s.mesh, s.he, 1);
+  r.timings.pre += msSince(t0);
+
+  t0 = Clock::now();
+  report("cycles", 0.1);
+  const HomologyCoords coords(s.mesh, s.he, s.isVirtual);
+  if (coords.rank() != 2 * dc.genus)
+    return fail(Code::SplitFailed, name + "tree-cotree found " + std::to_string(coords.rank()) +
+                                       " generators for genus " + std::to_string(dc.genus));
+  CycleOptions co;
+  co.maxIterations = options.maxIterations;
+  const SurfaceIndex index(s.mesh);  // validates every push-off against the surface
+  const FundamentalCycles fc = computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, coords, index, co);
+  dc.iterations = fc.iterations;
+  dc.goodCycles = fc.goodCycles;
+  for (size_t i = 0; i < fc.cycles.size(); ++i) {
+    auto loop = toWelded(fc.cycles[i]);
+    switch (fc.kinds[i]) {
+      case CycleKind::Tunnel: ++dc.pureTunnels; r.tunnels.push_back(std::move(loop)); break;
+      case CycleKind::Handle: ++dc.pureHandles; r.handles.push_back(std::move(loop)); break;
+      case CycleKind::Neither: ++dc.neither; r.otherCycles.push_back(std::move(loop)); break;
+    }
+  }
+  report("classify", 0.3);
+  if (dc.genus == 1) {
+    // The whole component is the torus; its loop is Algorithm 1's tunnel (or
+    // its first cycle when neither is a pure tunnel).
+    size_t t = 0;
+    while (t + 1 < fc.cycles.size() && fc.kinds[t] != CycleKind::Tunnel) ++t;
+    if (!fc.cycles.empty()) run.loops.push_back(fc.cycles[t]);
+    run.faceLabel.assign(s.mesh.numTriangles(), 0);
+    r.timings.cycles += msSince(t0);
+    return Status::success();
+  }
+
+  // Seeds: round the terminal tunnels first (unless carried from the coarser level).
+  report("seeds", 0.35);
+  SeedInput si;
+  si.mesh = &s.mesh;
+  si.halfedges = &s.he;
+  si.coords = &coords;
+  si.uncuttable = uncuttableEdges(s);
+  si.genus = dc.genus;
+  si.initialOwner = carried.owner;
+  si.initialSource = carried.source;
+  if (carried.owner.empty()) {
+    TerminalStats ts;
+    const Status tst = selectTerminals(s.mesh, s.he, s.isVirtual, k, coords, fc, index, dc.genus, si.terminals, ts);
+    dc.terminalsFromBasis = ts.fromBasis;
+    dc.terminalsExtracted = ts.extracted;
+    if (options.trace) {
+      r.trace.push_back(name + "terminals: " + std::to_string(si.terminals.size()) + " of " +
+                        std::to_string(dc.genus) + " (" + std::to_string(ts.fromBasis) + " from the basis, " +
+                        std::to_string(ts.extracted) + " from the complement" +
+                        (tst.ok() ? std::string(")") : "; " + tst.message + ")"));
+      traceLoops(s.mesh, name, "terminal", si.terminals, r.trace);
+    }
+  }
+  SeedSet seeds;
+  Status st = placeSeeds(si, seeds);
+  dc.seedsFromTerminals = seeds.fromTerminals();
+  dc.seedsFromLoops = seeds.count() - seeds.fromTerminals();
+  r.timings.cycles += msSince(t0);
+  if (options.trace)
+    r.trace.push_back(name + "seeds: " + std::to_string(seeds.count()) + " of " + std::to_string(dc.genus) + " (" +
+                      std::to_string(dc.seedsFromTerminals) + " round terminals, " +
+                      std::to_string(seeds.rejected) + " candidates rejected)" + (st.ok() ? "" : ": " + st.message));
+  if (!st.ok()) {
+    if (!lastLevel) run.carry = {std::move(seeds.owner), std::move(seeds.source)};
+    return st;
+  }
+
+  // Capacities from the distance to the seed loops (heat method) and curvature.
+  t0 = Clock::now();
+  report("geodesics", 0.5);
+  HeatGeodesics heat;
+  if (!(st = heat.build(s.mesh, s.he)).ok()) return st;
+  std::vector<int32_t> sources;
+  for (const Cycle& loop : seeds.loops) sources.insert(sources.end(), loop.begin(), loop.end());
+  const std::vector<double> dist = heat.distance(sources);
+
+  report("cuts", 0.6);
+  PartitionInput pi;
+  pi.mesh = &s.mesh;
+  pi.halfedges = &s.he;
+  pi.capacity = capacities(s, k, dist, options);
+  pi.uncuttable = std::move(si.uncuttable);
+  pi.owner = std::move(seeds.owner);
+  pi.seeds = dc.genus;
+  pi.disjoint = options.disjoint;
+  PartitionResult part;
+  st = partitionBySeeds(pi, part);
+  dc.maxFlows = part.stats.maxFlows;
+  r.timings.decomp += msSince(t0);
+  if (!st.ok()) return fail(st.code, name + st.message);
+  run.faceLabel = std::move(part.faceLabel);
+  run.loops = std::move(seeds.loops);
+  return Status::success();
+}
+
 Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, DecomposeResult& r,
-                      const StageProgress& progress, LevelOutcome& outcome, bool seedCutFallback,
-                      bool seedSystemFallback, bool seedSystemStrict, std::vector<int32_t>& carried) {
-  auto report = [&](const char* stage, double f) {
-    if (progress) progress(stage, f);
-  };
+                      const StageProgress& progress, bool lastLevel, Carried& carried, LevelOutcome& outcome) {
   const auto tStart = Clock::now();
-  report("prepare", 0);
+  if (progress) progress("prepare", 0);
   PreparedMesh prep;
   Status st = prepare(mesh, prep);
   if (!st.ok()) return st;
@@ -103,62 +248,7 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
                                      " component(s), each a sphere or disk): there are no tori to cut it into");
   r.timings.pre += msSince(tStart);
 
-  auto toWelded = [&](const Surface& s, const Cycle& c) {
-    std::vector<int32_t> out;
-    for (int32_t v : c) out.push_back(prep.vertexOrigin[s.vertexOrigin[v]]);
-    return out;
-  };
   int32_t nextLabel = 0;
-  // Seeds carried from the level before (per triangle of `mesh`), if any.
-  auto carriedOwner = [&](const Surface& s) {
-    std::vector<int32_t> owner;
-    if (carried.empty()) return owner;
-    owner.assign(s.mesh.numTriangles(), -1);
-    bool any = false;
-    for (int32_t f = 0; f < s.realFaces; ++f) {
-      owner[f] = carried[prep.inputTriangle[s.faceOrigin[f]]];
-      any = any || owner[f] >= 0;
-    }
-    if (!any) owner.clear();
-    return owner;
-  };
-  // The fallback when the min-cut route fails on component ci (core/decompose/seed_system.h).
-  // 0: failed; 1: done (its parts labelled); 2: stalled for room (strict mode, below the
-  // last level), the seeds so far written to `carried` for the next, refined level.
-  auto seedSystem = [&](int32_t ci, const Surface& s, const HomologyCoords& coords, DecomposedComponent& dc,
-                        const std::string& reason) {
-    if (!seedSystemFallback) return 0;
-    const auto t0 = Clock::now();
-    SeedSystemInput in;
-    in.mesh = &s.mesh;
-    in.halfedges = &s.he;
-    in.coords = &coords;
-    in.uncuttable = uncuttableEdges(s);
-    in.genus = dc.genus;
-    in.initialOwner = carriedOwner(s);
-    in.strict = seedSystemStrict;
-    SeedSystemResult seeds;
-    const Status st = splitBySeedSystem(in, seeds);
-    r.timings.decomp += msSince(t0);
-    const std::string name = "component " + std::to_string(ci) + ": ";
-    if (options.trace) r.trace.push_back(name + "seed system: " + (st.ok() ? "done" : st.message));
-    if (!st.ok() && seeds.stalled) {
-      if (carried.empty()) carried.assign(mesh.numTriangles(), -1);
-      for (int32_t f = 0; f < s.realFaces; ++f) carried[prep.inputTriangle[s.faceOrigin[f]]] = seeds.owner[f];
-      return 2;
-    }
-    if (!st.ok()) return 0;
-    dc.seedSystem = seeds.seeds;
-    r.warnings.push_back(name + "the min-cut route failed (" + reason + "); its " + std::to_string(dc.genus) +
-                         " tori are the geodesic-Voronoi cells of disjoint one-holed tori placed one at a time "
-                         "(valid by topology, not min-cuts)");
-    for (const Cycle& t : seeds.terminals) r.terminals.push_back(toWelded(s, t));
-    for (int32_t f = 0; f < s.realFaces; ++f)
-      r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + seeds.faceLabel[f];
-    nextLabel += dc.genus;
-    r.components.push_back(dc);
-    return 1;
-  };
   const int32_t numComp = static_cast<int32_t>(prep.components.size());
   for (int32_t ci = 0; ci < numComp; ++ci) {
     const ComponentInfo& info = prep.components[ci];
@@ -166,142 +256,66 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     dc.genus = info.genus;
     dc.faces = info.numFaces;
     dc.boundaryLoops = info.boundaryLoops;
-    auto frac = [&](double within) { return (ci + within) / numComp; };
     if (info.genus <= 0) {
       for (size_t f = 0; f < prep.mesh.numTriangles(); ++f)
         if (prep.componentOf[f] == ci) r.labels[prep.inputTriangle[f]] = -1;
       r.components.push_back(dc);
       continue;
     }
-    auto t0 = Clock::now();
     Surface s;
     if (!(st = buildSurface(prep, ci, s)).ok()) return st;
-    report("curvature", frac(0));
-    const Curvature k = computeCurvature(s.mesh, s.he, 1);
-    r.timings.pre += msSince(t0);
-
-    t0 = Clock::now();
-    report("cycles", frac(0.1));
-    const HomologyCoords coords(s.mesh, s.he, s.isVirtual);
-    if (coords.rank() != 2 * info.genus)
-      return fail(Code::SplitFailed, "component " + std::to_string(ci) + ": tree-cotree found " +
-                                         std::to_string(coords.rank()) + " generators for genus " +
-                                         std::to_string(info.genus));
-    CycleOptions co;
-    co.maxIterations = options.maxIterations;
-    const SurfaceIndex index(s.mesh);  // validates every push-off against the surface
-    const FundamentalCycles fc = computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, coords, index, co);
-    dc.iterations = fc.iterations;
-    dc.goodCycles = fc.goodCycles;
-    for (size_t i = 0; i < fc.cycles.size(); ++i) {
-      auto loop = toWelded(s, fc.cycles[i]);
-      switch (fc.kinds[i]) {
-        case CycleKind::Tunnel: ++dc.pureTunnels; r.tunnels.push_back(std::move(loop)); break;
-        case CycleKind::Handle: ++dc.pureHandles; r.handles.push_back(std::move(loop)); break;
-        case CycleKind::Neither: ++dc.neither; r.otherCycles.push_back(std::move(loop)); break;
+    auto toWelded = [&](const Cycle& c) {
+      std::vector<int32_t> out;
+      for (int32_t v : c) out.push_back(prep.vertexOrigin[s.vertexOrigin[v]]);
+      return out;
+    };
+    // Seeds carried from the coarser level, per face of s (empty for none).
+    Carried carriedHere;
+    if (!carried.owner.empty()) {
+      carriedHere.owner.assign(s.mesh.numTriangles(), -1);
+      bool any = false;
+      for (int32_t f = 0; f < s.realFaces; ++f) {
+        carriedHere.owner[f] = carried.owner[prep.inputTriangle[s.faceOrigin[f]]];
+        any = any || carriedHere.owner[f] >= 0;
       }
+      if (any) carriedHere.source = carried.source;
+      else carriedHere.owner.clear();
     }
-    report("classify", frac(0.3));
+    auto report = [&](const char* stage, double within) {
+      if (progress) progress(stage, (ci + within) / numComp);
+    };
     dc.firstLabel = nextLabel;
-    if (info.genus == 1) {
-      // The whole component is the torus; its terminal is Algorithm 1's tunnel
-      // (or its first loop when neither is a pure tunnel).
-      size_t t = 0;
-      while (t + 1 < fc.cycles.size() && fc.kinds[t] != CycleKind::Tunnel) ++t;
-      if (!fc.cycles.empty()) r.terminals.push_back(toWelded(s, fc.cycles[t]));
-      for (int32_t f = 0; f < s.realFaces; ++f) r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel;
-      nextLabel += 1;
-      r.timings.cycles += msSince(t0);
-      r.components.push_back(dc);
-      continue;
-    }
-    report("terminals", frac(0.35));
-    if (!carriedOwner(s).empty()) {
-      const int ss = seedSystem(ci, s, coords, dc, "carried over from the coarser level");
-      if (ss == 1) continue;
-      if (ss == 2) {
-        outcome = {true, "component " + std::to_string(ci) + ": the seed system needs room"};
-        return fail(Code::SplitFailed, "component " + std::to_string(ci) + ": seed system stalled");
-      }
-    }
-    std::vector<Cycle> terminals;
-    TerminalStats ts;
-    st = selectTerminals(s.mesh, s.he, s.isVirtual, k, coords, fc, index, info.genus, terminals, ts);
-    dc.terminalsFromBasis = ts.fromBasis;
-    dc.terminalsExtracted = ts.extracted;
-    r.timings.cycles += msSince(t0);
+    ComponentRun run;
+    st = decomposeComponent(s, ci, options, carriedHere, lastLevel, dc, r, run, report, toWelded);
     if (!st.ok()) {
-      const int ss = seedSystem(ci, s, coords, dc, st.message);
-      if (ss == 1) continue;
-      outcome = {true, "component " + std::to_string(ci) + ": " + st.message};
+      if (st.code != Code::SplitFailed || lastLevel) return st;
+      // No room for the seeds: refine the seeds placed (they are rebuilt thinner
+      // inside their faces) and the faces at input boundaries (which seeds keep
+      // off); the whole component when the last refinement placed no more seeds.
+      outcome.needRefine = true;
+      outcome.refineReason = st.message;
+      outcome.red.assign(mesh.numTriangles(), 0);
+      const bool placedMore = carriedHere.owner.empty() || run.carry.source.size() > carriedHere.source.size();
+      std::vector<uint8_t> atBoundary(s.mesh.numVertices(), 0);
+      for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
+        for (int c = 0; c < 3; ++c) atBoundary[s.mesh.corner(f, c)] = 1;
+      carried = Carried{};
+      if (!run.carry.owner.empty()) {
+        carried.owner.assign(mesh.numTriangles(), -1);
+        carried.source = std::move(run.carry.source);
+      }
+      for (int32_t f = 0; f < s.realFaces; ++f) {
+        const int32_t t = prep.inputTriangle[s.faceOrigin[f]];
+        const int32_t seed = run.carry.owner.empty() ? -1 : run.carry.owner[f];
+        if (!carried.owner.empty()) carried.owner[t] = seed;
+        const bool boundary = atBoundary[s.mesh.corner(f, 0)] || atBoundary[s.mesh.corner(f, 1)] ||
+                              atBoundary[s.mesh.corner(f, 2)];
+        outcome.red[t] = !placedMore || run.carry.owner.empty() || seed >= 0 || boundary;
+      }
       return st;
     }
-
-    if (options.trace) r.trace.push_back("component " + std::to_string(ci) + ": terminals: " +
-                                         std::to_string(ts.fromBasis) + " from the basis, " +
-                                         std::to_string(ts.extracted) + " from the complement in " +
-                                         std::to_string(ts.batches) + " batches, separation " +
-                                         std::to_string(ts.separation) + " hops");
-    if (options.trace)
-      for (size_t t = 0; t < terminals.size(); ++t) {
-        Vec3 c{0, 0, 0};
-        double length = 0;
-        for (size_t j = 0; j < terminals[t].size(); ++j) {
-          const Vec3 p = s.mesh.position(terminals[t][j]);
-          c = c + (1.0 / terminals[t].size()) * p;
-          length += norm(s.mesh.position(terminals[t][(j + 1) % terminals[t].size()]) - p);
-        }
-        r.trace.push_back("component " + std::to_string(ci) + ": terminal " + std::to_string(t) + ": " +
-                          std::to_string(terminals[t].size()) + " vertices, length " + std::to_string(length) +
-                          ", centroid (" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " +
-                          std::to_string(c[2]) + ")");
-      }
-    t0 = Clock::now();
-    report("geodesics", frac(0.5));
-    HeatGeodesics heat;
-    if (!(st = heat.build(s.mesh, s.he)).ok()) return st;
-    std::vector<int32_t> sources;
-    for (const Cycle& t : terminals) sources.insert(sources.end(), t.begin(), t.end());
-    const std::vector<double> dist = heat.distance(sources);
-
-    report("cuts", frac(0.6));
-    SplitInput in;
-    in.mesh = &s.mesh;
-    in.halfedges = &s.he;
-    in.capacity = capacities(s, k, dist, options);
-    in.uncuttable = uncuttableEdges(s);
-    in.terminals = terminals;
-    in.disjoint = options.disjoint;
-    in.trace = options.trace;
-    in.seedCutFallback = seedCutFallback;
-    in.seedFillFallback = seedCutFallback;  // the same last resorts, in this order
-    SplitResult split;
-    st = splitIntoTori(in, split);
-    dc.maxFlows = split.stats.maxFlows;
-    dc.growthRounds = split.stats.growthRounds;
-    dc.retries = split.stats.retries;
-    dc.seedCuts = split.stats.seedCuts;
-    dc.jointHandles = split.stats.jointHandles;
-    dc.seedFills = split.stats.seedFills;
-    if (split.stats.seedFills > 0)
-      r.warnings.push_back("component " + std::to_string(ci) + ": " + std::to_string(split.stats.seedFills) +
-                           " tori are the geodesic-Voronoi cells of their seeds (valid by topology, not min-cuts) "
-                           "because no min-cut split of their region was accepted");
-    if (split.stats.seedCuts > 0)
-      r.warnings.push_back("component " + std::to_string(ci) + ": " + std::to_string(split.stats.seedCuts) +
-                           " tori were cut off as their seed (band plus one handle strip: thin, but valid) because "
-                           "no min-cut was accepted for them");
-    for (std::string& line : split.trace) r.trace.push_back("component " + std::to_string(ci) + ": " + line);
-    r.timings.decomp += msSince(t0);
-    if (!st.ok()) {
-      const int ss = seedSystem(ci, s, coords, dc, st.message);
-      if (ss == 1) continue;
-      outcome = {true, "component " + std::to_string(ci) + ": " + st.message};
-      return st;
-    }
-    for (const Cycle& t : terminals) r.terminals.push_back(toWelded(s, t));
-    for (int32_t f = 0; f < s.realFaces; ++f)
-      r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + split.faceLabel[f];
+    for (const Cycle& loop : run.loops) r.terminals.push_back(toWelded(loop));
+    for (int32_t f = 0; f < s.realFaces; ++f) r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + run.faceLabel[f];
     nextLabel += info.genus;
     r.components.push_back(dc);
   }
@@ -330,23 +344,16 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     r = DecomposeResult{};
     r.options = options;
     Mesh current = welded;
-    std::vector<int32_t> carried;  // seed-system seeds per triangle of `current`, kept across refinement
+    Carried carried;  // seeds per triangle of `current`, kept across refinement
+    std::vector<int32_t> origin(welded.numTriangles());  // per triangle of `current`: its input triangle
+    for (size_t t = 0; t < origin.size(); ++t) origin[t] = static_cast<int32_t>(t);
     Status st;
     for (int level = 0;; ++level) {
       DecomposeResult attempt;
       attempt.options = options;
       attempt.timings = r.timings;
       LevelOutcome outcome;
-      // Thin seed-cut tori rather than fail: on the last level, and from the second
-      // refinement on (a third one multiplies the mesh by 64 and rarely avoids them).
-      const bool seedCuts = level >= std::min(2, options.maxRefinements);
-      // The seed system once the mesh has been refined (or cannot be): by then the
-      // min-cut route has failed on the input, and refining again costs 4x. Below
-      // the last level it stops when out of room and its seeds carry over; on the
-      // last level its seeds may also touch earlier ones.
-      const bool seedSystem = level >= std::min(1, options.maxRefinements);
-      st = decomposeLevel(current, options, attempt, progress, outcome, seedCuts, seedSystem,
-                          level < options.maxRefinements, carried);
+      st = decomposeLevel(current, options, attempt, progress, level >= options.maxRefinements, carried, outcome);
       if (st.ok() || !outcome.needRefine || level >= options.maxRefinements) {
         auto warnings = r.warnings;  // earlier levels' refinement notes first, then this level's
         warnings.insert(warnings.end(), attempt.warnings.begin(), attempt.warnings.end());
@@ -360,15 +367,22 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       }
       r.timings = attempt.timings;
       r.trace.insert(r.trace.end(), attempt.trace.begin(), attempt.trace.end());
-      r.warnings.push_back("refined the mesh 1->4 (level " + std::to_string(level + 1) + "): " + outcome.refineReason);
-      current = subdivide(current);
-      if (!carried.empty()) {
+      RefinedMesh refined = refineLocally(current, outcome.red);
+      r.warnings.push_back("refined " + std::to_string(refined.red) + " triangles 1->4 and bisected " +
+                           std::to_string(refined.green) + " (level " + std::to_string(level + 1) +
+                           "), where the seeds need room: " + outcome.refineReason);
+      current = std::move(refined.mesh);
+      std::vector<int32_t> finerOrigin(current.numTriangles());
+      for (size_t t = 0; t < finerOrigin.size(); ++t) finerOrigin[t] = origin[refined.parent[t]];
+      origin = std::move(finerOrigin);
+      if (!carried.owner.empty()) {
         std::vector<int32_t> finer(current.numTriangles());
-        for (size_t t = 0; t < finer.size(); ++t) finer[t] = carried[t / 4];
-        carried = std::move(finer);
+        for (size_t t = 0; t < finer.size(); ++t) finer[t] = carried.owner[refined.parent[t]];
+        carried.owner = std::move(finer);
       }
     }
     r.mesh = std::move(current);
+    r.inputTriangle = std::move(origin);
     if (!st.ok()) {
       r.timings.total = msSince(tStart);
       return st;

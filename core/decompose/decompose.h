@@ -1,13 +1,13 @@
-// Tori decomposition, the whole pipeline of the paper (Chen & Gopi, §4-§5):
+// Tori decomposition, the whole pipeline of the paper (Chen & Gopi, §4-§5),
+// as built here (docs/algorithm.md):
 // prepare -> curvature -> fundamental cycles (Algorithm 1) -> handle/tunnel
-// classification -> disjoint terminal tunnels -> heat geodesics -> eq. (1)
-// capacities -> min-cut splitting (Algorithm 2, all g-1 cuts) -> certificate.
+// classification -> disjoint terminal tunnels -> seeds (g disjoint one-holed
+// tori, core/seeds) -> heat geodesics -> eq. (1) capacities -> min-cuts
+// between the seeds (Algorithm 2, core/partition) -> certificate.
 // Each component of genus g >= 1 becomes g parts of genus 1; genus-0
-// components stay whole (label -1). If a component is too coarse to split,
-// the whole mesh is refined 1->4 (up to maxRefinements times) and the result
-// says so. When the min-cut route fails on a refined mesh, the seed system
-// (decompose/seed_system.h) takes the component over, and its seeds are kept
-// across further refinements.
+// components stay whole (label -1). Where g seeds do not fit, the mesh is
+// refined 1->4 (up to maxRefinements times), the seeds placed so far carried
+// over, and the result says so.
 #pragma once
 
 #include <cstdint>
@@ -26,8 +26,8 @@ struct DecomposeOptions {
   double beta = 0.5;     // eq. (1): weight of the min-curvature term (cuts along concave creases)
   bool disjoint = false; // cuts may not touch earlier cuts (best effort, Chambers et al.)
   int maxIterations = 6; // Algorithm 1 iterations (the paper: 5g)
-  int maxRefinements = 4;  // the min-cut route rarely needs more than 2; the seed system may need 4
-  bool trace = false;    // fill DecomposeResult::trace with the min-cut stage's diagnostics
+  int maxRefinements = 4;  // 1->4 refinements when g seeds do not fit
+  bool trace = false;    // fill DecomposeResult::trace with the seed and min-cut stages' diagnostics
 };
 
 struct DecomposeTimings {
@@ -45,11 +45,9 @@ struct DecomposedComponent {
   int32_t pureTunnels = 0, pureHandles = 0, neither = 0;  // of Algorithm 1's final basis
   int32_t iterations = 0, goodCycles = 0;
   int32_t terminalsFromBasis = 0, terminalsExtracted = 0;
-  int32_t maxFlows = 0, growthRounds = 0, retries = 0;
-  int32_t seedCuts = 0;  // tori cut off as their seed (the split's last resort, from refinement level 2 on)
-  int32_t seedFills = 0;  // tori that are Voronoi cells of their seeds (the split's fallback after seed cuts)
-  int32_t seedSystem = 0;  // tori from the seed system (decompose/seed_system.h) when the min-cut route failed
-  int32_t jointHandles = 0;  // handles routed jointly (core/cut/strip_routing.h), 0 when one at a time did
+  int32_t seedsFromTerminals = 0;  // seeds built round a terminal tunnel (core/seeds/seeds.h)
+  int32_t seedsFromLoops = 0;      // seeds built round a shortest non-trivial loop, where no terminal fitted
+  int32_t maxFlows = 0;            // min-cuts between seeds (core/partition/partition.h)
 };
 
 struct DecomposeResult {
@@ -58,6 +56,7 @@ struct DecomposeResult {
   // consecutive triangles starting at t * 4^levels).
   Mesh mesh;
   int refinementLevels = 0;
+  std::vector<int32_t> inputTriangle;  // per triangle of `mesh`: the input triangle it lies in
   std::vector<int32_t> labels;  // per triangle: part >= 0; -1 genus-0 component; -2 dropped degenerate face
   int32_t genus = 0;            // total
   int32_t numParts = 0;
@@ -72,14 +71,15 @@ struct DecomposeResult {
   DecomposeTimings timings;
   DecomposeOptions options;
   std::vector<std::string> warnings;
-  std::vector<std::string> trace;  // when options.trace: one line per min-cut attempt and round
+  std::vector<std::string> trace;  // when options.trace: the terminals, the seeds and the cuts
 };
 
 using StageProgress = std::function<void(const std::string& stage, double fraction)>;
 
 // `welded`: an exactly welded mesh in the input triangle order (io/read.h).
 // Never modifies it. Fails with the prepare() errors (non-manifold,
-// non-orientable), GenusZero when no component has genus >= 1, SplitFailed,
+// non-orientable), GenusZero when no component has genus >= 1, SplitFailed
+// (no room for g seeds after all refinements),
 // or VerifyFailed (the result is then still filled in, with the certificate).
 Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeResult& result,
                  const StageProgress& progress = {});

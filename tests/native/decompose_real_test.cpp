@@ -1,5 +1,4 @@
-// Real meshes shipped by Debian's libcgal-demo (cheese.off, genus 133, does not
-// split yet: see the closing note of issue 3): every one of genus g >= 1 is
+// Real meshes shipped by Debian's libcgal-demo: every one of genus g >= 1 is
 // decomposed into g certified parts of genus 1.
 #include <gtest/gtest.h>
 
@@ -44,17 +43,17 @@ TEST_P(RealMesh, EveryPartHasGenusOneAndTheCertificateHolds) {
   }
 }
 
-// boeing.off (genus 10, refined once): routed one at a time, the first handle
-// strips wall three terminals in; routed jointly all ten are placed, and every
-// part is a torus.
-TEST(RealMeshHandles, HandlesWalledInOneAtATimeAreRoutedJointly) {
+// Seeds are made round the terminal tunnels where those fit, round shortest
+// loops elsewhere: together exactly one per part (core/seeds/seeds.h).
+TEST(RealMeshSeeds, EveryPartHasOneSeedMadeRoundATerminalOrALoop) {
   DecomposeResult r;
   decomposeCgal("boeing.off", r);
   if (::testing::Test::HasFatalFailure() || ::testing::Test::IsSkipped()) return;
   ASSERT_EQ(r.components.size(), 1u);
-  EXPECT_EQ(r.components[0].jointHandles, 10);
+  EXPECT_EQ(r.components[0].seedsFromTerminals + r.components[0].seedsFromLoops, r.components[0].genus);
+  EXPECT_EQ(r.terminals.size(), static_cast<size_t>(r.numParts));
   ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
-  for (const CertificatePart& p : r.certificate.partList) EXPECT_EQ(p.genus, 1) << "part " << p.label;
+  EXPECT_TRUE(r.certificate.terminalsOk);
 }
 
 INSTANTIATE_TEST_SUITE_P(

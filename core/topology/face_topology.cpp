@@ -1,4 +1,4 @@
-#include "cut/face_topology.h"
+#include "topology/face_topology.h"
 
 #include <algorithm>
 

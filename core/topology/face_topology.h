@@ -1,7 +1,7 @@
 // Components and cut-open topology of face sets of a triangle mesh (the
-// "wedge" construction of shared/design/algorithm.md §7.3), computed in time
-// proportional to the set, not the mesh: the splitter analyses many small face
-// sets (seeds, windows) and some large ones (the rest of a region) per cut.
+// "wedge" construction of docs/algorithm.md, "Counting genus"), computed in time
+// proportional to the set, not the mesh: the seeds analyse many small face sets
+// (candidate seeds) and some large ones (the rest) per seed.
 //
 // For a face set P taken as its own surface (cut open along its border):
 //   wedges(v) = corners_P(v) - interiorEdges_P(v) + [the whole closed fan of v is in P]
@@ -14,11 +14,20 @@
 #include <cstdint>
 #include <vector>
 
-#include "cut/split.h"
 #include "mesh/halfedges.h"
 #include "mesh/mesh.h"
 
 namespace toricut {
+
+// Topology of a face set taken as its own surface, cut open along its border
+// (vertex copies per fan: "wedges").
+struct PartTopology {
+  int32_t vertices = 0, edges = 0, faces = 0, boundaryLoops = 0, components = 0;
+  int32_t euler() const { return vertices - edges + faces; }
+  int32_t genus() const { return (2 * components - euler() - boundaryLoops) / 2; }  // summed over components
+};
+// inPart[f] != 0 marks the faces of the part.
+PartTopology partTopology(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& inPart);
 
 // Per-vertex facts about the mesh that the analysis needs, computed once.
 struct FaceTopologyContext {

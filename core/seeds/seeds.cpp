@@ -1,4 +1,4 @@
-#include "decompose/seed_system.h"
+#include "seeds/seeds.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "cut/dual_dijkstra.h"
-#include "cut/face_topology.h"
+#include "topology/face_topology.h"
 #include "cycles/fundamental_cycles.h"
 #include "cycles/shortest_loop.h"
 
@@ -23,7 +23,7 @@ constexpr double kOnSeed = 1000.0;
 
 class SeedBuilder {
  public:
-  SeedBuilder(const SeedSystemInput& in, SeedSystemResult& out)
+  SeedBuilder(const SeedInput& in, SeedSet& out)
       : in_(in),
         mesh_(*in.mesh),
         he_(*in.halfedges),
@@ -39,18 +39,39 @@ class SeedBuilder {
     return flag[mesh_.corner(f, 0)] || flag[mesh_.corner(f, 1)] || flag[mesh_.corner(f, 2)];
   }
   bool buildSeed(const Cycle& a, std::vector<int32_t>& seed, const std::vector<uint8_t>* within = nullptr);
+  // The seed of loop a, if it is a clean one-holed torus.
+  bool cleanSeedOf(const Cycle& a, std::vector<int32_t>& seed) { return buildSeed(a, seed) && cleanSeed(seed); }
   bool cleanSeed(const std::vector<int32_t>& seed);
   void closeGaps(std::vector<int32_t>& seed);
   int32_t restGenus(const std::vector<int32_t>& seed);
   void place(int32_t k, const std::vector<int32_t>& seed);
-  bool fill(std::string& why);
+  void placeTerminalSeeds();
+  // No vertex of the seed is on another seed: the rest then stays a surface
+  // without pinches and loses exactly one handle (docs/algorithm.md, "Seeds").
+  bool apartFromSeeds(const std::vector<int32_t>& seed) const {
+    for (int32_t f : seed)
+      if (touches(blocked_, f)) return false;
+    return true;
+  }
+  // A face a strip of terminal current_ may not enter: another terminal's band.
+  bool reservedElsewhere(int32_t f) const {
+    return !reservedBy_.empty() && reservedBy_[f] >= 0 && reservedBy_[f] != current_;
+  }
+  bool nearReservedElsewhere(int32_t f) const {
+    if (reservedV_.empty()) return false;
+    for (int c = 0; c < 3; ++c) {
+      const int32_t o = reservedV_[mesh_.corner(f, c)];
+      if (o == -2 || (o >= 0 && o != current_)) return true;
+    }
+    return false;
+  }
   double crossing(int32_t h) const { return norm(centroid_[faceOf(he_.twin[h])] - centroid_[faceOf(h)]); }
 
-  const SeedSystemInput& in_;
+  const SeedInput& in_;
   const Mesh& mesh_;
   const Halfedges& he_;
   const int32_t numFaces_;
-  SeedSystemResult& out_;
+  SeedSet& out_;
   ShortestLoopFinder loops_;
   DualDijkstra dijkstra_;
   FaceTopologyContext topoCtx_;
@@ -65,6 +86,10 @@ class SeedBuilder {
   std::vector<uint8_t> side_;     // per face, scratch: 1 left of the loop, 2 right, 3 both
   std::vector<uint8_t> inSet_;    // per face, scratch
   std::vector<Vec3> centroid_;
+  // While the terminal seeds are placed: per face / vertex, the terminal whose
+  // band holds it (-1 none, -2 several vertices' owners), and the terminal routed now.
+  std::vector<int32_t> reservedBy_, reservedV_;
+  int32_t current_ = -1;
 };
 
 // The band of loop a (every face at one of its vertices), its two sides, and a
@@ -120,12 +145,12 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
     end = dijkstra_.run(
         left, {},
         [&](int32_t f) {
-          return side_[f] == 0 && owner_[f] < 0 && !touches(forbidden_, f) &&
+          return side_[f] == 0 && owner_[f] < 0 && !touches(forbidden_, f) && !reservedElsewhere(f) &&
                  (!within || (*within)[f]);
         },
         [&](int32_t h) {
           const int32_t f = faceOf(he_.twin[h]);
-          return crossing(h) * (touches(blocked_, f) ? kOnSeed : 1.0);
+          return crossing(h) * (touches(blocked_, f) || nearReservedElsewhere(f) ? kOnSeed : 1.0);
         },
         nextToRight);
     for (int32_t f = end; f >= 0 && side_[f] == 0; f = dijkstra_.pred(f)) strip.push_back(f);
@@ -222,54 +247,54 @@ void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
     }
 }
 
-// The rest goes to the nearest seed (dual Dijkstra on centroid distance; edges
-// that may not be cut cost nothing, so a cone stays in one cell).
-bool SeedBuilder::fill(std::string& why) {
-  std::vector<int32_t> sources, labels;
-  for (int32_t f = 0; f < numFaces_; ++f)
-    if (owner_[f] >= 0) {
-      sources.push_back(f);
-      labels.push_back(owner_[f]);
-    }
-  dijkstra_.run(
-      sources, labels, [&](int32_t) { return true; },
-      [&](int32_t h) { return in_.uncuttable[he_.edge[h]] ? 0.0 : crossing(h); }, [](int32_t) { return false; });
+// Terminals first (the paper's tori around each tunnel, §5.1): every band is
+// reserved before any strip is routed, so no strip crosses a later band. A
+// terminal whose seed does not fit (or that runs next to an input boundary) is
+// left to the loops.
+void SeedBuilder::placeTerminalSeeds() {
   const int32_t g = in_.genus;
-  std::vector<std::vector<int32_t>> parts(g);
-  out_.faceLabel.assign(numFaces_, -1);
-  for (int32_t f = 0; f < numFaces_; ++f) {
-    const int32_t k = owner_[f] >= 0 ? owner_[f] : dijkstra_.label(f);
-    if (k < 0) {
-      why = "face " + std::to_string(f) + " is not reached from any seed";
-      return false;
-    }
-    out_.faceLabel[f] = k;
-    parts[k].push_back(f);
+  const int32_t nt = std::min<int32_t>(g, static_cast<int32_t>(in_.terminals.size()));
+  if (nt == 0) return;
+  reservedBy_.assign(numFaces_, -1);
+  reservedV_.assign(mesh_.numVertices(), -1);
+  std::vector<uint8_t> usable(nt, 1);
+  for (int32_t k = 0; k < nt; ++k) {
+    for (int32_t v : in_.terminals[k]) usable[k] = usable[k] && v >= 0 && v < static_cast<int32_t>(allowed_.size()) && allowed_[v];
+    if (!usable[k]) continue;
+    for (int32_t v : in_.terminals[k])
+      forEachOutgoing(he_, v, [&](int32_t h) {
+        const int32_t f = faceOf(h);
+        if (reservedBy_[f] >= 0 && reservedBy_[f] != k) usable[k] = 0;
+        reservedBy_[f] = k;
+        for (int c = 0; c < 3; ++c) {
+          int32_t& o = reservedV_[mesh_.corner(f, c)];
+          o = (o == -1 || o == k) ? k : -2;
+        }
+      });
   }
-  for (int32_t e = 0; e < he_.numEdges(); ++e) {
-    const int32_t h = he_.edgeHalfedge[e], t = he_.twin[h];
-    if (in_.uncuttable[e] && t >= 0 && out_.faceLabel[faceOf(h)] != out_.faceLabel[faceOf(t)]) {
-      why = "an edge that may not be cut (input boundary) lies between two cells";
-      return false;
+  std::vector<int32_t> seed;
+  for (int32_t k = 0; k < nt; ++k) {
+    if (!usable[k]) continue;
+    current_ = k;
+    if (cleanSeedOf(in_.terminals[k], seed) &&
+        (apartFromSeeds(seed) || restGenus(seed) == g - out_.count() - 1)) {
+      place(out_.count(), seed);
+      out_.loops.push_back(in_.terminals[k]);
+      out_.source.push_back(SeedSource::Terminal);
+    } else {
+      ++out_.rejected;
     }
   }
-  for (int32_t k = 0; k < g; ++k) {
-    const FaceSetComponents comps =
-        analyzer_->analyze(parts[k], [&](int32_t f) { return out_.faceLabel[f] == k; });
-    if (comps.components.size() != 1 || comps.components[0].genus() != 1) {
-      why = "the cell of seed " + std::to_string(k) + " has " + std::to_string(comps.components.size()) +
-            " component(s) of genus " + std::to_string(comps.components.empty() ? 0 : comps.components[0].genus());
-      return false;
-    }
-  }
-  return true;
+  current_ = -1;
+  reservedBy_.clear();
+  reservedV_.clear();
 }
 
 Status SeedBuilder::run() {
   const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
   const int32_t g = in_.genus;
   if (g < 1 || static_cast<int32_t>(in_.uncuttable.size()) != he_.numEdges())
-    return fail(Code::InvalidArgument, "splitBySeedSystem: genus or uncuttable flags missing");
+    return fail(Code::InvalidArgument, "placeSeeds: genus or uncuttable flags missing");
   buildFaceTopologyContext(mesh_, he_, topoCtx_);
   analyzer_ = std::make_unique<FaceSetAnalyzer>(topoCtx_);
   owner_.assign(numFaces_, -1);
@@ -304,22 +329,22 @@ Status SeedBuilder::run() {
   const Bits zero(in_.coords->words(), 0);
   if (!in_.initialOwner.empty()) {
     if (static_cast<int32_t>(in_.initialOwner.size()) != numFaces_)
-      return fail(Code::InvalidArgument, "splitBySeedSystem: initialOwner has the wrong size");
+      return fail(Code::InvalidArgument, "placeSeeds: initialOwner has the wrong size");
     std::vector<std::vector<int32_t>> given;
     for (int32_t f = 0; f < numFaces_; ++f) {
       const int32_t k = in_.initialOwner[f];
       if (k < 0) continue;
-      if (k >= g) return fail(Code::InvalidArgument, "splitBySeedSystem: initialOwner names seed " + std::to_string(k));
+      if (k >= g) return fail(Code::InvalidArgument, "placeSeeds: initialOwner names seed " + std::to_string(k));
       if (static_cast<int32_t>(given.size()) <= k) given.resize(k + 1);
       given[k].push_back(f);
     }
     // Each given seed is built again inside itself, from its shortest loop: on a
-    // refined mesh it is then about half as wide, and the rest gains the room.
+    // refined seed it is then about half as wide, and the rest gains the room.
     std::vector<uint8_t> within(numFaces_, 0);
     std::vector<int32_t> shrunk;
     for (size_t k = 0; k < given.size(); ++k) {
       if (given[k].empty() || !cleanSeed(given[k]))
-        return fail(Code::InvalidArgument, "splitBySeedSystem: given seed " + std::to_string(k) + " is not a one-holed torus");
+        return fail(Code::InvalidArgument, "placeSeeds: given seed " + std::to_string(k) + " is not a one-holed torus");
       for (int32_t f : given[k]) within[f] = 1;
       const std::function<bool(int32_t)> inside = [&](int32_t v) {
         bool ok = he_.vertexHalfedge[v] >= 0 && !blocked_[v];
@@ -345,17 +370,18 @@ Status SeedBuilder::run() {
       for (int32_t f : given[k]) within[f] = 0;
       if (used.empty()) shrunk = given[k];
       place(static_cast<int32_t>(k), shrunk);
-      out_.terminals.push_back(used);  // empty: found inside the seed at the end
-      ++out_.seeds;
+      out_.loops.push_back(used);  // empty: found inside the seed at the end
+      out_.source.push_back(k < in_.initialSource.size() ? in_.initialSource[k] : SeedSource::Loop);
     }
   }
+  if (in_.initialOwner.empty()) placeTerminalSeeds();
   // Sample roots, spread evenly over the vertex order; each keeps its shortest
   // non-trivial loop. Loops only grow as seeds are placed (the allowed region
   // shrinks), so a cached loop that is still free is still the shortest through
   // its root: the queue is lazy, as in greedy set cover.
   // When every root is spent (covered by seeds, or its loops are), the free
   // vertices are sampled again, until a round places no seed.
-  const size_t want = std::max<size_t>(64, static_cast<size_t>(in_.samplesPerGenus) * (g - out_.seeds));
+  const size_t want = std::max<size_t>(64, static_cast<size_t>(in_.samplesPerGenus) * (g - out_.count()));
   std::vector<int32_t> roots;
   // Loops keep their band a vertex apart from every seed while they can (a seed
   // touching another pinches the rest there, which often costs it a handle);
@@ -430,15 +456,15 @@ Status SeedBuilder::run() {
   };
   std::vector<int32_t> seed;
   int32_t seedsAtSampling = -1;
-  while (out_.seeds < g) {
-    if (queue.empty() && seedsAtSampling < out_.seeds) {
-      seedsAtSampling = out_.seeds;
+  while (out_.count() < g) {
+    if (queue.empty() && seedsAtSampling < out_.count()) {
+      seedsAtSampling = out_.count();
       sample();
     }
     if (queue.empty() && in_.strict) {
       out_.owner = owner_;
       out_.stalled = true;
-      return fail(Code::SplitFailed, "seed system: " + std::to_string(out_.seeds) + " of " + std::to_string(g) +
+      return fail(Code::SplitFailed, "seeds: " + std::to_string(out_.count()) + " of " + std::to_string(g) +
                                          " one-holed tori placed apart; no room for another (" +
                                          std::to_string(out_.rejected) + " candidates rejected)");
     }
@@ -446,10 +472,12 @@ Status SeedBuilder::run() {
       ++mode;
       sample();
     }
-    if (queue.empty())
-      return fail(Code::SplitFailed, "seed system: " + std::to_string(out_.seeds) + " of " + std::to_string(g) +
+    if (queue.empty()) {
+      out_.owner = owner_;
+      return fail(Code::SplitFailed, "seeds: " + std::to_string(out_.count()) + " of " + std::to_string(g) +
                                          " disjoint one-holed tori placed; the rest has no free non-trivial loop (" +
                                          std::to_string(out_.rejected) + " candidates rejected)");
+    }
     // The next few free candidates, shortest loops first; of those whose seed is
     // clean, the smallest seed is tried (a long strip crowds the rest).
     std::vector<int32_t> picks;
@@ -464,9 +492,7 @@ Status SeedBuilder::run() {
     int32_t best = -1;
     std::vector<int32_t> bestSeed;
     for (int32_t s : picks) {
-      const bool b1 = buildSeed(loop[s], seed);
-      const bool b2 = b1 && cleanSeed(seed);
-      if (!b2) {
+      if (!cleanSeedOf(loop[s], seed)) {
         ++out_.rejected;  // no clean seed round this root's loop: the root is dropped
         continue;
       }
@@ -479,49 +505,46 @@ Status SeedBuilder::run() {
       }
     }
     if (best < 0) continue;
-    const int32_t rg = restGenus(bestSeed);
-    if (rg == g - out_.seeds - 1) {
-      place(out_.seeds, bestSeed);
-      out_.terminals.push_back(loop[best]);
-      ++out_.seeds;
+    if (apartFromSeeds(bestSeed) || restGenus(bestSeed) == g - out_.count() - 1) {
+      place(out_.count(), bestSeed);
+      out_.loops.push_back(loop[best]);
+      out_.source.push_back(SeedSource::Loop);
     } else {
       ++out_.rejected;  // the seed would pinch the rest (costing it a handle): dropped
     }
   }
   // Seeds given at the start: a loop of each, through a vertex inside it.
   for (int32_t k = 0; k < g; ++k) {
-    if (!out_.terminals[k].empty()) continue;
+    if (!out_.loops[k].empty()) continue;
     const std::function<bool(int32_t)> inside = [&](int32_t v) {
       bool ok = he_.vertexHalfedge[v] >= 0;
       forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && owner_[faceOf(h)] == k; });
       return ok;
     };
-    for (int32_t f = 0, tries = 0; f < numFaces_ && out_.terminals[k].empty() && tries < 64; ++f) {
+    for (int32_t f = 0, tries = 0; f < numFaces_ && out_.loops[k].empty() && tries < 64; ++f) {
       if (owner_[f] != k || !inside(mesh_.corner(f, 0))) continue;
       ++tries;
-      out_.terminals[k] =
+      out_.loops[k] =
           loops_.through(mesh_.corner(f, 0), inside, everything, zero, std::numeric_limits<double>::infinity());
     }
-    if (out_.terminals[k].empty())
-      return fail(Code::SplitFailed, "seed system: no loop found inside given seed " + std::to_string(k));
+    if (out_.loops[k].empty())
+      return fail(Code::SplitFailed, "seeds: no loop found inside given seed " + std::to_string(k));
   }
   out_.owner = owner_;
-  std::string why;
-  if (!fill(why)) return fail(Code::SplitFailed, "seed system: " + why);
   return Status::success();
 }
 
 }  // namespace
 
-Status splitBySeedSystem(const SeedSystemInput& in, SeedSystemResult& out) {
-  out = SeedSystemResult{};
+Status placeSeeds(const SeedInput& in, SeedSet& out) {
+  out = SeedSet{};
   if (!in.mesh || !in.halfedges || !in.coords)
-    return fail(Code::InvalidArgument, "splitBySeedSystem: mesh, halfedges or coordinates missing");
+    return fail(Code::InvalidArgument, "placeSeeds: mesh, halfedges or coordinates missing");
   try {
     SeedBuilder builder(in, out);
     return builder.run();
   } catch (const std::bad_alloc&) {
-    return fail(Code::OutOfMemory, "splitBySeedSystem: out of memory");
+    return fail(Code::OutOfMemory, "placeSeeds: out of memory");
   }
 }
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "cut/split.h"
+#include "topology/face_topology.h"
 #include "generate/generate.h"
 #include "mesh/halfedges.h"
 

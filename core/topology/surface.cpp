@@ -1,4 +1,4 @@
-#include "decompose/surface.h"
+#include "topology/surface.h"
 
 #include "mesh/cone.h"
 
