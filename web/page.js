@@ -95,7 +95,13 @@ function setProgress(text, fraction) {
   $('progress').setAttribute('aria-valuenow', String(pct));
 }
 
-const fmt = (x) => (typeof x === 'number' ? (Number.isInteger(x) ? x.toLocaleString('en') : x.toPrecision(4)) : String(x));
+/** A number for people: digit groups, a few significant digits, never an exponent ("1,580", "0.0123"). */
+function formatNumber(x, digits = 4) {
+  if (!Number.isFinite(x)) return String(x);
+  if (Number.isInteger(x)) return x.toLocaleString('en');
+  return x.toLocaleString('en', { maximumSignificantDigits: digits });
+}
+const fmt = (x) => (typeof x === 'number' ? formatNumber(x) : String(x));
 
 function totalGenus(info) {
   return typeof info.genus === 'number' ? info.genus : null;
@@ -206,11 +212,12 @@ async function loadBytes(bytes, name, { autoRun = true } = {}) {
   state.info = info;
   if (!info.ok) {
     showFailure(info);
-    if (input.mesh) showMesh(input.mesh);
+    clearView(`${name} could not be opened: nothing to show.`);
     return;
   }
   if (!input.mesh) {
     showFailure({ code: 'display_failed', message: String(displayError && displayError.message ? displayError.message : displayError) });
+    clearView(`${name} could not be displayed.`);
     renderDiagnosis(info, input);
     return;
   }
@@ -223,14 +230,24 @@ async function loadBytes(bytes, name, { autoRun = true } = {}) {
   renderDiagnosis(info, input);
   highlightDefects(input.mesh, info);
   const verdict = decomposability(info);
-  $('run').disabled = !verdict.ok;
+  updateRunButton();
   if (verdict.ok && autoRun) await runDecompose();
 }
 
 function showMesh(mesh) {
   state.displayMesh = mesh;
   $('empty-hint').hidden = true;
+  delete $('empty-hint').dataset.failed;
   state.viewer.setMesh(mesh);
+}
+
+/** An empty view with a line saying why, so a failed file never looks like the previous result. */
+function clearView(text) {
+  state.displayMesh = null;
+  state.viewer.clearMesh();
+  $('empty-hint').textContent = text;
+  $('empty-hint').hidden = false;
+  $('empty-hint').dataset.failed = 'true';
 }
 
 function highlightDefects(mesh, info) {
@@ -284,6 +301,8 @@ async function loadUrl(url, name) {
     if (job === state.job) {
       setBusy(false);
       showFailure({ code: 'fetch_failed', message: e.message });
+      clearResult();
+      clearView(`${target.pathname.split('/').pop()} could not be downloaded: nothing to show.`);
     }
     return;
   }
@@ -312,12 +331,43 @@ function openGalleryItem(item) {
 }
 
 // ---------------------------------------------------------------- decomposition
+// α and β are the weights of eq. (1) (core/decompose/decompose.h DecomposeOptions):
+// a number >= 0 each. A value the core would refuse is refused in its field, with
+// a message next to it, and Decompose waits until it is fixed: nothing is replaced.
+const weightFields = ['alpha', 'beta'];
+
+/** The field's error in words, or '' when its value is a number >= 0. */
+function weightError(input) {
+  const text = input.value.trim();
+  if (input.validity.badInput) return 'Not a number: type a number such as 0.5.';
+  if (text === '') return 'Required: a number ≥ 0.';
+  const v = Number(text);
+  if (!Number.isFinite(v)) return 'Not a number: type a number such as 0.5.';
+  if (v < 0) return `${text} is negative: the weight must be ≥ 0.`;
+  return '';
+}
+
+function checkField(id) {
+  const input = $(id);
+  const error = weightError(input);
+  input.setCustomValidity(error);
+  input.setAttribute('aria-invalid', String(!!error));
+  $(id + '-error').textContent = error;
+  $(id + '-error').hidden = !error;
+  return !error;
+}
+
+/** True when every option field holds a value the core accepts (each field shows its own error). */
+function optionsValid() {
+  return weightFields.map(checkField).every(Boolean);
+}
+
+function updateRunButton() {
+  $('run').disabled = !(state.info && state.info.ok && decomposability(state.info).ok) || !optionsValid();
+}
+
 function currentOptions() {
-  const num = (id, fallback) => {
-    const v = parseFloat($(id).value);
-    return Number.isFinite(v) && v >= 0 ? v : fallback;
-  };
-  return { alpha: num('alpha', defaultOptions.alpha), beta: num('beta', defaultOptions.beta),
+  return { alpha: Number($('alpha').value), beta: Number($('beta').value),
     disjoint: $('disjoint').checked, weldTolerance: defaultOptions.weldTolerance };
 }
 
@@ -347,6 +397,12 @@ function stageText(stage, fraction, genus) {
 
 async function runDecompose() {
   if (!state.input || !state.info || !state.info.ok) return;
+  if (!optionsValid()) {
+    const bad = weightFields.find((id) => !$(id).validity.valid);
+    showMessage('error', 'Fix the options first.', $(bad + '-error').textContent);
+    $('message').dataset.code = 'invalid_option';
+    return;
+  }
   const job = beginJob();
   const input = state.input;
   const genus = totalGenus(state.info);
@@ -464,17 +520,19 @@ function formatSeconds(ms) {
   return ms >= 1000 ? (ms / 1000).toFixed(2) + ' s' : Math.round(ms) + ' ms';
 }
 
+// Tori are numbered by their label, from 0, as in the labels, the GLB's node names
+// and the per-torus files.
+const partName = (label) => (label >= 0 ? `Torus ${label}` : 'No torus (genus-0 pieces)');
+
 function renderLegend(parts, resultParts) {
   const info = new Map(resultParts.map((p) => [p.label, p]));
   const list = $('legend');
   list.replaceChildren();
-  let n = 0;
   for (const part of parts) {
     const meta = info.get(part.label) || {};
-    const name = part.label >= 0 ? `Torus ${++n}` : 'No torus (genus-0 pieces)';
-    const area = typeof meta.area === 'number' ? `, area ${meta.area.toPrecision(3)}` : '';
+    const area = typeof meta.area === 'number' ? `, area ${formatNumber(meta.area, 3)}` : '';
     const faces = meta.faces !== undefined ? meta.faces : part.faces;
-    const hide = el('button', { type: 'button', class: 'button tiny', 'aria-pressed': 'false' }, 'Hide');
+    const hide = el('button', { type: 'button', class: 'button tiny hide', 'aria-pressed': 'false' }, 'Hide');
     hide.addEventListener('click', () => {
       const hidden = hide.getAttribute('aria-pressed') !== 'true';
       hide.setAttribute('aria-pressed', String(hidden));
@@ -482,24 +540,43 @@ function renderLegend(parts, resultParts) {
       row.classList.toggle('hidden', hidden);
       state.viewer.setPartVisible(part.label, !hidden);
     });
-    const isolate = el('button', { type: 'button', class: 'button tiny' }, 'Isolate');
-    isolate.addEventListener('click', () => {
-      state.viewer.isolate(part.label);
-      for (const r of list.children) {
-        const on = Number(r.dataset.label) === part.label;
-        r.classList.toggle('hidden', !on);
-        const b = r.querySelector('button');
-        b.setAttribute('aria-pressed', String(!on));
-        b.textContent = on ? 'Hide' : 'Show';
-      }
-    });
+    const isolate = el('button', { type: 'button', class: 'button tiny isolate' }, 'Isolate');
+    isolate.addEventListener('click', () => isolatePart(part.label));
+    const name = el('button', { type: 'button', class: 'name', title: 'Select' }, partName(part.label));
+    name.addEventListener('click', () => state.viewer.select(state.viewer.selected === part.label ? null : part.label));
     const row = el('li', { class: 'torus', dataset: { label: String(part.label), colour: part.colour } },
       el('span', { class: 'swatch' }),
-      el('span', { class: 'name' }, name),
+      name,
       el('span', { class: 'meta' }, `${fmt(faces)} faces${area}`),
       hide, isolate);
+    row.addEventListener('mouseenter', () => state.viewer.highlight(part.label));
+    row.addEventListener('mouseleave', () => state.viewer.highlight(null));
     row.querySelector('.swatch').style.background = part.colour;
     list.append(row);
+  }
+}
+
+function isolatePart(label) {
+  state.viewer.isolate(label);
+  for (const r of $('legend').children) {
+    const on = Number(r.dataset.label) === label;
+    r.classList.toggle('hidden', !on);
+    const b = r.querySelector('button[aria-pressed]');
+    b.setAttribute('aria-pressed', String(!on));
+    b.textContent = on ? 'Hide' : 'Show';
+  }
+}
+
+/** Legend rows follow the view: the hovered torus and the selected one. */
+function markLegend(className, label) {
+  for (const r of $('legend').children) {
+    const on = label !== null && Number(r.dataset.label) === label;
+    r.classList.toggle(className, on);
+    if (className === 'selected') {
+      if (on) r.setAttribute('aria-current', 'true');
+      else r.removeAttribute('aria-current');
+      if (on) r.scrollIntoView({ block: 'nearest' });
+    }
   }
 }
 
@@ -507,7 +584,7 @@ function showAllParts() {
   state.viewer.showAll();
   for (const r of $('legend').children) {
     r.classList.remove('hidden');
-    const b = r.querySelector('button');
+    const b = r.querySelector('button[aria-pressed]');
     b.setAttribute('aria-pressed', 'false');
     b.textContent = 'Hide';
   }
@@ -559,6 +636,8 @@ function wireDropZone() {
 }
 
 function wireControls() {
+  // A real button (reachable by Tab, Enter / Space) opens the hidden file input's picker.
+  $('choose-file').addEventListener('click', () => $('file-input').click());
   $('file-input').addEventListener('change', (e) => {
     const file = e.target.files && e.target.files[0];
     e.target.value = '';
@@ -569,10 +648,12 @@ function wireControls() {
   });
   $('run').addEventListener('click', () => runDecompose());
   let rerun = 0;
-  for (const id of ['alpha', 'beta', 'disjoint']) {
+  for (const id of weightFields) $(id).addEventListener('input', updateRunButton);
+  for (const id of [...weightFields, 'disjoint']) {
     $(id).addEventListener('change', () => {
       clearTimeout(rerun);
-      if (!state.info || !state.info.ok || $('run').disabled) return;
+      updateRunButton();
+      if ($('run').disabled) return;
       rerun = setTimeout(runDecompose, 250);
     });
   }
@@ -603,6 +684,8 @@ function wireControls() {
 
 async function main() {
   state.viewer = createViewer($('viewport'));
+  state.viewer.on('hover', (label) => markLegend('hover', label));
+  state.viewer.on('pick', (label) => markLegend('selected', label));
   wireControls();
   wireDropZone();
   state.tc = await createToricut();

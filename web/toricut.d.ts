@@ -10,9 +10,9 @@ export interface ToricutOptions {
   disjoint?: boolean;
   /** Weld vertices closer than this absolute distance; 0 = exact positions (default 0). */
   weldTolerance?: number;
-  /** Algorithm 1 iteration cap (core default when absent). */
+  /** Algorithm 1 iteration cap, 1..10000 (default 6). */
   maxIterations?: number;
-  /** 1->4 subdivisions allowed when the mesh is too coarse to cut, 0..4 (core default 2 when absent). */
+  /** 1->4 subdivisions allowed when the mesh is too coarse to cut, 0..4 (default 4). */
   maxRefinements?: number;
 }
 

@@ -7,7 +7,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
-import { colourParts, partAdjacency, torusPalette, unassignedColour } from './palette.js';
+import { colourParts, partAdjacency, torusColour, unassignedColour } from './palette.js';
 
 export const loopStyles = {
   cuts: { colour: '#ffffff', width: 4, label: 'Cut loops' },
@@ -110,7 +110,13 @@ export function createViewer(container) {
   renderer.domElement.setAttribute('aria-label', 'Mesh view: drag to orbit, scroll to zoom');
 
   const scene = new THREE.Scene();
-  scene.background = new THREE.Color('#23272e');
+  // The view follows the page's theme (style.css, prefers-color-scheme).
+  const darkBackground = '#23272e', lightBackground = '#e4e7eb';
+  const lightTheme = window.matchMedia('(prefers-color-scheme: light)');
+  const applyTheme = () => {
+    scene.background = new THREE.Color(lightTheme.matches ? lightBackground : darkBackground);
+    requestRender();
+  };
   const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
   scene.add(new THREE.HemisphereLight('#ffffff', '#50545c', 1.6));
   const headlight = new THREE.DirectionalLight('#ffffff', 1.6);
@@ -136,7 +142,10 @@ export function createViewer(container) {
     radius: 1,
     centre: new THREE.Vector3(),
     lineMaterials: [],
+    hovered: null,       // label under the pointer (or hovered in the legend)
+    selected: null,      // label picked by a click
   };
+  const listeners = { hover: [], pick: [] };
 
   let frame = 0;
   const render = () => {
@@ -147,6 +156,8 @@ export function createViewer(container) {
     if (!frame) frame = requestAnimationFrame(render);
   };
   controls.addEventListener('change', requestRender);
+  applyTheme();
+  lightTheme.addEventListener('change', applyTheme);
 
   const resize = () => {
     const w = Math.max(1, container.clientWidth), h = Math.max(1, container.clientHeight);
@@ -209,6 +220,8 @@ export function createViewer(container) {
     clear();
     state.mesh = mesh;
     state.labels = null;
+    state.hovered = null;
+    state.selected = null;
     state.cornerNormals = creasedCornerNormals(mesh.positions, mesh.triangles);
     const sphere = new THREE.Sphere();
     sphere.setFromPoints(boundingPoints(mesh.positions));
@@ -248,10 +261,12 @@ export function createViewer(container) {
         for (let i = 0; i < 3; i++) centroid.add(p.fromArray(mesh.positions, 3 * mesh.triangles[3 * t + i]));
       }
       centroid.divideScalar(Math.max(1, 3 * tris.length));
-      const colour = label < 0 ? unassignedColour : torusPalette[colourIndex.get(label) % torusPalette.length];
+      const colour = label < 0 ? unassignedColour : torusColour(colourIndex.get(label));
       return { label, colour, faces: tris.length, object: makePartMesh(tris, colour),
         offsetDir: centroid.clone().sub(state.centre) };
     });
+    state.hovered = null;
+    state.selected = null;
     applyExplode();
     return state.parts.map(({ label, colour, faces }) => ({ label, colour, faces }));
   }
@@ -326,6 +341,72 @@ export function createViewer(container) {
     return state.parts.find((p) => p.label === label);
   }
 
+  // Hover and selection brighten a torus (emissive in its own colour), selection more.
+  function applyHighlight() {
+    for (const part of state.parts) {
+      const k = part.label === state.selected ? 0.45 : part.label === state.hovered ? 0.25 : 0;
+      part.object.material.emissive.set(part.colour).multiplyScalar(k);
+    }
+    requestRender();
+  }
+
+  /** Highlights one torus as hovered (null: none); listeners hear it. */
+  function highlight(label) {
+    const next = label !== null && label !== undefined && partByLabel(label) && state.labels ? label : null;
+    if (next === state.hovered) return;
+    state.hovered = next;
+    applyHighlight();
+    for (const f of listeners.hover) f(next);
+  }
+
+  /** Selects one torus (null: none); listeners hear it. */
+  function select(label) {
+    const next = label !== null && label !== undefined && partByLabel(label) && state.labels ? label : null;
+    state.selected = next;
+    applyHighlight();
+    for (const f of listeners.pick) f(next);
+  }
+
+  // Picking: the torus under the pointer, by a ray through the visible parts.
+  const raycaster = new THREE.Raycaster();
+  const ndc = new THREE.Vector2();
+  function labelAt(clientX, clientY) {
+    if (!state.labels) return null;
+    const rect = renderer.domElement.getBoundingClientRect();
+    ndc.set(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    raycaster.setFromCamera(ndc, camera);
+    const objects = state.parts.filter((p) => p.object.visible).map((p) => p.object);
+    const hit = raycaster.intersectObjects(objects, false)[0];
+    if (!hit) return null;
+    const part = state.parts.find((p) => p.object === hit.object);
+    return part ? part.label : null;
+  }
+
+  let hoverFrame = 0;
+  let lastPointer = null;
+  let down = null;
+  const canvas = renderer.domElement;
+  canvas.addEventListener('pointermove', (e) => {
+    lastPointer = [e.clientX, e.clientY];
+    if (e.buttons || hoverFrame) return; // no picking while orbiting; one ray per frame
+    hoverFrame = requestAnimationFrame(() => {
+      hoverFrame = 0;
+      if (lastPointer) highlight(labelAt(lastPointer[0], lastPointer[1]));
+    });
+  });
+  canvas.addEventListener('pointerleave', () => { lastPointer = null; highlight(null); });
+  canvas.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+  canvas.addEventListener('pointerup', (e) => {
+    // A click, not the end of an orbit: the pointer barely moved.
+    if (!down || e.button !== 0 || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
+    down = null;
+    select(labelAt(e.clientX, e.clientY));
+  });
+  canvas.addEventListener('dblclick', (e) => {
+    const label = labelAt(e.clientX, e.clientY);
+    if (label !== null) { isolate(label); select(label); }
+  });
+
   function applyExplode() {
     const k = state.explode;
     for (const part of state.parts) {
@@ -399,8 +480,14 @@ export function createViewer(container) {
 
   resize();
   return {
+    /** Shows nothing (after a failed load). */
+    clearMesh() { clear(); state.mesh = null; state.labels = null; state.hovered = null; state.selected = null; requestRender(); },
     setMesh, setLabels, setLoops, setExplode, setWireframe, setPartVisible, isolate, showAll, setLoopVisible,
-    fit, screenshot, render: requestRender, renderNow: render,
+    fit, screenshot, render: requestRender, renderNow: render, highlight, select, labelAt,
+    /** Listeners: 'hover' and 'pick', each called with a label or null. */
+    on(event, f) { listeners[event].push(f); },
+    get hovered() { return state.hovered; },
+    get selected() { return state.selected; },
     loopCount: (kind) => (state.loopObjects[kind] || []).length,
     segmentCount: (kind) => (state.loopObjects[kind] || []).reduce((n, { object }) => n + object.userData.segments, 0),
     visibleLoopCount: (kind) => (state.loopObjects[kind] || []).filter(({ object }) => object.visible).length,

@@ -46,11 +46,11 @@ test('DroppedGenusThreeMeshShowsThreeVerifiedColouredTori', async () => {
 test('IsolateShowsOneTorusAndShowAllBringsThemBack', async () => {
   const { page } = session;
   const colours = await page.$$eval('#legend li', (els) => els.map((e) => e.dataset.colour));
-  await page.click('#legend li:nth-child(2) button:nth-of-type(2)'); // Isolate torus 2
+  await page.click('#legend li:nth-child(2) button.isolate'); // Isolate torus 2
   assert.deepEqual(await coloursInCanvas(page, colours), [colours[1]]);
   await page.click('#show-all');
   assert.equal((await coloursInCanvas(page, colours)).length, 3);
-  await page.click('#legend li:nth-child(1) button:nth-of-type(1)'); // Hide torus 1
+  await page.click('#legend li:nth-child(1) button.hide'); // Hide torus 1
   assert.ok(!(await coloursInCanvas(page, colours)).includes(colours[0]));
   await page.click('#show-all');
 });
@@ -90,6 +90,19 @@ test('ExportedGlbHasOneNodePerTorusWithItsId', async () => {
     return [...values][0];
   });
   assert.equal(new Set(ids).size, 3);
+  // The legend numbers tori as the GLB does: "Torus N" is the node "torus N" with _TORUS_ID N.
+  const legend = await page.$$eval('#legend li', (els) => els.map((e) => [e.dataset.label, e.querySelector('.name').textContent]));
+  const json = JSON.parse(bytes.subarray(20, 20 + bytes.readUInt32LE(12)).toString('utf8')); // the GLB's JSON chunk
+  for (const [label, text] of legend) {
+    assert.equal(text, `Torus ${label}`);
+    const node = json.nodes.find((n) => n.name === `torus ${label}`);
+    assert.ok(node, `GLB node "torus ${label}" (nodes: ${json.nodes.map((n) => n.name).join(', ')})`);
+    const loaded = meshes.find((m) => m.name === `torus_${label}`); // GLTFLoader writes spaces as _
+    assert.equal(loaded.geometry.getAttribute('_torus_id').array[0], Number(label));
+  }
+  for (const meta of await page.$$eval('#legend .meta', (els) => els.map((e) => e.textContent))) {
+    assert.doesNotMatch(meta, /e[+-]\d/, `no exponent in "${meta}"`);
+  }
   const faces = meshes.reduce((s, m) => s + m.geometry.index.count / 3, 0);
   const labels = await page.evaluate(() => window.toricutPage.state.result.labels.length);
   assert.equal(faces, labels, 'every triangle exported once');
