@@ -159,11 +159,15 @@ export function createViewer(container) {
   applyTheme();
   lightTheme.addEventListener('change', applyTheme);
 
+  // Until the user moves the camera, a resize (rotating a phone) fits the view again.
+  let fitted = false;
+  controls.addEventListener('start', () => { fitted = false; });
   const resize = () => {
     const w = Math.max(1, container.clientWidth), h = Math.max(1, container.clientHeight);
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
+    if (fitted && state.mesh) fit();
     for (const m of state.lineMaterials) m.resolution.set(w, h);
     requestRender();
   };
@@ -457,8 +461,13 @@ export function createViewer(container) {
 
   function fit() {
     const r = state.radius;
-    // r is half the bounding-box diagonal, so the mesh fills the view without touching it.
-    const distance = (r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2))) * 0.9;
+    // r is half the bounding-box diagonal: a sphere of radius r seen under the smaller
+    // of the vertical and horizontal half-angles fills the view without being cropped,
+    // in a wide window as in a phone's tall one.
+    const halfV = THREE.MathUtils.degToRad(camera.fov / 2);
+    const halfH = Math.atan(Math.tan(halfV) * camera.aspect);
+    const distance = r / Math.sin(Math.min(halfV, halfH));
+    fitted = true;
     // Mostly along +z with y up: the generators' plates and tori (in the xy plane)
     // are seen face-on with their holes visible; y-up models (glTF, most scans) upright.
     const dir = new THREE.Vector3(0.3, 0.35, 1).normalize();

@@ -25,15 +25,16 @@ export function requireBuild() {
 }
 
 /**
- * Starts server + browser + page. Returns {page, url, problems, requests, close()}.
+ * Starts server + browser + page (viewport, colorScheme 'dark' | 'light', isMobile: a phone).
+ * Returns {page, url, problems, requests, close()}.
  * problems: uncaught page errors, console errors, CSP violations, blocked requests.
  */
-export async function openPage({ query = '' } = {}) {
+export async function openPage({ query = '', viewport = { width: 1280, height: 800 }, colorScheme = 'dark', isMobile = false } = {}) {
   requireBuild();
   const { server, url } = await startServer({ port: 0 });
   const origin = new URL(url).origin;
   const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs, headless: true });
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  const context = await browser.newContext({ viewport, colorScheme, isMobile, hasTouch: isMobile, acceptDownloads: true });
   const problems = [];
   const requests = [];
   await context.route('**/*', (route) => {
