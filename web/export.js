@@ -1,7 +1,7 @@
 // Exports of a decomposition: a GLB with one node per torus (its colour as the
-// material, and a per-vertex `_TORUS_ID` attribute), the result JSON with the
-// input's SHA-256, and a PNG screenshot. Everything is made in the page; nothing
-// is uploaded.
+// material, and a per-vertex `_TORUS_ID` attribute), one STL or OBJ file per torus
+// in a zip, the result JSON with the input's SHA-256, and a PNG screenshot.
+// Everything is made in the page; nothing is uploaded.
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 
@@ -78,4 +78,142 @@ export function download(data, fileName, type) {
   a.click();
   a.remove();
   if (url.startsWith('blob:')) setTimeout(() => URL.revokeObjectURL(url), 10000);
+}
+
+/**
+ * Each part as its own compact mesh: [{label, positions: Float32Array, triangles: Uint32Array}]
+ * in ascending label order (label -1, triangles in no torus, last when present).
+ */
+export function splitParts(mesh, labels) {
+  const byLabel = new Map();
+  for (let t = 0; t < labels.length; t++) {
+    const l = labels[t] >= 0 ? labels[t] : -1;
+    if (!byLabel.has(l)) byLabel.set(l, []);
+    byLabel.get(l).push(t);
+  }
+  const order = [...byLabel.keys()].sort((a, b) => (a < 0) - (b < 0) || a - b);
+  return order.map((label) => {
+    const tris = byLabel.get(label);
+    const remap = new Map();
+    const triangles = new Uint32Array(3 * tris.length);
+    tris.forEach((t, k) => {
+      for (let i = 0; i < 3; i++) {
+        const v = mesh.triangles[3 * t + i];
+        if (!remap.has(v)) remap.set(v, remap.size);
+        triangles[3 * k + i] = remap.get(v);
+      }
+    });
+    const positions = new Float32Array(3 * remap.size);
+    for (const [v, id] of remap) positions.set(mesh.positions.subarray(3 * v, 3 * v + 3), 3 * id);
+    return { label, positions, triangles };
+  });
+}
+
+/** Wavefront OBJ text of one part (shared vertices, 1-based indices as the format wants). */
+export function partToObj(part, name) {
+  const lines = [`# toricut: ${name}`, `o ${name.replace(/\s+/g, '_')}`];
+  const p = part.positions, t = part.triangles;
+  for (let i = 0; i < p.length; i += 3) lines.push(`v ${p[i]} ${p[i + 1]} ${p[i + 2]}`);
+  for (let i = 0; i < t.length; i += 3) lines.push(`f ${t[i] + 1} ${t[i + 1] + 1} ${t[i + 2] + 1}`);
+  return lines.join('\n') + '\n';
+}
+
+/** Binary STL of one part: an 80-byte header, the triangle count, 50 bytes per triangle. */
+export function partToStl(part, name) {
+  const n = part.triangles.length / 3;
+  const buffer = new ArrayBuffer(84 + 50 * n);
+  const view = new DataView(buffer);
+  const header = new TextEncoder().encode(`toricut ${name}`.slice(0, 80));
+  new Uint8Array(buffer, 0, 80).set(header);
+  view.setUint32(80, n, true);
+  const p = part.positions, t = part.triangles;
+  for (let k = 0; k < n; k++) {
+    const o = 84 + 50 * k;
+    const [a, b, c] = [3 * t[3 * k], 3 * t[3 * k + 1], 3 * t[3 * k + 2]];
+    const u = [p[b] - p[a], p[b + 1] - p[a + 1], p[b + 2] - p[a + 2]];
+    const w = [p[c] - p[a], p[c + 1] - p[a + 1], p[c + 2] - p[a + 2]];
+    const nx = u[1] * w[2] - u[2] * w[1], ny = u[2] * w[0] - u[0] * w[2], nz = u[0] * w[1] - u[1] * w[0];
+    const len = Math.hypot(nx, ny, nz) || 1;
+    view.setFloat32(o, nx / len, true); view.setFloat32(o + 4, ny / len, true); view.setFloat32(o + 8, nz / len, true);
+    for (let i = 0; i < 3; i++) {
+      const v = [a, b, c][i];
+      for (let j = 0; j < 3; j++) view.setFloat32(o + 12 + 12 * i + 4 * j, p[v + j], true);
+    }
+    // The 2-byte attribute count stays 0.
+  }
+  return new Uint8Array(buffer);
+}
+
+const crcTable = (() => {
+  const table = new Uint32Array(256);
+  for (let n = 0; n < 256; n++) {
+    let c = n;
+    for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    table[n] = c >>> 0;
+  }
+  return table;
+})();
+
+function crc32(bytes) {
+  let c = 0xffffffff;
+  for (let i = 0; i < bytes.length; i++) c = crcTable[(c ^ bytes[i]) & 0xff] ^ (c >>> 8);
+  return (c ^ 0xffffffff) >>> 0;
+}
+
+/**
+ * A zip archive (stored, no compression) of [{name, bytes: Uint8Array | string}]:
+ * local headers, the files, the central directory (PKWARE APPNOTE, section 4.3).
+ */
+export function zip(files) {
+  const dosDate = (1 << 5) | 1; // 1980-01-01, the format's first day (no clock is read)
+  const encoder = new TextEncoder();
+  const chunks = [];
+  const central = [];
+  let offset = 0;
+  for (const file of files) {
+    const name = encoder.encode(file.name);
+    const data = typeof file.bytes === 'string' ? encoder.encode(file.bytes) : file.bytes;
+    const crc = crc32(data);
+    const local = new DataView(new ArrayBuffer(30));
+    local.setUint32(0, 0x04034b50, true); // local file header signature
+    local.setUint16(4, 20, true);         // version needed: 2.0
+    local.setUint16(6, 0x0800, true);     // names are UTF-8
+    local.setUint16(12, dosDate, true);
+    local.setUint32(14, crc, true);
+    local.setUint32(18, data.length, true);
+    local.setUint32(22, data.length, true);
+    local.setUint16(26, name.length, true);
+    chunks.push(new Uint8Array(local.buffer), name, data);
+    const entry = new DataView(new ArrayBuffer(46));
+    entry.setUint32(0, 0x02014b50, true); // central directory header signature
+    entry.setUint16(4, 20, true);
+    entry.setUint16(6, 20, true);
+    entry.setUint16(8, 0x0800, true);
+    entry.setUint16(14, dosDate, true);
+    entry.setUint32(16, crc, true);
+    entry.setUint32(20, data.length, true);
+    entry.setUint32(24, data.length, true);
+    entry.setUint16(28, name.length, true);
+    entry.setUint32(42, offset, true);
+    central.push(new Uint8Array(entry.buffer), name);
+    offset += 30 + name.length + data.length;
+  }
+  const size = central.reduce((n, c) => n + c.length, 0);
+  const end = new DataView(new ArrayBuffer(22));
+  end.setUint32(0, 0x06054b50, true);     // end of central directory signature
+  end.setUint16(8, files.length, true);
+  end.setUint16(10, files.length, true);
+  end.setUint32(12, size, true);
+  end.setUint32(16, offset, true);
+  return new Blob([...chunks, ...central, new Uint8Array(end.buffer)], { type: 'application/zip' });
+}
+
+/** A zip with one STL ('stl') or OBJ ('obj') file per torus, named by its label as in the legend and the GLB. */
+export function exportPartsZip(mesh, labels, format, baseName) {
+  const files = splitParts(mesh, labels).map((part) => {
+    const name = part.label >= 0 ? `torus ${part.label}` : 'no torus';
+    const file = `${baseName}-${part.label >= 0 ? `torus-${part.label}` : 'no-torus'}.${format}`;
+    return { name: file, bytes: format === 'stl' ? partToStl(part, name) : partToObj(part, name) };
+  });
+  return zip(files);
 }

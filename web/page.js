@@ -7,7 +7,7 @@ import { createViewer, loopStyles } from './viewer.js';
 import { loadDisplayMesh, meshToOff } from './mesh_loader.js';
 import { findDefectEdges, findNonManifoldVertices } from './defects.js';
 import { explainFailure } from './messages.js';
-import { exportGlb, exportJson, download } from './export.js';
+import { exportGlb, exportJson, exportPartsZip, download } from './export.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -439,8 +439,7 @@ function clearResult() {
   state.result = null;
   state.labels = null;
   $('result-panel').hidden = true;
-  $('export-glb').disabled = true;
-  $('export-json').disabled = true;
+  for (const id of ['export-glb', 'export-stl', 'export-obj', 'export-json']) $(id).disabled = true;
   for (const kind of ['cuts', 'tunnels', 'handles']) state.viewer.setLoops(kind, []);
 }
 
@@ -510,7 +509,7 @@ function showResult(result, elapsedMs) {
 
   renderLegend(parts, resultParts);
   $('result-panel').hidden = false;
-  $('export-glb').disabled = !state.labels;
+  for (const id of ['export-glb', 'export-stl', 'export-obj']) $(id).disabled = !state.labels;
   $('export-json').disabled = false;
 }
 
@@ -608,6 +607,11 @@ async function onExportGlb() {
   download(glb, `${baseName()}-tori.glb`, 'model/gltf-binary');
 }
 
+function onExportParts(format) {
+  if (!state.labels) return;
+  download(exportPartsZip(state.viewer.mesh, state.labels, format, baseName()), `${baseName()}-tori-${format}.zip`, 'application/zip');
+}
+
 async function onExportJson() {
   if (!state.result) return;
   const text = await exportJson(state.result, state.input.bytes, state.input.name);
@@ -670,6 +674,8 @@ function wireControls() {
   $('show-all').addEventListener('click', showAllParts);
   $('export-glb').addEventListener('click', onExportGlb);
   $('export-json').addEventListener('click', onExportJson);
+  $('export-stl').addEventListener('click', () => onExportParts('stl'));
+  $('export-obj').addEventListener('click', () => onExportParts('obj'));
   $('export-png').addEventListener('click', onExportPng);
   for (const [kind, style] of Object.entries(loopStyles)) {
     const key = document.querySelector('.key.' + kind);

@@ -1,0 +1,132 @@
+// Per-torus exports from the page: the STL zip and the OBJ zip have one file per
+// torus, and each file, read back here from its own faces (STL: vertices welded by
+// position), has V − E + F and boundary loops of a punctured torus: genus 1.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { readFile, writeFile, mkdtemp } from 'node:fs/promises';
+import os from 'node:os';
+import path from 'node:path';
+import { createToricut } from '../../web/toricut.js';
+import { openPage, pickFile, waitIdle } from './support/harness.mjs';
+import { meshToOffText } from './support/meshes.mjs';
+
+let session;
+let plateOff;
+before(async () => {
+  const tc = await createToricut();
+  plateOff = Buffer.from(meshToOffText(await tc.generate('plate', { holes: 3 })));
+  session = await openPage();
+  await session.page.check('#disjoint'); // cut loops never touch: every part's boundary is a set of simple loops
+  await pickFile(session.page, 'plate3.off', plateOff);
+  await session.page.waitForFunction(() => !document.getElementById('result-panel').hidden, null, { timeout: 180_000 });
+  await waitIdle(session.page);
+});
+after(async () => { if (session) await session.close(); });
+
+/** Entries of a zip (stored or not, read from the central directory): [{name, method, bytes}]. */
+function unzip(buf) {
+  let end = buf.length - 22;
+  while (end >= 0 && buf.readUInt32LE(end) !== 0x06054b50) end--;
+  assert.ok(end >= 0, 'end of central directory');
+  const count = buf.readUInt16LE(end + 10);
+  let at = buf.readUInt32LE(end + 16);
+  const out = [];
+  for (let i = 0; i < count; i++) {
+    assert.equal(buf.readUInt32LE(at), 0x02014b50, 'central directory entry');
+    const method = buf.readUInt16LE(at + 10), size = buf.readUInt32LE(at + 20), nameLength = buf.readUInt16LE(at + 28);
+    const extra = buf.readUInt16LE(at + 30), comment = buf.readUInt16LE(at + 32), local = buf.readUInt32LE(at + 42);
+    const name = buf.subarray(at + 46, at + 46 + nameLength).toString('utf8');
+    const start = local + 30 + buf.readUInt16LE(local + 26) + buf.readUInt16LE(local + 28);
+    out.push({ name, method, bytes: buf.subarray(start, start + size) });
+    at += 46 + nameLength + extra + comment;
+  }
+  return out;
+}
+
+function readStl(bytes) {
+  const n = bytes.readUInt32LE(80);
+  assert.equal(bytes.length, 84 + 50 * n, 'binary STL size');
+  const ids = new Map();
+  const faces = [];
+  for (let k = 0; k < n; k++) {
+    const face = [];
+    for (let i = 0; i < 3; i++) {
+      const o = 84 + 50 * k + 12 + 12 * i;
+      const key = [0, 4, 8].map((j) => bytes.readFloatLE(o + j)).join(',');
+      if (!ids.has(key)) ids.set(key, ids.size);
+      face.push(ids.get(key));
+    }
+    faces.push(face);
+  }
+  return { vertices: ids.size, faces };
+}
+
+function readObj(text) {
+  let vertices = 0;
+  const faces = [];
+  for (const line of text.split('\n')) {
+    const [kind, ...rest] = line.trim().split(/\s+/);
+    if (kind === 'v') vertices++;
+    else if (kind === 'f') faces.push(rest.map((r) => parseInt(r, 10) - 1));
+  }
+  return { vertices, faces };
+}
+
+/** Euler characteristic, boundary loops and genus (χ = 2 − 2g − b) from the faces. */
+function topology({ vertices, faces }) {
+  const edges = new Map();
+  for (const f of faces) {
+    for (let i = 0; i < f.length; i++) {
+      const a = f[i], b = f[(i + 1) % f.length];
+      const key = a < b ? `${a},${b}` : `${b},${a}`;
+      edges.set(key, (edges.get(key) || 0) + 1);
+    }
+  }
+  const boundary = [...edges].filter(([, n]) => n === 1).map(([k]) => k.split(',').map(Number));
+  assert.ok([...edges.values()].every((n) => n <= 2), 'manifold edges');
+  // Boundary loops: connected components of the boundary edges.
+  const parent = new Map();
+  const find = (x) => { while (parent.get(x) !== x) x = parent.get(x); return x; };
+  for (const [a, b] of boundary) {
+    for (const v of [a, b]) if (!parent.has(v)) parent.set(v, v);
+    parent.set(find(a), find(b));
+  }
+  const loops = new Set([...parent.keys()].map(find)).size;
+  const euler = vertices - edges.size + faces.length;
+  return { euler, loops, genus: (2 - euler - loops) / 2, faces: faces.length };
+}
+
+async function downloadZip(selector) {
+  const { page } = session;
+  const [file] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  const bytes = await readFile(await file.path());
+  return { name: file.suggestedFilename(), bytes, entries: unzip(bytes) };
+}
+
+for (const format of ['stl', 'obj']) {
+  test(`Each${format.toUpperCase()}InTheZipIsAGenusOnePart`, async () => {
+    const { page } = session;
+    const { name, bytes, entries } = await downloadZip(`#export-${format}`);
+    assert.equal(name, `plate3-tori-${format}.zip`);
+    // Another zip reader agrees (Python's zipfile, CRCs checked).
+    const dir = await mkdtemp(path.join(os.tmpdir(), 'toricut-zip-'));
+    await writeFile(path.join(dir, 'parts.zip'), bytes);
+    const check = spawnSync('python3', ['-m', 'zipfile', '-t', path.join(dir, 'parts.zip')], { encoding: 'utf8' });
+    assert.equal(check.status, 0, check.stdout + check.stderr);
+    const labels = await page.evaluate(() => Array.from(window.toricutPage.state.result.labels));
+    const tori = [...new Set(labels)].filter((l) => l >= 0).sort((a, b) => a - b);
+    assert.deepEqual(entries.map((e) => e.name), tori.map((l) => `plate3-torus-${l}.${format}`));
+    let faces = 0;
+    for (const entry of entries) {
+      const t = topology(format === 'stl' ? readStl(entry.bytes) : readObj(entry.bytes.toString('utf8')));
+      assert.equal(t.genus, 1, `${entry.name}: χ ${t.euler}, ${t.loops} boundary loops`);
+      assert.ok(t.loops >= 1, `${entry.name} is cut open`);
+      const label = Number(entry.name.match(/torus-(\d+)/)[1]);
+      assert.equal(t.faces, labels.filter((l) => l === label).length, `${entry.name} has its torus's triangles`);
+      faces += t.faces;
+    }
+    assert.equal(faces, labels.length, 'every triangle in one file');
+    assert.deepEqual(session.problems, []);
+  });
+}
