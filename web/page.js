@@ -190,6 +190,9 @@ async function track(promise) {
 // ---------------------------------------------------------------- loading
 async function loadBytes(bytes, name, { autoRun = true } = {}) {
   const job = beginJob();
+  // Timeline marks (docs/benchmark.md "Page overhead"): load → display mesh → diagnosis → result shown.
+  performance.clearMarks();
+  performance.mark('toricut:load');
   hideMessage();
   clearResult();
   $('run').disabled = true;
@@ -204,9 +207,11 @@ async function loadBytes(bytes, name, { autoRun = true } = {}) {
     input = { name, bytes, mesh: null, coreBytes: bytes, coreName: name, note: '' };
   }
   if (job !== state.job) return;
+  performance.mark('toricut:display-mesh');
   setProgress('Diagnosing…', 0.05);
   const info = await track(state.tc.info(input.coreBytes, input.coreName, currentOptions()));
   if (job !== state.job) return;
+  performance.mark('toricut:info');
   setBusy(false);
   state.input = input;
   state.info = info;
@@ -226,12 +231,16 @@ async function loadBytes(bytes, name, { autoRun = true } = {}) {
     input.note = (input.note ? input.note + ' ' : '') +
       `The viewer reads ${input.mesh.triangles.length / 3} triangles, the core ${triangles}: colours may be missing.`;
   }
+  // The decomposition is sent to the worker first, so drawing the mesh and the
+  // diagnosis here overlaps with the core's work instead of delaying it.
+  const verdict = decomposability(info);
+  const run = verdict.ok && autoRun ? runDecompose() : null;
   showMesh(input.mesh);
   renderDiagnosis(info, input);
   highlightDefects(input.mesh, info);
-  const verdict = decomposability(info);
+  performance.mark('toricut:shown');
   updateRunButton();
-  if (verdict.ok && autoRun) await runDecompose();
+  if (run) await run;
 }
 
 function showMesh(mesh) {
@@ -410,6 +419,7 @@ async function runDecompose() {
   hideMessage();
   setBusy(true, 'Decomposing…');
   const t0 = performance.now();
+  performance.mark('toricut:decompose');
   let shown = 0;
   const result = await track(state.tc.decompose(input.coreBytes, input.coreName, currentOptions(), (stage, fraction) => {
     if (job !== state.job) return;
@@ -433,6 +443,7 @@ async function runDecompose() {
     return;
   }
   showResult(result, performance.now() - t0);
+  performance.mark('toricut:result');
 }
 
 function clearResult() {

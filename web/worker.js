@@ -88,10 +88,32 @@ async function handle(msg) {
   }
 }
 
+// The browser compiles WebAssembly quickly first and optimises a function once it
+// has run a while, so the first real mesh would run the slow code (docs/benchmark.md
+// "Page overhead"). A small double torus read, diagnosed and decomposed right after
+// loading runs the hot paths once, while the user is still choosing a file.
+function warmUp(core) {
+  const mesh = core.generate('chain', JSON.stringify({ k: 2, resolution: 24 }));
+  if (!mesh || !mesh.ok) return;
+  const lines = [`OFF\n${mesh.positions.length / 3} ${mesh.triangles.length / 3} 0`];
+  for (let i = 0; i < mesh.positions.length; i += 3) lines.push(`${mesh.positions[i]} ${mesh.positions[i + 1]} ${mesh.positions[i + 2]}`);
+  for (let i = 0; i < mesh.triangles.length; i += 3) lines.push(`3 ${mesh.triangles[i]} ${mesh.triangles[i + 1]} ${mesh.triangles[i + 2]}`);
+  const bytes = new TextEncoder().encode(lines.join('\n'));
+  core.info(bytes, 'warm-up.off', '{}');
+  core.decompose(bytes, 'warm-up.off', '{}', () => {});
+}
+
 self.onmessage = (event) => {
   const msg = event.data || {};
   if (msg.type === 'init') {
-    corePromise = loadCore(msg.wasmUrl);
+    corePromise = loadCore(msg.wasmUrl).then((core) => {
+      try {
+        warmUp(core);
+      } catch {
+        // An abort here would abort the first request too, which then reports it.
+      }
+      return core;
+    });
     corePromise.catch(() => {}); // reported per request
     while (queue.length) handle(queue.shift());
     return;
