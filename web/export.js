@@ -48,9 +48,34 @@ export function buildPartsScene(mesh, labels, parts) {
   return scene;
 }
 
-/** GLB bytes (ArrayBuffer) of buildPartsScene. */
-export async function exportGlb(mesh, labels, parts) {
+/**
+ * The loops as glTF line primitives under one node "loops": each loop a node named
+ * "<kind> loop <i>" (i as in the result JSON's list), a LINE_LOOP when closed, a
+ * LINE_STRIP when open. loops: {kind: {polylines, closed: boolean[] | boolean, colour}}.
+ */
+function loopsGroup(loops) {
+  const group = new THREE.Group();
+  group.name = 'loops';
+  for (const [kind, { polylines, closed, colour }] of Object.entries(loops)) {
+    const material = new THREE.LineBasicMaterial({ color: colour });
+    material.name = `${kind} loops`;
+    polylines.forEach((line, i) => {
+      if (!Array.isArray(line) || line.length < 2) return;
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.Float32BufferAttribute(line.flat(), 3));
+      const isClosed = Array.isArray(closed) ? closed[i] !== false : closed !== false;
+      const object = isClosed ? new THREE.LineLoop(geometry, material) : new THREE.Line(geometry, material);
+      object.name = `${kind.replace(/s$/, '')} loop ${i}`;
+      group.add(object);
+    });
+  }
+  return group;
+}
+
+/** GLB bytes (ArrayBuffer) of buildPartsScene, with the loops (see loopsGroup) when given. */
+export async function exportGlb(mesh, labels, parts, loops = null) {
   const scene = buildPartsScene(mesh, labels, parts);
+  if (loops) scene.add(loopsGroup(loops));
   const exporter = new GLTFExporter();
   return exporter.parseAsync(scene, { binary: true, onlyVisible: false });
 }

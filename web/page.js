@@ -381,7 +381,9 @@ function currentOptions() {
 }
 
 // The core's stages in order (core/api ProgressFn), with words for the progress line.
-// A stage may run more than once (e.g. after refinement); the bar never moves back.
+// Each refinement level (the mesh subdivided 1->4 because it was too coarse to cut,
+// core/decompose/decompose.h) runs the stages again from "prepare": the line says so
+// and the bar starts again, rather than standing still.
 const stageWords = {
   read: 'Reading the file',
   diagnose: 'Checking the surface',
@@ -421,12 +423,19 @@ async function runDecompose() {
   const t0 = performance.now();
   performance.mark('toricut:decompose');
   let shown = 0;
+  let level = -1; // refinement level: one "prepare" per level
   const result = await track(state.tc.decompose(input.coreBytes, input.coreName, currentOptions(), (stage, fraction) => {
     if (job !== state.job) return;
+    if (stage === 'prepare' && fraction === 0) {
+      level++;
+      if (level > 0) shown = 0;
+    }
     const { text, overall } = stageText(stage, fraction, genus);
     shown = Math.max(shown, overall);
-    setProgress(text, shown);
+    const refined = level > 0 ? `Mesh too coarse to cut: refined 1→4 (level ${level}), starting again. ` : '';
+    setProgress(`${refined}${text} · ${Math.round(shown * 100)} %`, shown);
     $('stage-name').dataset.stage = stage;
+    $('stage-name').dataset.level = String(Math.max(0, level));
   }));
   if (job !== state.job) return;
   setBusy(false);
@@ -614,7 +623,13 @@ function baseName() {
 
 async function onExportGlb() {
   if (!state.labels) return;
-  const glb = await exportGlb(state.viewer.mesh, state.labels, state.parts);
+  const r = state.result;
+  const loops = {
+    cuts: { polylines: polylines(r.cuts), closed: Array.isArray(r.cutsClosed) ? r.cutsClosed : true, colour: loopStyles.cuts.colour },
+    tunnels: { polylines: polylines(r.tunnels), closed: true, colour: loopStyles.tunnels.colour },
+    handles: { polylines: polylines(r.handles), closed: true, colour: loopStyles.handles.colour },
+  };
+  const glb = await exportGlb(state.viewer.mesh, state.labels, state.parts, loops);
   download(glb, `${baseName()}-tori.glb`, 'model/gltf-binary');
 }
 

@@ -100,6 +100,22 @@ test('ExportedGlbHasOneNodePerTorusWithItsId', async () => {
     const loaded = meshes.find((m) => m.name === `torus_${label}`); // GLTFLoader writes spaces as _
     assert.equal(loaded.geometry.getAttribute('_torus_id').array[0], Number(label));
   }
+  // The loops are line primitives: one named node per loop of the result, closed ones as LINE_LOOP (mode 2).
+  const result = await page.evaluate(() => {
+    const r = window.toricutPage.state.result;
+    return { cuts: r.cuts.length, tunnels: r.tunnels.length, handles: r.handles.length, cutsClosed: r.cutsClosed };
+  });
+  for (const kind of ['cut', 'tunnel', 'handle']) {
+    const nodes = json.nodes.filter((n) => new RegExp(`^${kind} loop \\d+$`).test(n.name));
+    assert.equal(nodes.length, result[kind + 's'], `${kind} loops in the GLB`);
+    for (const node of nodes) {
+      const primitive = json.meshes[node.mesh].primitives[0];
+      const i = Number(node.name.split(' ').pop());
+      const closed = kind !== 'cut' || result.cutsClosed[i] !== false;
+      assert.equal(primitive.mode, closed ? 2 : 3, `${node.name}: LINE_LOOP when closed, LINE_STRIP when open`);
+      assert.ok(json.accessors[primitive.attributes.POSITION].count >= 3, `${node.name} has its points`);
+    }
+  }
   for (const meta of await page.$$eval('#legend .meta', (els) => els.map((e) => e.textContent))) {
     assert.doesNotMatch(meta, /e[+-]\d/, `no exponent in "${meta}"`);
   }
