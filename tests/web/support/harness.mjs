@@ -25,11 +25,12 @@ export function requireBuild() {
 }
 
 /**
- * Starts server + browser + page (viewport, colorScheme 'dark' | 'light', isMobile: a phone).
+ * Starts server + browser + page (path: another page under web/, e.g. 'examples/element.html';
+ * viewport, colorScheme 'dark' | 'light', isMobile: a phone).
  * Returns {page, url, problems, requests, close()}.
  * problems: uncaught page errors, console errors, CSP violations, blocked requests.
  */
-export async function openPage({ query = '', viewport = { width: 1280, height: 800 }, colorScheme = 'dark', isMobile = false } = {}) {
+export async function openPage({ query = '', path: pagePath = '', viewport = { width: 1280, height: 800 }, colorScheme = 'dark', isMobile = false } = {}) {
   requireBuild();
   const { server, url } = await startServer({ port: 0 });
   const origin = new URL(url).origin;
@@ -53,8 +54,9 @@ export async function openPage({ query = '', viewport = { width: 1280, height: 8
       console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI}`);
     });
   });
-  await page.goto(url + query);
-  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 60_000 });
+  await page.goto(url + pagePath + query);
+  // The toricut page says when its core is ready; another page (pagePath) is ready when loaded.
+  if (!pagePath) await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 60_000 });
   return {
     page, url, origin, problems, requests, context,
     async close() {
