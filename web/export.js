@@ -233,12 +233,68 @@ export function zip(files) {
   return new Blob([...chunks, ...central, new Uint8Array(end.buffer)], { type: 'application/zip' });
 }
 
-/** A zip with one STL ('stl') or OBJ ('obj') file per torus, named by its label as in the legend and the GLB. */
-export function exportPartsZip(mesh, labels, format, baseName) {
-  const files = splitParts(mesh, labels).map((part) => {
+/**
+ * The part closed for 3D printing: each boundary loop (a cut opening) capped by a fan
+ * of triangles round a new vertex at the loop's centroid, oriented like the part, so
+ * a punctured torus becomes a closed genus-1 surface. Returns null when a boundary
+ * vertex has more than one outgoing boundary edge (two openings touch there, cuts not
+ * disjoint): such a part cannot be capped this way.
+ */
+export function capBoundaries(part) {
+  const t = part.triangles;
+  const count = new Map();
+  const key = (a, b) => (a < b ? `${a},${b}` : `${b},${a}`);
+  for (let i = 0; i < t.length; i += 3) {
+    for (let j = 0; j < 3; j++) {
+      const k = key(t[i + j], t[i + (j + 1) % 3]);
+      count.set(k, (count.get(k) || 0) + 1);
+    }
+  }
+  const next = new Map(); // boundary half-edge a -> b, in the faces' orientation
+  for (let i = 0; i < t.length; i += 3) {
+    for (let j = 0; j < 3; j++) {
+      const a = t[i + j], b = t[i + (j + 1) % 3];
+      if (count.get(key(a, b)) !== 1) continue;
+      if (next.has(a)) return null;
+      next.set(a, b);
+    }
+  }
+  const positions = Array.from(part.positions);
+  const triangles = Array.from(t);
+  const done = new Set();
+  for (const start of next.keys()) {
+    if (done.has(start)) continue;
+    const loop = [];
+    for (let v = start; !done.has(v); v = next.get(v)) {
+      if (!next.has(v)) return null;
+      done.add(v);
+      loop.push(v);
+    }
+    const c = positions.length / 3;
+    const centroid = [0, 1, 2].map((a) => loop.reduce((sum, v) => sum + part.positions[3 * v + a], 0) / loop.length);
+    positions.push(...centroid);
+    for (let i = 0; i < loop.length; i++) triangles.push(loop[(i + 1) % loop.length], loop[i], c);
+  }
+  return { label: part.label, positions: Float32Array.from(positions), triangles: Uint32Array.from(triangles) };
+}
+
+/**
+ * A zip with one STL ('stl') or OBJ ('obj') file per torus, named by its label as in
+ * the legend and the GLB; watertight: each part's openings capped (capBoundaries).
+ * Returns {blob, uncapped: labels that could not be capped (exported open)}.
+ */
+export function exportPartsZip(mesh, labels, format, baseName, { watertight = false } = {}) {
+  const uncapped = [];
+  const parts = splitParts(mesh, labels).map((part) => {
+    if (!watertight) return part;
+    const closed = capBoundaries(part);
+    if (!closed) uncapped.push(part.label);
+    return closed || part;
+  });
+  const files = parts.map((part) => {
     const name = part.label >= 0 ? `torus ${part.label}` : 'no torus';
     const file = `${baseName}-${part.label >= 0 ? `torus-${part.label}` : 'no-torus'}.${format}`;
     return { name: file, bytes: format === 'stl' ? partToStl(part, name) : partToObj(part, name) };
   });
-  return zip(files);
+  return { blob: zip(files), uncapped };
 }

@@ -635,7 +635,13 @@ async function onExportGlb() {
 
 function onExportParts(format) {
   if (!state.labels) return;
-  download(exportPartsZip(state.viewer.mesh, state.labels, format, baseName()), `${baseName()}-tori-${format}.zip`, 'application/zip');
+  const watertight = $('watertight').checked;
+  const { blob, uncapped } = exportPartsZip(state.viewer.mesh, state.labels, format, baseName(), { watertight });
+  download(blob, `${baseName()}-tori-${format}${watertight ? '-closed' : ''}.zip`, 'application/zip');
+  if (uncapped.length) {
+    showMessage('warning', `${uncapped.length} ${uncapped.length === 1 ? 'torus was' : 'tori were'} exported open.`,
+      `Two cut openings touch on torus ${uncapped.join(', ')}, so it cannot be capped; decompose with “disjoint cuts” to close every torus.`);
+  }
 }
 
 async function onExportJson() {

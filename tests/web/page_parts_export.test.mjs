@@ -130,3 +130,82 @@ for (const format of ['stl', 'obj']) {
     assert.deepEqual(session.problems, []);
   });
 }
+
+// ---------------------------------------------------------------- watertight
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+
+/** Does segment p→q cross triangle abc strictly inside both (Möller–Trumbore)? */
+function segmentHitsTriangle(p, q, a, b, c) {
+  const d = sub(q, p), e1 = sub(b, a), e2 = sub(c, a);
+  const h = cross(d, e2), det = dot(e1, h);
+  if (Math.abs(det) < 1e-12) return false; // parallel (coplanar overlaps are not looked for)
+  const s = sub(p, a), u = dot(s, h) / det;
+  const qv = cross(s, e1), v = dot(d, qv) / det, t = dot(e2, qv) / det;
+  const eps = 1e-7;
+  return u > eps && v > eps && u + v < 1 - eps && t > eps && t < 1 - eps;
+}
+
+/** OBJ with its positions: {points, faces}. */
+function readObjPoints(text) {
+  const points = [], faces = [];
+  for (const line of text.split('\n')) {
+    const [kind, ...rest] = line.trim().split(/\s+/);
+    if (kind === 'v') points.push(rest.map(Number));
+    else if (kind === 'f') faces.push(rest.map((r) => parseInt(r, 10) - 1));
+  }
+  return { points, faces };
+}
+
+test('WatertightObjPartsAreClosedOrientedManifoldGenusOneWithoutCapIntersections', async () => {
+  const { page } = session;
+  await page.check('#watertight');
+  const { name, entries } = await downloadZip('#export-obj');
+  await page.uncheck('#watertight');
+  assert.equal(name, 'plate3-tori-obj-closed.zip');
+  const labels = await page.evaluate(() => Array.from(window.toricutPage.state.result.labels));
+  assert.equal(entries.length, new Set(labels.filter((l) => l >= 0)).size);
+  for (const entry of entries) {
+    const { points, faces } = readObjPoints(entry.bytes.toString('utf8'));
+    const t = topology({ vertices: points.length, faces });
+    assert.equal(t.loops, 0, `${entry.name} is closed`);
+    assert.equal(t.euler, 0, `${entry.name}: χ = 0`);
+    assert.equal(t.genus, 1, `${entry.name}: genus 1`);
+    // Oriented: every directed edge once (its twin in the neighbouring face runs the other way).
+    const directed = new Set();
+    for (const f of faces) for (let i = 0; i < 3; i++) {
+      const k = `${f[i]}>${f[(i + 1) % 3]}`;
+      assert.ok(!directed.has(k), `${entry.name}: edge ${k} twice in one direction`);
+      directed.add(k);
+    }
+    // Manifold vertices: the faces round each vertex form one fan (one cycle of its link edges).
+    const link = new Map();
+    for (const f of faces) for (let i = 0; i < 3; i++) {
+      const v = f[i];
+      if (!link.has(v)) link.set(v, new Map());
+      link.get(v).set(f[(i + 1) % 3], f[(i + 2) % 3]);
+    }
+    for (const [v, around] of link) {
+      const first = around.keys().next().value;
+      let steps = 0;
+      for (let w = first; ; ) { w = around.get(w); steps++; if (w === first || w === undefined || steps > around.size) break; }
+      assert.equal(steps, around.size, `${entry.name}: vertex ${v} is a single fan`);
+    }
+    // The caps (faces after the torus's own triangles) cross no other face.
+    const own = labels.filter((l) => l === Number(entry.name.match(/torus-(\d+)/)[1])).length;
+    assert.ok(faces.length > own, `${entry.name} has caps`);
+    for (let c = own; c < faces.length; c++) {
+      const cap = faces[c].map((i) => points[i]);
+      for (let f = 0; f < faces.length; f++) {
+        if (faces[f].some((i) => faces[c].includes(i))) continue;
+        const other = faces[f].map((i) => points[i]);
+        for (let i = 0; i < 3; i++) {
+          assert.ok(!segmentHitsTriangle(cap[i], cap[(i + 1) % 3], ...other) && !segmentHitsTriangle(other[i], other[(i + 1) % 3], ...cap),
+            `${entry.name}: cap face ${c} crosses face ${f}`);
+        }
+      }
+    }
+  }
+  assert.deepEqual(session.problems, []);
+});
