@@ -697,6 +697,9 @@ function wireControls() {
   $('wireframe').addEventListener('change', (e) => state.viewer.setWireframe(e.target.checked));
   $('explode').addEventListener('input', (e) => state.viewer.setExplode(Number(e.target.value)));
   $('fit').addEventListener('click', () => state.viewer.fit());
+  $('z-up').addEventListener('change', (e) => state.viewer.setZUp(e.target.checked));
+  $('show-grid').addEventListener('change', (e) => state.viewer.setGrid(e.target.checked));
+  for (const b of document.querySelectorAll('[data-view]')) b.addEventListener('click', () => state.viewer.setView(b.dataset.view));
   // Keys: Escape cancels a running job, F fits the view (not while typing in a field).
   window.addEventListener('keydown', (e) => {
     if (e.target instanceof HTMLInputElement && e.target.type !== 'checkbox' && e.target.type !== 'range') return;

@@ -234,6 +234,7 @@ export function createViewer(container) {
     state.vertexGrid = null;
     const all = Array.from({ length: mesh.triangles.length / 3 }, (_, t) => t);
     state.parts = [{ label: -1, object: makePartMesh(all, '#c8c8c8'), colour: '#c8c8c8', faces: all.length }];
+    rebuildGrid();
     fit();
   }
 
@@ -459,6 +460,64 @@ export function createViewer(container) {
     applyExplode();
   }
 
+  // Z up (CAD and 3D-printing files): the model turns -90° about x, so its +z points up
+  // on screen; the views, the grid and the camera stay in the world's y-up frame.
+  const views = {
+    default: { dir: [0.3, 0.35, 1], up: [0, 1, 0] }, // mostly along +z: plates and tori face-on, y-up models upright
+    front: { dir: [0, 0, 1], up: [0, 1, 0] }, back: { dir: [0, 0, -1], up: [0, 1, 0] },
+    right: { dir: [1, 0, 0], up: [0, 1, 0] }, left: { dir: [-1, 0, 0], up: [0, 1, 0] },
+    top: { dir: [0, 1, 0], up: [0, 0, -1] }, bottom: { dir: [0, -1, 0], up: [0, 0, 1] },
+  };
+  let currentView = 'default';
+  const grid = new THREE.Group();
+  grid.visible = false;
+  scene.add(grid);
+
+  /** The model's bounding box in world coordinates (after the Z-up turn). */
+  function worldBounds() {
+    const box = new THREE.Box3();
+    if (!state.mesh) return box;
+    const [min, max] = boundingPoints(state.mesh.positions);
+    root.updateMatrixWorld(true);
+    for (let i = 0; i < 8; i++) {
+      box.expandByPoint(new THREE.Vector3(i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z).applyMatrix4(root.matrixWorld));
+    }
+    return box;
+  }
+
+  function rebuildGrid() {
+    for (const child of [...grid.children]) { grid.remove(child); child.geometry.dispose(); child.material.dispose(); }
+    if (!state.mesh) return;
+    const box = worldBounds();
+    const size = 2.4 * state.radius;
+    const floor = new THREE.GridHelper(size, 12, '#8a939e', '#59616b');
+    floor.position.set((box.min.x + box.max.x) / 2, box.min.y, (box.min.z + box.max.z) / 2);
+    const axes = new THREE.AxesHelper(state.radius * 0.6); // x red, y green, z blue (world frame)
+    axes.position.copy(floor.position);
+    grid.add(floor, axes);
+    requestRender();
+  }
+
+  function setZUp(on) {
+    state.zUp = !!on;
+    root.rotation.x = state.zUp ? -Math.PI / 2 : 0;
+    root.updateMatrixWorld(true);
+    rebuildGrid();
+    fit();
+  }
+
+  function setGrid(on) {
+    grid.visible = !!on;
+    requestRender();
+  }
+
+  /** One of the standard views (default, front, back, left, right, top, bottom), fitted. */
+  function setView(name) {
+    if (!views[name]) throw new Error('unknown view ' + name);
+    currentView = name;
+    fit();
+  }
+
   function fit() {
     const r = state.radius;
     // r is half the bounding-box diagonal: a sphere of radius r seen under the smaller
@@ -468,15 +527,17 @@ export function createViewer(container) {
     const halfH = Math.atan(Math.tan(halfV) * camera.aspect);
     const distance = r / Math.sin(Math.min(halfV, halfH));
     fitted = true;
-    // Mostly along +z with y up: the generators' plates and tori (in the xy plane)
-    // are seen face-on with their holes visible; y-up models (glTF, most scans) upright.
-    const dir = new THREE.Vector3(0.3, 0.35, 1).normalize();
+    const view = views[currentView];
+    const dir = new THREE.Vector3(...view.dir).normalize();
+    root.updateMatrixWorld(true);
+    const centre = state.centre.clone().applyMatrix4(root.matrixWorld);
     camera.near = distance / 100;
     camera.far = distance * 10;
-    camera.position.copy(state.centre).addScaledVector(dir, distance);
-    camera.up.set(0, 1, 0);
+    camera.position.copy(centre).addScaledVector(dir, distance);
+    camera.up.set(...view.up);
+    camera.lookAt(centre);
     camera.updateProjectionMatrix();
-    controls.target.copy(state.centre);
+    controls.target.copy(centre);
     controls.update();
     requestRender();
   }
@@ -490,9 +551,14 @@ export function createViewer(container) {
   resize();
   return {
     /** Shows nothing (after a failed load). */
-    clearMesh() { clear(); state.mesh = null; state.labels = null; state.hovered = null; state.selected = null; requestRender(); },
+    clearMesh() { clear(); state.mesh = null; state.labels = null; state.hovered = null; state.selected = null; rebuildGrid(); requestRender(); },
     setMesh, setLabels, setLoops, setExplode, setWireframe, setPartVisible, isolate, showAll, setLoopVisible,
     fit, screenshot, render: requestRender, renderNow: render, highlight, select, labelAt,
+    setZUp, setGrid, setView, worldBounds,
+    get zUp() { return !!state.zUp; },
+    get gridVisible() { return grid.visible; },
+    get view() { return currentView; },
+    get camera() { return camera; },
     /** Listeners: 'hover' and 'pick', each called with a label or null. */
     on(event, f) { listeners[event].push(f); },
     get hovered() { return state.hovered; },
