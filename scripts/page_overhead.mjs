@@ -13,7 +13,7 @@ const off = Buffer.from(meshToOffText(await tc.generate('chain', { k: 2, resolut
 const session = await openPage();
 const ms = (x) => Math.round(x);
 try {
-  console.log('| run | triangles | JS display parse | diagnosis (core info) | mesh drawn (during the decompose) | decompose call | core total | page overhead (wall − core total) |');
+  console.log('| run | triangles | diagnosis (core info) | display mesh (core read) | mesh drawn (during the decompose) | decompose call | core total | page overhead (wall − core total) |');
   console.log('|---|---|---|---|---|---|---|---|');
   for (let run = 1; run <= runs; run++) {
     await dropFile(session.page, `chain-${run}.off`, off);
@@ -22,10 +22,10 @@ try {
     const r = await session.page.evaluate(() => {
       const t = (n) => performance.getEntriesByName('toricut:' + n)[0].startTime;
       const result = window.toricutPage.state.result;
-      return { triangles: result.labels.length, display: t('display-mesh') - t('load'), info: t('info') - t('display-mesh'),
+      return { triangles: result.labels.length, info: t('info') - t('load'), display: t('display-mesh') - t('info'),
         shown: t('shown') - t('decompose'), call: t('result') - t('decompose'), core: result.timings.total, wall: t('result') - t('load') };
     });
-    console.log(`| ${run} | ${r.triangles} | ${ms(r.display)} ms | ${ms(r.info)} ms | ${ms(r.shown)} ms | ${ms(r.call)} ms | ${ms(r.core)} ms | ${ms(r.wall - r.core)} ms |`);
+    console.log(`| ${run} | ${r.triangles} | ${ms(r.info)} ms | ${ms(r.display)} ms | ${ms(r.shown)} ms | ${ms(r.call)} ms | ${ms(r.core)} ms | ${ms(r.wall - r.core)} ms |`);
   }
 } finally {
   await session.close();

@@ -9,6 +9,9 @@
 //                                                             (toricut::decomposeJson)
 //   generate(kind, paramsJson) -> {ok, positions: Float64Array, triangles: Int32Array}
 //                                 | {ok:false, code, message}
+//   read(bytes, fileName, optionsJson) -> {ok, format, positions: Float64Array, triangles: Int32Array}
+//                                 | {ok:false, code, message}   (toricut::readMesh: the welded mesh
+//                                   whose triangles decompose's labels refer to; options {"weldTolerance"})
 //   version() -> string
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
@@ -23,6 +26,7 @@
 
 #include "api/api.h"
 #include "generate/generate.h"
+#include "io/read.h"
 #include "mesh/mesh.h"
 #include "mesh/status.h"
 
@@ -135,6 +139,45 @@ val generate(const std::string& kind, const std::string& paramsJson) {
   }
 }
 
+// The page's display mesh: the core's own reading, so the view and the labels agree by construction.
+val read(const val& bytes, const std::string& fileName, const std::string& optionsJson) {
+  try {
+    std::vector<uint8_t> data;
+    if (!copyBytes(bytes, data)) {
+      return errorObject(toricut::Code::InvalidArgument, "read: bytes must be a Uint8Array or an ArrayBuffer");
+    }
+    toricut::ReadOptions options;
+    nlohmann::json json = nlohmann::json::parse(optionsJson.empty() ? std::string("{}") : optionsJson, nullptr, false);
+    if (json.is_discarded() || !json.is_object()) {
+      return errorObject(toricut::Code::InvalidArgument, "read: optionsJson must be a JSON object");
+    }
+    for (const auto& [name, value] : json.items()) {
+      if (name != "weldTolerance" || !value.is_number() || !(value.get<double>() >= 0)) {
+        return errorObject(toricut::Code::InvalidArgument, "read: the only option is \"weldTolerance\", a number >= 0");
+      }
+      options.weldTolerance = value.get<double>();
+    }
+    toricut::Mesh mesh;
+    toricut::ReadInfo info;
+    toricut::Status status = toricut::readMesh(data.data(), data.size(), fileName, options, mesh, info);
+    if (!status.ok()) return errorObject(status.code, status.message);
+    val result = val::object();
+    result.set("ok", true);
+    result.set("format", info.format);
+    result.set("positions",
+               val(emscripten::typed_memory_view(mesh.positions.size(), mesh.positions.data())).call<val>("slice"));
+    result.set("triangles",
+               val(emscripten::typed_memory_view(mesh.triangles.size(), mesh.triangles.data())).call<val>("slice"));
+    return result;
+  } catch (const std::bad_alloc&) {
+    return errorObject(toricut::Code::OutOfMemory, "read: out of memory");
+  } catch (const std::exception& e) {
+    return errorObject(toricut::Code::InvalidArgument, std::string("read: ") + e.what());
+  } catch (...) {
+    return errorObject(toricut::Code::InvalidArgument, "read: unexpected C++ exception");
+  }
+}
+
 std::string version() { return TORICUT_VERSION; }
 
 }  // namespace
@@ -145,5 +188,6 @@ EMSCRIPTEN_BINDINGS(toricut) {
   emscripten::function("decompose", &decompose);
 #endif
   emscripten::function("generate", &generate);
+  emscripten::function("read", &read);
   emscripten::function("version", &version);
 }

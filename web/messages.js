@@ -23,7 +23,7 @@ const explanations = {
   invalid_argument: 'An option has an invalid value.',
   load_failed: 'The decomposition engine could not be loaded in this browser.',
   worker_failed: 'The decomposition engine stopped unexpectedly. It has been restarted; you can try again.',
-  display_failed: 'The file could be analysed but not displayed.',
+  display_failed: 'The compressed glTF could not be decoded in the page.',
   fetch_failed: 'The mesh could not be downloaded.',
   cancelled: 'Cancelled.',
 };

@@ -4,7 +4,7 @@
 // (viewer.js) only draws.
 import { createToricut, defaultOptions } from './toricut.js';
 import { createViewer, loopStyles } from './viewer.js';
-import { loadDisplayMesh, meshToOff } from './mesh_loader.js';
+import { coreInput, meshToOff } from './mesh_loader.js';
 import { findDefectEdges, findNonManifoldVertices } from './defects.js';
 import { explainFailure } from './messages.js';
 import { exportGlb, exportJson, exportPartsZip, download } from './export.js';
@@ -190,7 +190,7 @@ async function track(promise) {
 // ---------------------------------------------------------------- loading
 async function loadBytes(bytes, name, { autoRun = true } = {}) {
   const job = beginJob();
-  // Timeline marks (docs/benchmark.md "Page overhead"): load → display mesh → diagnosis → result shown.
+  // Timeline marks (docs/benchmark.md "Page overhead"): load → diagnosis → display mesh → result shown.
   performance.clearMarks();
   performance.mark('toricut:load');
   hideMessage();
@@ -199,38 +199,34 @@ async function loadBytes(bytes, name, { autoRun = true } = {}) {
   $('diagnosis-panel').hidden = true;
   setBusy(true, 'Reading ' + name + '…');
   let input;
-  let displayError = null;
   try {
-    input = { name, bytes, ...(await loadDisplayMesh(bytes, name)) };
+    input = { name, bytes, mesh: null, ...(await coreInput(bytes, name)) };
   } catch (e) {
-    displayError = e;
-    input = { name, bytes, mesh: null, coreBytes: bytes, coreName: name, note: '' };
+    if (job !== state.job) return;
+    setBusy(false);
+    showFailure({ code: 'display_failed', message: String(e && e.message ? e.message : e) });
+    clearView(`${name} could not be decoded: nothing to show.`);
+    return;
   }
   if (job !== state.job) return;
-  performance.mark('toricut:display-mesh');
   setProgress('Diagnosing…', 0.05);
   const info = await track(state.tc.info(input.coreBytes, input.coreName, currentOptions()));
   if (job !== state.job) return;
   performance.mark('toricut:info');
+  // The view shows the core's own reading of the file: its triangles are the ones the labels number.
+  const read = info.ok ? await track(state.tc.read(input.coreBytes, input.coreName, currentOptions())) : info;
+  if (job !== state.job) return;
+  performance.mark('toricut:display-mesh');
   setBusy(false);
   state.input = input;
   state.info = info;
-  if (!info.ok) {
-    showFailure(info);
+  if (!read.ok) {
+    showFailure(read);
     clearView(`${name} could not be opened: nothing to show.`);
+    if (info.ok) renderDiagnosis(info, input);
     return;
   }
-  if (!input.mesh) {
-    showFailure({ code: 'display_failed', message: String(displayError && displayError.message ? displayError.message : displayError) });
-    clearView(`${name} could not be displayed.`);
-    renderDiagnosis(info, input);
-    return;
-  }
-  const triangles = info.input && info.input.triangles;
-  if (typeof triangles === 'number' && triangles !== input.mesh.triangles.length / 3) {
-    input.note = (input.note ? input.note + ' ' : '') +
-      `The viewer reads ${input.mesh.triangles.length / 3} triangles, the core ${triangles}: colours may be missing.`;
-  }
+  input.mesh = { positions: Float32Array.from(read.positions), triangles: Uint32Array.from(read.triangles) };
   // The decomposition is sent to the worker first, so drawing the mesh and the
   // diagnosis here overlaps with the core's work instead of delaying it.
   const verdict = decomposability(info);

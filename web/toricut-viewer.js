@@ -7,7 +7,7 @@
 // {code, message}). Needs `three` in the page's import map (web/README.md).
 import { createToricut, defaultOptions } from './toricut.js';
 import { createViewer } from './viewer.js';
-import { loadDisplayMesh } from './mesh_loader.js';
+import { coreInput } from './mesh_loader.js';
 
 let shared = null; // one core for every element
 const core = () => (shared ||= createToricut());
@@ -99,27 +99,26 @@ class ToricutViewer extends HTMLElement {
     }
     const name = decodeURIComponent(new URL(src, location.href).pathname.split('/').pop() || 'mesh');
     this.say(`Opening ${name}…`);
-    let bytes, input;
+    let input;
     try {
       const response = await fetch(src);
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
-      bytes = new Uint8Array(await response.arrayBuffer());
-      input = await loadDisplayMesh(bytes, name);
+      input = await coreInput(new Uint8Array(await response.arrayBuffer()), name);
     } catch (e) {
       if (!stale()) { this.viewer.clearMesh(); this.fail('fetch_failed', `${name} could not be opened: ${e.message}`); }
       return;
     }
-    if (stale()) return;
-    this.viewer.setMesh(input.mesh);
-    this.say(`Cutting ${name} into tori…`);
     const tc = await core();
+    const read = await tc.read(input.coreBytes, input.coreName);
+    if (stale()) return;
+    if (!read.ok) { this.viewer.clearMesh(); this.fail(read.code, `${name}: ${read.message}`); return; }
+    this.viewer.setMesh({ positions: Float32Array.from(read.positions), triangles: Uint32Array.from(read.triangles) });
+    this.say(`Cutting ${name} into tori…`);
     const result = await tc.decompose(input.coreBytes, input.coreName, options);
     if (stale()) return;
     if (!result.ok) { this.fail(result.code, result.message); return; }
-    let mesh = input.mesh;
-    if (result.mesh) {
-      mesh = { positions: Float32Array.from(result.mesh.positions), triangles: Uint32Array.from(result.mesh.triangles) };
-      this.viewer.setMesh(mesh);
+    if (result.mesh) { // refined by the core: its mesh is the one the labels number
+      this.viewer.setMesh({ positions: Float32Array.from(result.mesh.positions), triangles: Uint32Array.from(result.mesh.triangles) });
     }
     const parts = this.viewer.setLabels(Int32Array.from(result.labels));
     this.viewer.setLoops('cuts', result.cuts, { closed: result.cutsClosed });

@@ -158,6 +158,11 @@ export interface GeneratedMesh {
   triangles: Int32Array;
 }
 
+/** The mesh as the core reads and welds it: `labels` of a decomposition index its triangles. */
+export interface ReadMesh extends GeneratedMesh {
+  format: InputInfo['format'];
+}
+
 export type GeneratorKind = 'torus' | 'plate' | 'grid' | 'chain' | 'trefoil' | 'rings' | 'dumbbell';
 
 export type ProgressCallback = (
@@ -175,6 +180,8 @@ export interface Toricut {
     Promise<DecomposeResult | VerifyFailure | Failure>;
   /** A procedural mesh; params by name (holes, rows, cols, k, resolution, noise, ...). */
   generate(kind: GeneratorKind | string, params?: Record<string, number>): Promise<GeneratedMesh | Failure>;
+  /** The core's reading of a file (welded, triangles in the order `labels` refer to). Only `weldTolerance` applies. */
+  read(bytes: Bytes, fileName: string, options?: Pick<ToricutOptions, 'weldTolerance'>): Promise<ReadMesh | Failure>;
   /** The core's version string. */
   version(): Promise<string | Failure>;
   /** Browser: ends the running call (it resolves {ok:false, code:'cancelled'}) and starts a fresh worker. Node: no-op. */

@@ -3,6 +3,7 @@
 //   import { createToricut } from './toricut.js';
 //   const tc = await createToricut();                 // browser: runs the core in a module worker
 //   const info = await tc.info(bytes, 'eight.off');   // {ok:true, ...} or {ok:false, code, message}
+//   const mesh = await tc.read(bytes, 'eight.off');   // the core's mesh: {ok, positions, triangles}
 //   const res = await tc.decompose(bytes, 'eight.off', { alpha: 1, beta: 0.5 },
 //                                  (stage, fraction) => console.log(stage, fraction));
 //   tc.dispose();
@@ -84,6 +85,7 @@ async function createInProcess({ wasmUrl } = {}) {
       guarded(async (c) => parseReply(c.decompose(toBytes(bytes), String(name || ''), optionsJson(options),
         (stage, fraction) => { if (onProgress) onProgress(stage, fraction); }))),
     generate: (kind, params) => guarded(async (c) => parseReply(c.generate(String(kind), JSON.stringify(params || {})))),
+    read: (bytes, name, options) => guarded(async (c) => c.read(toBytes(bytes), String(name || ''), infoOptionsJson(options))),
     version: () => guarded(async (c) => c.version()),
     cancel() { /* calls run synchronously in Node: nothing is ever pending */ },
     dispose() { core = null; },
@@ -165,6 +167,10 @@ function createWithWorker({ workerUrl, wasmUrl } = {}) {
     },
     generate(kind, params) {
       return call('generate', { kind: String(kind), params: JSON.stringify(params || {}) }, []);
+    },
+    read(bytes, name, options) {
+      const b = copy(bytes);
+      return call('read', { bytes: b, name: String(name || ''), options: infoOptionsJson(options) }, [b.buffer]);
     },
     version() {
       return call('version', {}, []);

@@ -5,10 +5,11 @@
 //   in:  {type:'init', wasmUrl}                                    once, first
 //        {type:'info'|'decompose', id, bytes: Uint8Array, name, options: JSON text}
 //        {type:'generate', id, kind, params: JSON text}
+//        {type:'read', id, bytes: Uint8Array, name, options: JSON text}
 //        {type:'version', id}
 //   out: {type:'progress', id, stage, fraction}   at most every 40 ms, and on every stage change
 //        {type:'result', id, reply: JSON text}    info / decompose (parsed by toricut.js)
-//        {type:'result', id, value}               generate / version (typed arrays transferred)
+//        {type:'result', id, value}               generate / read / version (typed arrays transferred)
 //        {type:'error', id, code, message}        the call failed outside the core's own checks
 //        {type:'fatal', message}                  the core aborted (e.g. out of memory): the owner
 //                                                 terminates this worker and starts a fresh one
@@ -59,6 +60,11 @@ function run(core, msg) {
     case 'generate': {
       let value = core.generate(msg.kind, msg.params);
       if (typeof value === 'string') value = JSON.parse(value);
+      postMessage({ type: 'result', id: msg.id, value }, typedTransfers(value));
+      break;
+    }
+    case 'read': {
+      const value = core.read(msg.bytes, msg.name, msg.options);
       postMessage({ type: 'result', id: msg.id, value }, typedTransfers(value));
       break;
     }
