@@ -668,8 +668,6 @@ function wireDropZone() {
 }
 
 function wireControls() {
-  // A real button (reachable by Tab, Enter / Space) opens the hidden file input's picker.
-  $('choose-file').addEventListener('click', () => $('file-input').click());
   $('file-input').addEventListener('change', (e) => {
     const file = e.target.files && e.target.files[0];
     e.target.value = '';

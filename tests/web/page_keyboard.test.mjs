@@ -1,4 +1,4 @@
-// Keyboard only: Tab reaches "Choose a file…", Enter opens the picker, the mesh
+// Keyboard only: Tab reaches the file input ("Choose a file…"), Enter opens the picker, the mesh
 // decomposes, Tab + Enter re-runs Decompose and exports the GLB. A failed load
 // afterwards clears the view and says so.
 import { test, before, after } from 'node:test';
@@ -28,7 +28,9 @@ async function tabTo(page, selector) {
 test('KeyboardOnlyOpenDecomposeAndExport', async () => {
   const { page } = session;
   await page.evaluate(() => document.activeElement && document.activeElement.blur());
-  await tabTo(page, '#choose-file');
+  await tabTo(page, '#file-input');
+  assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector('#file-input + label')).outlineStyle), 'solid',
+    'the focused input shows its focus on the "Choose a file…" button');
   const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.keyboard.press('Enter')]);
   await chooser.setFiles({ name: 'double.off', mimeType: 'application/octet-stream', buffer: doubleTorus });
   await page.waitForFunction(() => !document.getElementById('result-panel').hidden, null, { timeout: 120_000 });
@@ -55,7 +57,7 @@ test('EveryButtonAndFieldIsReachableByTab', async () => {
     const id = await page.evaluate(() => document.activeElement && document.activeElement.id);
     if (id) reached.add(id);
   }
-  for (const id of ['choose-file', 'alpha', 'beta', 'disjoint', 'run', 'show-cuts', 'wireframe', 'explode', 'fit', 'export-glb', 'export-json', 'export-png']) {
+  for (const id of ['file-input', 'alpha', 'beta', 'disjoint', 'run', 'show-cuts', 'wireframe', 'explode', 'fit', 'export-glb', 'export-json', 'export-png']) {
     assert.ok(reached.has(id), `#${id} is reachable by Tab`);
   }
 });
