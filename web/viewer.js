@@ -1,7 +1,8 @@
-// The three.js view: the mesh (one THREE.Mesh per torus sharing one position
-// buffer), defects and loops as fat lines (LineSegments2), explode, wireframe,
-// hide / isolate, fit-to-view and PNG screenshots. Renders on demand (orbit
-// changes, state changes), never in a busy loop, so an idle page costs nothing.
+// The three.js view: the mesh (one THREE.Mesh per torus), defects and loops as fat
+// lines (LineSegments2), explode, wireframe, hide / isolate, picking (hover, click,
+// double click), Z up, standard views, grid and axes, fit-to-view and PNG screenshots.
+// Renders on demand (orbit changes, state changes), never in a busy loop, so an idle
+// page costs nothing.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
