@@ -4,10 +4,10 @@
 // (viewer.js) only draws.
 import { createToricut, defaultOptions } from './toricut.js';
 import { createViewer, loopStyles } from './viewer.js';
-import { loadDisplayMesh, meshToOff } from './mesh_loader.js';
+import { coreInput, meshToOff } from './mesh_loader.js';
 import { findDefectEdges, findNonManifoldVertices } from './defects.js';
 import { explainFailure } from './messages.js';
-import { exportGlb, exportJson, download } from './export.js';
+import { exportGlb, exportJson, exportPartsZip, download } from './export.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -95,7 +95,13 @@ function setProgress(text, fraction) {
   $('progress').setAttribute('aria-valuenow', String(pct));
 }
 
-const fmt = (x) => (typeof x === 'number' ? (Number.isInteger(x) ? x.toLocaleString('en') : x.toPrecision(4)) : String(x));
+/** A number for people: digit groups, a few significant digits, never an exponent ("1,580", "0.0123"). */
+function formatNumber(x, digits = 4) {
+  if (!Number.isFinite(x)) return String(x);
+  if (Number.isInteger(x)) return x.toLocaleString('en');
+  return x.toLocaleString('en', { maximumSignificantDigits: digits });
+}
+const fmt = (x) => (typeof x === 'number' ? formatNumber(x) : String(x));
 
 function totalGenus(info) {
   return typeof info.genus === 'number' ? info.genus : null;
@@ -184,53 +190,69 @@ async function track(promise) {
 // ---------------------------------------------------------------- loading
 async function loadBytes(bytes, name, { autoRun = true } = {}) {
   const job = beginJob();
+  // Timeline marks (docs/benchmark.md "Page overhead"): load → diagnosis → display mesh → result shown.
+  performance.clearMarks();
+  performance.mark('toricut:load');
   hideMessage();
   clearResult();
   $('run').disabled = true;
   $('diagnosis-panel').hidden = true;
   setBusy(true, 'Reading ' + name + '…');
   let input;
-  let displayError = null;
   try {
-    input = { name, bytes, ...(await loadDisplayMesh(bytes, name)) };
+    input = { name, bytes, mesh: null, ...(await coreInput(bytes, name)) };
   } catch (e) {
-    displayError = e;
-    input = { name, bytes, mesh: null, coreBytes: bytes, coreName: name, note: '' };
+    if (job !== state.job) return;
+    setBusy(false);
+    showFailure({ code: 'display_failed', message: String(e && e.message ? e.message : e) });
+    clearView(`${name} could not be decoded: nothing to show.`);
+    return;
   }
   if (job !== state.job) return;
   setProgress('Diagnosing…', 0.05);
   const info = await track(state.tc.info(input.coreBytes, input.coreName, currentOptions()));
   if (job !== state.job) return;
+  performance.mark('toricut:info');
+  // The view shows the core's own reading of the file: its triangles are the ones the labels number.
+  const read = info.ok ? await track(state.tc.read(input.coreBytes, input.coreName, currentOptions())) : info;
+  if (job !== state.job) return;
+  performance.mark('toricut:display-mesh');
   setBusy(false);
   state.input = input;
   state.info = info;
-  if (!info.ok) {
-    showFailure(info);
-    if (input.mesh) showMesh(input.mesh);
+  if (!read.ok) {
+    showFailure(read);
+    clearView(`${name} could not be opened: nothing to show.`);
+    if (info.ok) renderDiagnosis(info, input);
     return;
   }
-  if (!input.mesh) {
-    showFailure({ code: 'display_failed', message: String(displayError && displayError.message ? displayError.message : displayError) });
-    renderDiagnosis(info, input);
-    return;
-  }
-  const triangles = info.input && info.input.triangles;
-  if (typeof triangles === 'number' && triangles !== input.mesh.triangles.length / 3) {
-    input.note = (input.note ? input.note + ' ' : '') +
-      `The viewer reads ${input.mesh.triangles.length / 3} triangles, the core ${triangles}: colours may be missing.`;
-  }
+  input.mesh = { positions: Float32Array.from(read.positions), triangles: Uint32Array.from(read.triangles) };
+  // The decomposition is sent to the worker first, so drawing the mesh and the
+  // diagnosis here overlaps with the core's work instead of delaying it.
+  const verdict = decomposability(info);
+  const run = verdict.ok && autoRun ? runDecompose() : null;
   showMesh(input.mesh);
   renderDiagnosis(info, input);
   highlightDefects(input.mesh, info);
-  const verdict = decomposability(info);
-  $('run').disabled = !verdict.ok;
-  if (verdict.ok && autoRun) await runDecompose();
+  performance.mark('toricut:shown');
+  updateRunButton();
+  if (run) await run;
 }
 
 function showMesh(mesh) {
   state.displayMesh = mesh;
   $('empty-hint').hidden = true;
+  delete $('empty-hint').dataset.failed;
   state.viewer.setMesh(mesh);
+}
+
+/** An empty view with a line saying why, so a failed file never looks like the previous result. */
+function clearView(text) {
+  state.displayMesh = null;
+  state.viewer.clearMesh();
+  $('empty-hint').textContent = text;
+  $('empty-hint').hidden = false;
+  $('empty-hint').dataset.failed = 'true';
 }
 
 function highlightDefects(mesh, info) {
@@ -284,6 +306,8 @@ async function loadUrl(url, name) {
     if (job === state.job) {
       setBusy(false);
       showFailure({ code: 'fetch_failed', message: e.message });
+      clearResult();
+      clearView(`${target.pathname.split('/').pop()} could not be downloaded: nothing to show.`);
     }
     return;
   }
@@ -312,17 +336,50 @@ function openGalleryItem(item) {
 }
 
 // ---------------------------------------------------------------- decomposition
+// α and β are the weights of eq. (1) (core/decompose/decompose.h DecomposeOptions):
+// a number >= 0 each. A value the core would refuse is refused in its field, with
+// a message next to it, and Decompose waits until it is fixed: nothing is replaced.
+const weightFields = ['alpha', 'beta'];
+
+/** The field's error in words, or '' when its value is a number >= 0. */
+function weightError(input) {
+  const text = input.value.trim();
+  if (input.validity.badInput) return 'Not a number: type a number such as 0.5.';
+  if (text === '') return 'Required: a number ≥ 0.';
+  const v = Number(text);
+  if (!Number.isFinite(v)) return 'Not a number: type a number such as 0.5.';
+  if (v < 0) return `${text} is negative: the weight must be ≥ 0.`;
+  return '';
+}
+
+function checkField(id) {
+  const input = $(id);
+  const error = weightError(input);
+  input.setCustomValidity(error);
+  input.setAttribute('aria-invalid', String(!!error));
+  $(id + '-error').textContent = error;
+  $(id + '-error').hidden = !error;
+  return !error;
+}
+
+/** True when every option field holds a value the core accepts (each field shows its own error). */
+function optionsValid() {
+  return weightFields.map(checkField).every(Boolean);
+}
+
+function updateRunButton() {
+  $('run').disabled = !(state.info && state.info.ok && decomposability(state.info).ok) || !optionsValid();
+}
+
 function currentOptions() {
-  const num = (id, fallback) => {
-    const v = parseFloat($(id).value);
-    return Number.isFinite(v) && v >= 0 ? v : fallback;
-  };
-  return { alpha: num('alpha', defaultOptions.alpha), beta: num('beta', defaultOptions.beta),
+  return { alpha: Number($('alpha').value), beta: Number($('beta').value),
     disjoint: $('disjoint').checked, weldTolerance: defaultOptions.weldTolerance };
 }
 
 // The core's stages in order (core/api ProgressFn), with words for the progress line.
-// A stage may run more than once (e.g. after refinement); the bar never moves back.
+// Each refinement level (the mesh subdivided 1->4 because it was too coarse to cut,
+// core/decompose/decompose.h) runs the stages again from "prepare": the line says so
+// and the bar starts again, rather than standing still.
 const stageWords = {
   read: 'Reading the file',
   diagnose: 'Checking the surface',
@@ -347,6 +404,12 @@ function stageText(stage, fraction, genus) {
 
 async function runDecompose() {
   if (!state.input || !state.info || !state.info.ok) return;
+  if (!optionsValid()) {
+    const bad = weightFields.find((id) => !$(id).validity.valid);
+    showMessage('error', 'Fix the options first.', $(bad + '-error').textContent);
+    $('message').dataset.code = 'invalid_option';
+    return;
+  }
   const job = beginJob();
   const input = state.input;
   const genus = totalGenus(state.info);
@@ -354,13 +417,21 @@ async function runDecompose() {
   hideMessage();
   setBusy(true, 'Decomposing…');
   const t0 = performance.now();
+  performance.mark('toricut:decompose');
   let shown = 0;
+  let level = -1; // refinement level: one "prepare" per level
   const result = await track(state.tc.decompose(input.coreBytes, input.coreName, currentOptions(), (stage, fraction) => {
     if (job !== state.job) return;
+    if (stage === 'prepare' && fraction === 0) {
+      level++;
+      if (level > 0) shown = 0;
+    }
     const { text, overall } = stageText(stage, fraction, genus);
     shown = Math.max(shown, overall);
-    setProgress(text, shown);
+    const refined = level > 0 ? `Mesh too coarse to cut: refined 1→4 (level ${level}), starting again. ` : '';
+    setProgress(`${refined}${text} · ${Math.round(shown * 100)} %`, shown);
     $('stage-name').dataset.stage = stage;
+    $('stage-name').dataset.level = String(Math.max(0, level));
   }));
   if (job !== state.job) return;
   setBusy(false);
@@ -377,14 +448,14 @@ async function runDecompose() {
     return;
   }
   showResult(result, performance.now() - t0);
+  performance.mark('toricut:result');
 }
 
 function clearResult() {
   state.result = null;
   state.labels = null;
   $('result-panel').hidden = true;
-  $('export-glb').disabled = true;
-  $('export-json').disabled = true;
+  for (const id of ['export-glb', 'export-stl', 'export-obj', 'export-json']) $(id).disabled = true;
   for (const kind of ['cuts', 'tunnels', 'handles']) state.viewer.setLoops(kind, []);
 }
 
@@ -454,7 +525,7 @@ function showResult(result, elapsedMs) {
 
   renderLegend(parts, resultParts);
   $('result-panel').hidden = false;
-  $('export-glb').disabled = !state.labels;
+  for (const id of ['export-glb', 'export-stl', 'export-obj']) $(id).disabled = !state.labels;
   $('export-json').disabled = false;
 }
 
@@ -464,17 +535,19 @@ function formatSeconds(ms) {
   return ms >= 1000 ? (ms / 1000).toFixed(2) + ' s' : Math.round(ms) + ' ms';
 }
 
+// Tori are numbered by their label, from 0, as in the labels, the GLB's node names
+// and the per-torus files.
+const partName = (label) => (label >= 0 ? `Torus ${label}` : 'No torus (genus-0 pieces)');
+
 function renderLegend(parts, resultParts) {
   const info = new Map(resultParts.map((p) => [p.label, p]));
   const list = $('legend');
   list.replaceChildren();
-  let n = 0;
   for (const part of parts) {
     const meta = info.get(part.label) || {};
-    const name = part.label >= 0 ? `Torus ${++n}` : 'No torus (genus-0 pieces)';
-    const area = typeof meta.area === 'number' ? `, area ${meta.area.toPrecision(3)}` : '';
+    const area = typeof meta.area === 'number' ? `, area ${formatNumber(meta.area, 3)}` : '';
     const faces = meta.faces !== undefined ? meta.faces : part.faces;
-    const hide = el('button', { type: 'button', class: 'button tiny', 'aria-pressed': 'false' }, 'Hide');
+    const hide = el('button', { type: 'button', class: 'button tiny hide', 'aria-pressed': 'false' }, 'Hide');
     hide.addEventListener('click', () => {
       const hidden = hide.getAttribute('aria-pressed') !== 'true';
       hide.setAttribute('aria-pressed', String(hidden));
@@ -482,24 +555,43 @@ function renderLegend(parts, resultParts) {
       row.classList.toggle('hidden', hidden);
       state.viewer.setPartVisible(part.label, !hidden);
     });
-    const isolate = el('button', { type: 'button', class: 'button tiny' }, 'Isolate');
-    isolate.addEventListener('click', () => {
-      state.viewer.isolate(part.label);
-      for (const r of list.children) {
-        const on = Number(r.dataset.label) === part.label;
-        r.classList.toggle('hidden', !on);
-        const b = r.querySelector('button');
-        b.setAttribute('aria-pressed', String(!on));
-        b.textContent = on ? 'Hide' : 'Show';
-      }
-    });
+    const isolate = el('button', { type: 'button', class: 'button tiny isolate' }, 'Isolate');
+    isolate.addEventListener('click', () => isolatePart(part.label));
+    const name = el('button', { type: 'button', class: 'name', title: 'Select' }, partName(part.label));
+    name.addEventListener('click', () => state.viewer.select(state.viewer.selected === part.label ? null : part.label));
     const row = el('li', { class: 'torus', dataset: { label: String(part.label), colour: part.colour } },
       el('span', { class: 'swatch' }),
-      el('span', { class: 'name' }, name),
+      name,
       el('span', { class: 'meta' }, `${fmt(faces)} faces${area}`),
       hide, isolate);
+    row.addEventListener('mouseenter', () => state.viewer.highlight(part.label));
+    row.addEventListener('mouseleave', () => state.viewer.highlight(null));
     row.querySelector('.swatch').style.background = part.colour;
     list.append(row);
+  }
+}
+
+function isolatePart(label) {
+  state.viewer.isolate(label);
+  for (const r of $('legend').children) {
+    const on = Number(r.dataset.label) === label;
+    r.classList.toggle('hidden', !on);
+    const b = r.querySelector('button[aria-pressed]');
+    b.setAttribute('aria-pressed', String(!on));
+    b.textContent = on ? 'Hide' : 'Show';
+  }
+}
+
+/** Legend rows follow the view: the hovered torus and the selected one. */
+function markLegend(className, label) {
+  for (const r of $('legend').children) {
+    const on = label !== null && Number(r.dataset.label) === label;
+    r.classList.toggle(className, on);
+    if (className === 'selected') {
+      if (on) r.setAttribute('aria-current', 'true');
+      else r.removeAttribute('aria-current');
+      if (on) r.scrollIntoView({ block: 'nearest' });
+    }
   }
 }
 
@@ -507,7 +599,7 @@ function showAllParts() {
   state.viewer.showAll();
   for (const r of $('legend').children) {
     r.classList.remove('hidden');
-    const b = r.querySelector('button');
+    const b = r.querySelector('button[aria-pressed]');
     b.setAttribute('aria-pressed', 'false');
     b.textContent = 'Hide';
   }
@@ -527,8 +619,25 @@ function baseName() {
 
 async function onExportGlb() {
   if (!state.labels) return;
-  const glb = await exportGlb(state.viewer.mesh, state.labels, state.parts);
+  const r = state.result;
+  const loops = {
+    cuts: { polylines: polylines(r.cuts), closed: Array.isArray(r.cutsClosed) ? r.cutsClosed : true, colour: loopStyles.cuts.colour },
+    tunnels: { polylines: polylines(r.tunnels), closed: true, colour: loopStyles.tunnels.colour },
+    handles: { polylines: polylines(r.handles), closed: true, colour: loopStyles.handles.colour },
+  };
+  const glb = await exportGlb(state.viewer.mesh, state.labels, state.parts, loops);
   download(glb, `${baseName()}-tori.glb`, 'model/gltf-binary');
+}
+
+function onExportParts(format) {
+  if (!state.labels) return;
+  const watertight = $('watertight').checked;
+  const { blob, uncapped } = exportPartsZip(state.viewer.mesh, state.labels, format, baseName(), { watertight });
+  download(blob, `${baseName()}-tori-${format}${watertight ? '-closed' : ''}.zip`, 'application/zip');
+  if (uncapped.length) {
+    showMessage('warning', `${uncapped.length} ${uncapped.length === 1 ? 'torus was' : 'tori were'} exported open.`,
+      `Two cut openings touch on torus ${uncapped.join(', ')}, so it cannot be capped; decompose with “disjoint cuts” to close every torus.`);
+  }
 }
 
 async function onExportJson() {
@@ -569,10 +678,12 @@ function wireControls() {
   });
   $('run').addEventListener('click', () => runDecompose());
   let rerun = 0;
-  for (const id of ['alpha', 'beta', 'disjoint']) {
+  for (const id of weightFields) $(id).addEventListener('input', updateRunButton);
+  for (const id of [...weightFields, 'disjoint']) {
     $(id).addEventListener('change', () => {
       clearTimeout(rerun);
-      if (!state.info || !state.info.ok || $('run').disabled) return;
+      updateRunButton();
+      if ($('run').disabled) return;
       rerun = setTimeout(runDecompose, 250);
     });
   }
@@ -580,6 +691,9 @@ function wireControls() {
   $('wireframe').addEventListener('change', (e) => state.viewer.setWireframe(e.target.checked));
   $('explode').addEventListener('input', (e) => state.viewer.setExplode(Number(e.target.value)));
   $('fit').addEventListener('click', () => state.viewer.fit());
+  $('z-up').addEventListener('change', (e) => state.viewer.setZUp(e.target.checked));
+  $('show-grid').addEventListener('change', (e) => state.viewer.setGrid(e.target.checked));
+  for (const b of document.querySelectorAll('[data-view]')) b.addEventListener('click', () => state.viewer.setView(b.dataset.view));
   // Keys: Escape cancels a running job, F fits the view (not while typing in a field).
   window.addEventListener('keydown', (e) => {
     if (e.target instanceof HTMLInputElement && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
@@ -589,6 +703,8 @@ function wireControls() {
   $('show-all').addEventListener('click', showAllParts);
   $('export-glb').addEventListener('click', onExportGlb);
   $('export-json').addEventListener('click', onExportJson);
+  $('export-stl').addEventListener('click', () => onExportParts('stl'));
+  $('export-obj').addEventListener('click', () => onExportParts('obj'));
   $('export-png').addEventListener('click', onExportPng);
   for (const [kind, style] of Object.entries(loopStyles)) {
     const key = document.querySelector('.key.' + kind);
@@ -603,6 +719,8 @@ function wireControls() {
 
 async function main() {
   state.viewer = createViewer($('viewport'));
+  state.viewer.on('hover', (label) => markLegend('hover', label));
+  state.viewer.on('pick', (label) => markLegend('selected', label));
   wireControls();
   wireDropZone();
   state.tc = await createToricut();

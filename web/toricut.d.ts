@@ -10,9 +10,9 @@ export interface ToricutOptions {
   disjoint?: boolean;
   /** Weld vertices closer than this absolute distance; 0 = exact positions (default 0). */
   weldTolerance?: number;
-  /** Algorithm 1 iteration cap (core default when absent). */
+  /** Algorithm 1 iteration cap, 1..10000 (default 6). */
   maxIterations?: number;
-  /** 1->4 subdivisions allowed when the mesh is too coarse to cut, 0..4 (core default 2 when absent). */
+  /** 1->4 subdivisions allowed when the mesh is too coarse to cut, 0..4 (default 4). */
   maxRefinements?: number;
 }
 
@@ -158,6 +158,11 @@ export interface GeneratedMesh {
   triangles: Int32Array;
 }
 
+/** The mesh as the core reads and welds it: `labels` of a decomposition index its triangles. */
+export interface ReadMesh extends GeneratedMesh {
+  format: InputInfo['format'];
+}
+
 export type GeneratorKind = 'torus' | 'plate' | 'grid' | 'chain' | 'trefoil' | 'rings' | 'dumbbell';
 
 export type ProgressCallback = (
@@ -175,6 +180,8 @@ export interface Toricut {
     Promise<DecomposeResult | VerifyFailure | Failure>;
   /** A procedural mesh; params by name (holes, rows, cols, k, resolution, noise, ...). */
   generate(kind: GeneratorKind | string, params?: Record<string, number>): Promise<GeneratedMesh | Failure>;
+  /** The core's reading of a file (welded, triangles in the order `labels` refer to). Only `weldTolerance` applies. */
+  read(bytes: Bytes, fileName: string, options?: Pick<ToricutOptions, 'weldTolerance'>): Promise<ReadMesh | Failure>;
   /** The core's version string. */
   version(): Promise<string | Failure>;
   /** Browser: ends the running call (it resolves {ok:false, code:'cancelled'}) and starts a fresh worker. Node: no-op. */

@@ -1,13 +1,14 @@
-// The three.js view: the mesh (one THREE.Mesh per torus sharing one position
-// buffer), defects and loops as fat lines (LineSegments2), explode, wireframe,
-// hide / isolate, fit-to-view and PNG screenshots. Renders on demand (orbit
-// changes, state changes), never in a busy loop, so an idle page costs nothing.
+// The three.js view: the mesh (one THREE.Mesh per torus), defects and loops as fat
+// lines (LineSegments2), explode, wireframe, hide / isolate, picking (hover, click,
+// double click), Z up, standard views, grid and axes, fit-to-view and PNG screenshots.
+// Renders on demand (orbit changes, state changes), never in a busy loop, so an idle
+// page costs nothing.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
-import { colourParts, partAdjacency, torusPalette, unassignedColour } from './palette.js';
+import { colourParts, partAdjacency, torusColour, unassignedColour } from './palette.js';
 
 export const loopStyles = {
   cuts: { colour: '#ffffff', width: 4, label: 'Cut loops' },
@@ -110,7 +111,13 @@ export function createViewer(container) {
   renderer.domElement.setAttribute('aria-label', 'Mesh view: drag to orbit, scroll to zoom');
 
   const scene = new THREE.Scene();
-  scene.background = new THREE.Color('#23272e');
+  // The view follows the page's theme (style.css, prefers-color-scheme).
+  const darkBackground = '#23272e', lightBackground = '#e4e7eb';
+  const lightTheme = window.matchMedia('(prefers-color-scheme: light)');
+  const applyTheme = () => {
+    scene.background = new THREE.Color(lightTheme.matches ? lightBackground : darkBackground);
+    requestRender();
+  };
   const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
   scene.add(new THREE.HemisphereLight('#ffffff', '#50545c', 1.6));
   const headlight = new THREE.DirectionalLight('#ffffff', 1.6);
@@ -136,7 +143,10 @@ export function createViewer(container) {
     radius: 1,
     centre: new THREE.Vector3(),
     lineMaterials: [],
+    hovered: null,       // label under the pointer (or hovered in the legend)
+    selected: null,      // label picked by a click
   };
+  const listeners = { hover: [], pick: [] };
 
   let frame = 0;
   const render = () => {
@@ -147,12 +157,18 @@ export function createViewer(container) {
     if (!frame) frame = requestAnimationFrame(render);
   };
   controls.addEventListener('change', requestRender);
+  applyTheme();
+  lightTheme.addEventListener('change', applyTheme);
 
+  // Until the user moves the camera, a resize (rotating a phone) fits the view again.
+  let fitted = false;
+  controls.addEventListener('start', () => { fitted = false; });
   const resize = () => {
     const w = Math.max(1, container.clientWidth), h = Math.max(1, container.clientHeight);
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
+    if (fitted && state.mesh) fit();
     for (const m of state.lineMaterials) m.resolution.set(w, h);
     requestRender();
   };
@@ -209,6 +225,8 @@ export function createViewer(container) {
     clear();
     state.mesh = mesh;
     state.labels = null;
+    state.hovered = null;
+    state.selected = null;
     state.cornerNormals = creasedCornerNormals(mesh.positions, mesh.triangles);
     const sphere = new THREE.Sphere();
     sphere.setFromPoints(boundingPoints(mesh.positions));
@@ -217,6 +235,7 @@ export function createViewer(container) {
     state.vertexGrid = null;
     const all = Array.from({ length: mesh.triangles.length / 3 }, (_, t) => t);
     state.parts = [{ label: -1, object: makePartMesh(all, '#c8c8c8'), colour: '#c8c8c8', faces: all.length }];
+    rebuildGrid();
     fit();
   }
 
@@ -248,10 +267,12 @@ export function createViewer(container) {
         for (let i = 0; i < 3; i++) centroid.add(p.fromArray(mesh.positions, 3 * mesh.triangles[3 * t + i]));
       }
       centroid.divideScalar(Math.max(1, 3 * tris.length));
-      const colour = label < 0 ? unassignedColour : torusPalette[colourIndex.get(label) % torusPalette.length];
+      const colour = label < 0 ? unassignedColour : torusColour(colourIndex.get(label));
       return { label, colour, faces: tris.length, object: makePartMesh(tris, colour),
         offsetDir: centroid.clone().sub(state.centre) };
     });
+    state.hovered = null;
+    state.selected = null;
     applyExplode();
     return state.parts.map(({ label, colour, faces }) => ({ label, colour, faces }));
   }
@@ -326,6 +347,72 @@ export function createViewer(container) {
     return state.parts.find((p) => p.label === label);
   }
 
+  // Hover and selection brighten a torus (emissive in its own colour), selection more.
+  function applyHighlight() {
+    for (const part of state.parts) {
+      const k = part.label === state.selected ? 0.45 : part.label === state.hovered ? 0.25 : 0;
+      part.object.material.emissive.set(part.colour).multiplyScalar(k);
+    }
+    requestRender();
+  }
+
+  /** Highlights one torus as hovered (null: none); listeners hear it. */
+  function highlight(label) {
+    const next = label !== null && label !== undefined && partByLabel(label) && state.labels ? label : null;
+    if (next === state.hovered) return;
+    state.hovered = next;
+    applyHighlight();
+    for (const f of listeners.hover) f(next);
+  }
+
+  /** Selects one torus (null: none); listeners hear it. */
+  function select(label) {
+    const next = label !== null && label !== undefined && partByLabel(label) && state.labels ? label : null;
+    state.selected = next;
+    applyHighlight();
+    for (const f of listeners.pick) f(next);
+  }
+
+  // Picking: the torus under the pointer, by a ray through the visible parts.
+  const raycaster = new THREE.Raycaster();
+  const ndc = new THREE.Vector2();
+  function labelAt(clientX, clientY) {
+    if (!state.labels) return null;
+    const rect = renderer.domElement.getBoundingClientRect();
+    ndc.set(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    raycaster.setFromCamera(ndc, camera);
+    const objects = state.parts.filter((p) => p.object.visible).map((p) => p.object);
+    const hit = raycaster.intersectObjects(objects, false)[0];
+    if (!hit) return null;
+    const part = state.parts.find((p) => p.object === hit.object);
+    return part ? part.label : null;
+  }
+
+  let hoverFrame = 0;
+  let lastPointer = null;
+  let down = null;
+  const canvas = renderer.domElement;
+  canvas.addEventListener('pointermove', (e) => {
+    lastPointer = [e.clientX, e.clientY];
+    if (e.buttons || hoverFrame) return; // no picking while orbiting; one ray per frame
+    hoverFrame = requestAnimationFrame(() => {
+      hoverFrame = 0;
+      if (lastPointer) highlight(labelAt(lastPointer[0], lastPointer[1]));
+    });
+  });
+  canvas.addEventListener('pointerleave', () => { lastPointer = null; highlight(null); });
+  canvas.addEventListener('pointerdown', (e) => { down = [e.clientX, e.clientY]; });
+  canvas.addEventListener('pointerup', (e) => {
+    // A click, not the end of an orbit: the pointer barely moved.
+    if (!down || e.button !== 0 || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 4) return;
+    down = null;
+    select(labelAt(e.clientX, e.clientY));
+  });
+  canvas.addEventListener('dblclick', (e) => {
+    const label = labelAt(e.clientX, e.clientY);
+    if (label !== null) { isolate(label); select(label); }
+  });
+
   function applyExplode() {
     const k = state.explode;
     for (const part of state.parts) {
@@ -374,19 +461,84 @@ export function createViewer(container) {
     applyExplode();
   }
 
+  // Z up (CAD and 3D-printing files): the model turns -90° about x, so its +z points up
+  // on screen; the views, the grid and the camera stay in the world's y-up frame.
+  const views = {
+    default: { dir: [0.3, 0.35, 1], up: [0, 1, 0] }, // mostly along +z: plates and tori face-on, y-up models upright
+    front: { dir: [0, 0, 1], up: [0, 1, 0] }, back: { dir: [0, 0, -1], up: [0, 1, 0] },
+    right: { dir: [1, 0, 0], up: [0, 1, 0] }, left: { dir: [-1, 0, 0], up: [0, 1, 0] },
+    top: { dir: [0, 1, 0], up: [0, 0, -1] }, bottom: { dir: [0, -1, 0], up: [0, 0, 1] },
+  };
+  let currentView = 'default';
+  const grid = new THREE.Group();
+  grid.visible = false;
+  scene.add(grid);
+
+  /** The model's bounding box in world coordinates (after the Z-up turn). */
+  function worldBounds() {
+    const box = new THREE.Box3();
+    if (!state.mesh) return box;
+    const [min, max] = boundingPoints(state.mesh.positions);
+    root.updateMatrixWorld(true);
+    for (let i = 0; i < 8; i++) {
+      box.expandByPoint(new THREE.Vector3(i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z).applyMatrix4(root.matrixWorld));
+    }
+    return box;
+  }
+
+  function rebuildGrid() {
+    for (const child of [...grid.children]) { grid.remove(child); child.geometry.dispose(); child.material.dispose(); }
+    if (!state.mesh) return;
+    const box = worldBounds();
+    const size = 2.4 * state.radius;
+    const floor = new THREE.GridHelper(size, 12, '#8a939e', '#59616b');
+    floor.position.set((box.min.x + box.max.x) / 2, box.min.y, (box.min.z + box.max.z) / 2);
+    const axes = new THREE.AxesHelper(state.radius * 0.6); // x red, y green, z blue (world frame)
+    axes.position.copy(floor.position);
+    grid.add(floor, axes);
+    requestRender();
+  }
+
+  function setZUp(on) {
+    state.zUp = !!on;
+    root.rotation.x = state.zUp ? -Math.PI / 2 : 0;
+    root.updateMatrixWorld(true);
+    rebuildGrid();
+    fit();
+  }
+
+  function setGrid(on) {
+    grid.visible = !!on;
+    requestRender();
+  }
+
+  /** One of the standard views (default, front, back, left, right, top, bottom), fitted. */
+  function setView(name) {
+    if (!views[name]) throw new Error('unknown view ' + name);
+    currentView = name;
+    fit();
+  }
+
   function fit() {
     const r = state.radius;
-    // r is half the bounding-box diagonal, so the mesh fills the view without touching it.
-    const distance = (r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2))) * 0.9;
-    // Mostly along +z with y up: the generators' plates and tori (in the xy plane)
-    // are seen face-on with their holes visible; y-up models (glTF, most scans) upright.
-    const dir = new THREE.Vector3(0.3, 0.35, 1).normalize();
+    // r is half the bounding-box diagonal: a sphere of radius r seen under the smaller
+    // of the vertical and horizontal half-angles fills the view without being cropped,
+    // in a wide window as in a phone's tall one.
+    const halfV = THREE.MathUtils.degToRad(camera.fov / 2);
+    const halfH = Math.atan(Math.tan(halfV) * camera.aspect);
+    const distance = r / Math.sin(Math.min(halfV, halfH));
+    fitted = true;
+    const view = views[currentView];
+    const dir = new THREE.Vector3(...view.dir).normalize();
+    root.updateMatrixWorld(true);
+    const centre = state.centre.clone().applyMatrix4(root.matrixWorld);
     camera.near = distance / 100;
     camera.far = distance * 10;
-    camera.position.copy(state.centre).addScaledVector(dir, distance);
-    camera.up.set(0, 1, 0);
+    camera.position.copy(centre).addScaledVector(dir, distance);
+    camera.up.set(...view.up);
+    camera.lookAt(centre);
     camera.updateProjectionMatrix();
-    controls.target.copy(state.centre);
+    controls.target.copy(centre);
     controls.update();
     requestRender();
   }
@@ -399,8 +551,19 @@ export function createViewer(container) {
 
   resize();
   return {
+    /** Shows nothing (after a failed load). */
+    clearMesh() { clear(); state.mesh = null; state.labels = null; state.hovered = null; state.selected = null; rebuildGrid(); requestRender(); },
     setMesh, setLabels, setLoops, setExplode, setWireframe, setPartVisible, isolate, showAll, setLoopVisible,
-    fit, screenshot, render: requestRender, renderNow: render,
+    fit, screenshot, render: requestRender, renderNow: render, highlight, select, labelAt,
+    setZUp, setGrid, setView, worldBounds,
+    get zUp() { return !!state.zUp; },
+    get gridVisible() { return grid.visible; },
+    get view() { return currentView; },
+    get camera() { return camera; },
+    /** Listeners: 'hover' and 'pick', each called with a label or null. */
+    on(event, f) { listeners[event].push(f); },
+    get hovered() { return state.hovered; },
+    get selected() { return state.selected; },
     loopCount: (kind) => (state.loopObjects[kind] || []).length,
     segmentCount: (kind) => (state.loopObjects[kind] || []).reduce((n, { object }) => n + object.userData.segments, 0),
     visibleLoopCount: (kind) => (state.loopObjects[kind] || []).filter(({ object }) => object.visible).length,

@@ -5,10 +5,11 @@
 //   in:  {type:'init', wasmUrl}                                    once, first
 //        {type:'info'|'decompose', id, bytes: Uint8Array, name, options: JSON text}
 //        {type:'generate', id, kind, params: JSON text}
+//        {type:'read', id, bytes: Uint8Array, name, options: JSON text}
 //        {type:'version', id}
 //   out: {type:'progress', id, stage, fraction}   at most every 40 ms, and on every stage change
 //        {type:'result', id, reply: JSON text}    info / decompose (parsed by toricut.js)
-//        {type:'result', id, value}               generate / version (typed arrays transferred)
+//        {type:'result', id, value}               generate / read / version (typed arrays transferred)
 //        {type:'error', id, code, message}        the call failed outside the core's own checks
 //        {type:'fatal', message}                  the core aborted (e.g. out of memory): the owner
 //                                                 terminates this worker and starts a fresh one
@@ -62,6 +63,11 @@ function run(core, msg) {
       postMessage({ type: 'result', id: msg.id, value }, typedTransfers(value));
       break;
     }
+    case 'read': {
+      const value = core.read(msg.bytes, msg.name, msg.options);
+      postMessage({ type: 'result', id: msg.id, value }, typedTransfers(value));
+      break;
+    }
     case 'version':
       postMessage({ type: 'result', id: msg.id, value: core.version() });
       break;
@@ -88,10 +94,32 @@ async function handle(msg) {
   }
 }
 
+// The browser compiles WebAssembly quickly first and optimises a function once it
+// has run a while, so the first real mesh would run the slow code (docs/benchmark.md
+// "Page overhead"). A small double torus read, diagnosed and decomposed right after
+// loading runs the hot paths once, while the user is still choosing a file.
+function warmUp(core) {
+  const mesh = core.generate('chain', JSON.stringify({ k: 2, resolution: 24 }));
+  if (!mesh || !mesh.ok) return;
+  const lines = [`OFF\n${mesh.positions.length / 3} ${mesh.triangles.length / 3} 0`];
+  for (let i = 0; i < mesh.positions.length; i += 3) lines.push(`${mesh.positions[i]} ${mesh.positions[i + 1]} ${mesh.positions[i + 2]}`);
+  for (let i = 0; i < mesh.triangles.length; i += 3) lines.push(`3 ${mesh.triangles[i]} ${mesh.triangles[i + 1]} ${mesh.triangles[i + 2]}`);
+  const bytes = new TextEncoder().encode(lines.join('\n'));
+  core.info(bytes, 'warm-up.off', '{}');
+  core.decompose(bytes, 'warm-up.off', '{}', () => {});
+}
+
 self.onmessage = (event) => {
   const msg = event.data || {};
   if (msg.type === 'init') {
-    corePromise = loadCore(msg.wasmUrl);
+    corePromise = loadCore(msg.wasmUrl).then((core) => {
+      try {
+        warmUp(core);
+      } catch {
+        // An abort here would abort the first request too, which then reports it.
+      }
+      return core;
+    });
     corePromise.catch(() => {}); // reported per request
     while (queue.length) handle(queue.shift());
     return;
