@@ -28,6 +28,8 @@
 namespace toricut::io {
 namespace {
 
+constexpr const char* kGltf1Refused = "glTF 1.0 is not supported; convert to 2.0 (for example with the Khronos glTF-Pipeline or Blender)";
+
 constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr uint32_t kChunkJson = 0x4E4F534A;
 constexpr uint32_t kChunkBin = 0x004E4942;
@@ -44,6 +46,7 @@ Status checkGlb(const uint8_t* data, size_t size, size_t& length, size_t& jsonOf
   if (size < 12) return fail(Code::Truncated, "GLB needs a 12-byte header but the file has " + std::to_string(size) + " bytes");
   if (readU32(data) != kGlbMagic) return fail(Code::BadHeader, "GLB does not start with 'glTF'");
   const uint32_t version = readU32(data + 4);
+  if (version == 1) return fail(Code::BadHeader, std::string(kGltf1Refused) + " (GLB container version 1)");
   if (version != 2) return fail(Code::BadHeader, "GLB version " + std::to_string(version) + " (only glTF 2 is supported)");
   length = readU32(data + 8);
   if (length > size)
@@ -92,11 +95,35 @@ Status checkJsonDepth(const char* json, size_t length) {
   return Status::success();
 }
 
-// Without allowExternalFiles every buffer must be embedded (data: URI or the GLB
-// BIN chunk): name the first one that is not, before tinygltf tries to open it.
-Status checkNoExternalBuffers(const char* json, size_t length) {
+// glTF 1.0 (asset.version "1.x", or the 1.0 structure: top-level dictionaries
+// keyed by id instead of arrays, "scene" naming an id) is refused by name
+// before tinygltf reads it as a 2.0 file with nothing in it (docs/robustness.md:
+// assimp-testmodels' glTF/ directory). Without allowExternalFiles every buffer
+// must be embedded (data: URI or the GLB BIN chunk): name the first one that is
+// not, before tinygltf tries to open it.
+Status checkJsonDocument(const char* json, size_t length, bool allowExternalFiles) {
   const nlohmann::json doc = nlohmann::json::parse(json, json + length, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) return fail(Code::ParseError, "glTF JSON is malformed");
+  if (!doc.is_object()) return fail(Code::ParseError, "glTF JSON is not an object");
+  auto asset = doc.find("asset");
+  if (asset != doc.end() && asset->is_object()) {
+    auto version = asset->find("version");
+    if (version != asset->end()) {
+      const bool one = (version->is_string() && version->get<std::string>().rfind("1", 0) == 0 &&
+                        (version->get<std::string>().size() == 1 || version->get<std::string>()[1] == '.')) ||
+                       (version->is_number() && version->get<double>() >= 1 && version->get<double>() < 2);
+      if (one) return fail(Code::BadHeader, std::string(kGltf1Refused) + " (asset.version is " + version->dump() + ")");
+    }
+  }
+  for (const char* key : {"accessors", "bufferViews", "buffers", "meshes", "nodes", "scenes"}) {
+    auto it = doc.find(key);
+    if (it != doc.end() && it->is_object())
+      return fail(Code::BadHeader, std::string(kGltf1Refused) + " (\"" + key +
+                                       "\" is a dictionary, as in glTF 1.0, not an array)");
+  }
+  if (auto scene = doc.find("scene"); scene != doc.end() && scene->is_string())
+    return fail(Code::BadHeader, std::string(kGltf1Refused) + " (\"scene\" names an id, as in glTF 1.0)");
+  if (allowExternalFiles) return Status::success();
   auto buffers = doc.find("buffers");
   if (buffers == doc.end() || !buffers->is_array()) return Status::success();
   for (size_t i = 0; i < buffers->size(); ++i) {
@@ -437,8 +464,9 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   if (binary)
     if (Status s = checkGlb(data, size, length, jsonOffset, jsonLength); !s.ok()) return s;
   if (Status s = checkJsonDepth(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength); !s.ok()) return s;
-  if (!options.allowExternalFiles)
-    if (Status s = checkNoExternalBuffers(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength); !s.ok()) return s;
+  if (Status s = checkJsonDocument(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength, options.allowExternalFiles);
+      !s.ok())
+    return s;
 
   tinygltf::Model model;
   std::string err, warn;

@@ -130,11 +130,17 @@ struct Header {
   int64_t dataLine = 0;  // line number of the last header line
 };
 
-Status parseHeader(const uint8_t* data, size_t size, Header& header) {
+// Header lines whose first word is not a PLY keyword (old Blender exporters
+// wrote an unmarked "Created by Blender3D ..." line, see
+// assimp-testmodels' PLY/Wuson.ply and docs/robustness.md) carry no element or
+// property, so they are skipped with a warning naming the line, as other PLY
+// readers do; a malformed line that starts with a keyword is still an error.
+Status parseHeader(const uint8_t* data, size_t size, Header& header, std::vector<std::string>& warnings) {
   LineScanner lines(reinterpret_cast<const char*>(data), size);
   std::string_view line, token;
   if (!lines.next(line) || trim(line) != "ply") return fail(Code::BadHeader, "PLY file does not start with 'ply'");
   bool haveFormat = false;
+  int64_t skipped = 0;  // header lines with an unknown first word
   for (;;) {
     if (!lines.next(line))
       return fail(Code::BadHeader, "PLY header has no end_header line (file ends at byte " + std::to_string(size) + ")");
@@ -178,9 +184,20 @@ Status parseHeader(const uint8_t* data, size_t size, Header& header) {
       property.name = std::string(name);
       header.elements.back().properties.push_back(property);
     } else {
-      return fail(Code::BadHeader, "unknown PLY header keyword '" + std::string(token) + "'" + where);
+      // Shown as printable ASCII (the message goes into JSON), at most 60 bytes;
+      // after five such lines only the count is added, so junk cannot flood the report.
+      ++skipped;
+      if (skipped <= 5) {
+        std::string shown(trim(line).substr(0, 60));
+        for (char& c : shown)
+          if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+        warnings.push_back("skipped PLY header line " + std::to_string(lines.lineNumber()) +
+                           " (unknown keyword): \"" + shown + "\"");
+      }
     }
   }
+  if (skipped > 5)
+    warnings.push_back("skipped " + std::to_string(skipped - 5) + " more PLY header lines with unknown keywords");
   if (!haveFormat) return fail(Code::BadHeader, "PLY header has no format line");
   header.dataOffset = lines.offset();
   header.dataLine = lines.lineNumber();
@@ -223,7 +240,7 @@ struct ElementReader {
 
 Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info) {
   Header header;
-  if (Status s = parseHeader(data, size, header); !s.ok()) return s;
+  if (Status s = parseHeader(data, size, header, info.warnings); !s.ok()) return s;
 
   // Locate what we need and check the counts before allocating anything.
   int vertexElement = -1, faceElement = -1;
