@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/api.h"
+#include "topology/report.h"
 
 namespace toricut {
 
@@ -51,7 +52,7 @@ json points(const Mesh& m, const std::vector<std::vector<int32_t>>& loops) {
 }  // namespace
 
 std::string resultToJson(const Status& status, const DecomposeResult& r, const ReadInfo& info,
-                         const DecomposeRequest& request) {
+                         const DecomposeRequest& request, const PreparedMesh* prepared) {
   json j;
   j["ok"] = status.ok();
   if (!status.ok()) {
@@ -75,7 +76,19 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                      {"neither", c.neither}, {"iterations", c.iterations}, {"goodCycles", c.goodCycles},
                      {"terminalsFromBasis", c.terminalsFromBasis}, {"terminalsExtracted", c.terminalsExtracted},
                      {"maxFlows", c.maxFlows}, {"growthRounds", c.growthRounds}, {"retries", c.retries}, {"seedCuts", c.seedCuts}, {"seedFills", c.seedFills}, {"seedSystem", c.seedSystem}, {"jointHandles", c.jointHandles}});
+  // decompose() numbers components as prepare() does on the input (by smallest
+  // input triangle; refinement keeps that order), so entry i is component i.
+  if (prepared && prepared->components.size() == comps.size())
+    for (size_t i = 0; i < comps.size(); ++i)
+      comps[i]["repaired"] = json::parse(repairsToJsonText(prepared->components[i].repaired));
   j["components"] = std::move(comps);
+  if (prepared)
+    j["repaired"] = {{"degenerateFaces", prepared->droppedDegenerate},
+                     {"duplicateFaces", prepared->droppedDuplicate},
+                     {"twoSidedFaces", prepared->droppedTwoSided},
+                     {"detachedDroppedFaces", prepared->droppedDetached},
+                     {"splitVertices", prepared->splitVertices},
+                     {"flippedFaces", prepared->flippedFaces}};
   j["cuts"] = points(r.mesh, r.cuts);
   j["cutVertices"] = r.cuts;
   j["cutsClosed"] = r.cutClosed;
@@ -105,7 +118,10 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   j["refined"] = r.refinementLevels > 0;
   j["refinementLevels"] = r.refinementLevels;
   if (r.refinementLevels > 0) j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}};
-  j["warnings"] = r.warnings;
+  std::vector<std::string> warnings = info.warnings;
+  if (prepared) warnings.insert(warnings.end(), prepared->warnings.begin(), prepared->warnings.end());
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  j["warnings"] = std::move(warnings);
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -124,10 +140,14 @@ std::string decomposeJson(const uint8_t* data, size_t size, const std::string& f
     st = readMesh(data, size, fileName, ro, mesh, info);
     if (!st.ok()) return errorJson(st);
     if (progress) progress("read", 1);
+    // The decision `info` gives (topology/prepare.h), before any work.
+    PreparedMesh prepared;
+    st = prepareForDecomposition(mesh, prepared);
+    if (!st.ok()) return errorJson(st);
     DecomposeResult result;
     st = decompose(mesh, request.options, result, progress);
     if (!st.ok() && st.code != Code::VerifyFailed) return errorJson(st);
-    return resultToJson(st, result, info, request);
+    return resultToJson(st, result, info, request, &prepared);
   } catch (const std::bad_alloc&) {
     return errorJson(fail(Code::OutOfMemory, "out of memory"));
   } catch (const std::exception& e) {

@@ -7,6 +7,7 @@
 #include "decompose/decompose.h"
 #include "io/read.h"
 #include "mesh/status.h"
+#include "topology/prepare.h"
 
 namespace toricut {
 
@@ -20,8 +21,11 @@ Status parseDecomposeOptions(const std::string& json, DecomposeRequest& out);
 
 // {"ok":true, ...}. `status` is the decompose() status: for VerifyFailed the
 // document is {"ok":false, "code", "message", "certificate", ...} with the result.
+// `prepared`: prepareForDecomposition() of the welded input (topology/prepare.h),
+// run before decompose(); it gives "repaired" (the whole input and per
+// component) and the repair warnings, after the reader's and before decompose()'s.
 std::string resultToJson(const Status& status, const DecomposeResult& result, const ReadInfo& info,
-                         const DecomposeRequest& request);
+                         const DecomposeRequest& request, const PreparedMesh* prepared = nullptr);
 
 std::string errorJson(const Status& status);
 

@@ -87,11 +87,15 @@ int runDecompose(int argc, char** argv) {
     std::fprintf(stderr, "toricut: %s: %s\n", file.c_str(), st.message.c_str());
     return 1;
   }
+  // The decision `info` gives (topology/prepare.h), before any work.
+  PreparedMesh prepared;
+  st = prepareForDecomposition(mesh, prepared);
   DecomposeResult r;
-  st = decompose(mesh, req.options, r);
+  if (st.ok()) st = decompose(mesh, req.options, r);
   for (const std::string& line : r.trace) std::fprintf(stderr, "%s\n", line.c_str());
   if (!jsonOut.empty()) {
-    const std::string doc = st.ok() || st.code == Code::VerifyFailed ? resultToJson(st, r, info, req) : errorJson(st);
+    const std::string doc =
+        st.ok() || st.code == Code::VerifyFailed ? resultToJson(st, r, info, req, &prepared) : errorJson(st);
     if (jsonOut == "-") {
       std::fwrite(doc.data(), 1, doc.size(), stdout);
       std::fputc('\n', stdout);
@@ -100,6 +104,11 @@ int runDecompose(int argc, char** argv) {
       std::fprintf(stderr, "toricut: cannot write %s\n", jsonOut.c_str());
       return 1;
     }
+  }
+  if (!quiet) {
+    // What the reader skipped and preparation repaired reaches the user here too (as in `info`).
+    for (const auto* list : {&info.warnings, &prepared.warnings, &r.warnings})
+      for (const std::string& w : *list) std::fprintf(stderr, "warning: %s\n", w.c_str());
   }
   if (!st.ok()) {
     std::fprintf(stderr, "toricut: %s: %s (%s)\n", file.c_str(), st.message.c_str(), codeName(st.code));

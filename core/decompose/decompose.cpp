@@ -93,14 +93,12 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
   const auto tStart = Clock::now();
   report("prepare", 0);
   PreparedMesh prep;
-  Status st = prepare(mesh, prep);
+  // The same preparation and decision as `info` (topology/prepare.h).
+  Status st = prepareForDecomposition(mesh, prep);
   if (!st.ok()) return st;
   r.labels.assign(mesh.numTriangles(), -2);
   r.genus = 0;
   for (const ComponentInfo& c : prep.components) r.genus += std::max(0, c.genus);
-  if (r.genus == 0)
-    return fail(Code::GenusZero, "the mesh has genus 0 (" + std::to_string(prep.components.size()) +
-                                     " component(s), each a sphere or disk): there are no tori to cut it into");
   r.timings.pre += msSince(tStart);
 
   auto toWelded = [&](const Surface& s, const Cycle& c) {

@@ -58,6 +58,17 @@ Mesh subdivide(const Mesh& mesh) {
   std::vector<int32_t> midpoint(3 * nt, -1);
   int32_t next = static_cast<int32_t>(mesh.numVertices());
   for (size_t i = 0; i < keys.size();) {
+    if (keys[i].lo == keys[i].hi) {
+      // A face that repeats a vertex has a zero-length edge a-a: its "midpoint"
+      // is a itself, so all four children repeat a vertex too and prepare()
+      // drops them as it dropped their parent. (A new vertex there would turn
+      // each such face into a pair of opposite faces: a two-sided sheet that
+      // the input did not have.)
+      size_t j = i;
+      while (j < keys.size() && keys[j].lo == keys[i].lo && keys[j].hi == keys[i].hi) midpoint[keys[j++].slot] = keys[i].lo;
+      i = j;
+      continue;
+    }
     const Vec3 a = mesh.position(keys[i].lo), b = mesh.position(keys[i].hi);
     Vec3 p = 0.5 * (a + b);
     // Slide a colliding midpoint to 1/2 + k/4096 of its edge (k = 1, -1, 2, -2, ...).

@@ -10,6 +10,7 @@ FaceFilter filterFaces(const Mesh& mesh) {
   const int32_t nt = static_cast<int32_t>(mesh.numTriangles());
   const int64_t nv = static_cast<int64_t>(mesh.numVertices());
   out.keep.assign(nt, 1);
+  out.drop.assign(nt, FaceDrop::Kept);
 
   struct Key {
     std::array<int32_t, 3> sorted;
@@ -22,11 +23,13 @@ FaceFilter filterFaces(const Mesh& mesh) {
     const int32_t a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
     if (a < 0 || b < 0 || c < 0 || a >= nv || b >= nv || c >= nv) {
       out.keep[t] = 0;
+      out.drop[t] = FaceDrop::Invalid;
       if (out.invalid++ == 0) out.firstInvalid = t;
       continue;
     }
     if (a == b || b == c || a == c) {
       out.keep[t] = 0;
+      out.drop[t] = FaceDrop::Degenerate;
       ++out.degenerate;
       continue;
     }
@@ -49,6 +52,7 @@ FaceFilter filterFaces(const Mesh& mesh) {
       const int cls = keys[k].even ? 1 : 0;
       if (firstOfClass[cls] >= 0) {
         out.keep[keys[k].t] = 0;
+        out.drop[keys[k].t] = FaceDrop::Duplicate;
         ++out.duplicate;
         continue;
       }
@@ -58,6 +62,10 @@ FaceFilter filterFaces(const Mesh& mesh) {
     i = j;
   }
   std::sort(out.oppositePairs.begin(), out.oppositePairs.end());
+  for (const auto& [a, b] : out.oppositePairs) {
+    out.keep[a] = out.keep[b] = 0;
+    out.drop[a] = out.drop[b] = FaceDrop::TwoSided;
+  }
   return out;
 }
 

@@ -1,9 +1,11 @@
 // Input preparation, spec §1.2–1.6 (algorithm.md): drop degenerate and
-// duplicate faces, reject non-manifold edges, split bow-tie vertices, orient
+// duplicate faces and two-sided face pairs (docs/robustness.md), reject
+// non-manifold edges, split bow-tie vertices, orient
 // every component consistently (BFS) and then outward (signed volume of the
 // component with its boundary loops coned), count V, E, F, loops and genus.
 #include "topology/prepare.h"
 
+#include <algorithm>
 #include <new>
 #include <string>
 
@@ -21,14 +23,18 @@ std::string edgeName(const EdgeTable& edges, int32_t e) {
   return std::to_string(edges.lo[e]) + "-" + std::to_string(edges.hi[e]);
 }
 
+std::string plural(int64_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string pairName(const FaceFilter& filter) {
+  const auto& p = filter.oppositePairs.front();
+  return "faces " + std::to_string(p.first) + " and " + std::to_string(p.second);
+}
+
+// Two-sided pairs are already dropped (topology/face_filter.h): what remains
+// must have at most two faces per edge.
 Status checkManifoldEdges(const EdgeTable& edges, const FaceFilter& filter) {
-  if (!filter.oppositePairs.empty()) {
-    const auto& p = filter.oppositePairs.front();
-    return fail(Code::NonManifoldEdge, "faces " + std::to_string(p.first) + " and " + std::to_string(p.second) +
-                                           " are the same triangle with opposite orientation (" +
-                                           std::to_string(filter.oppositePairs.size()) +
-                                           " such pairs): a two-sided sheet, not a surface");
-  }
   int32_t count = 0, first = -1;
   for (int32_t e = 0; e < edges.numEdges(); ++e)
     if (edges.degree(e) > 2 && count++ == 0) first = e;
@@ -36,10 +42,13 @@ Status checkManifoldEdges(const EdgeTable& edges, const FaceFilter& filter) {
     std::string faces;
     for (int32_t k = edges.offset[first]; k < edges.offset[first + 1]; ++k)
       faces += (faces.empty() ? "" : ", ") + std::to_string(faceOf(edges.halfedges[k]));
-    return fail(Code::NonManifoldEdge,
-                std::to_string(count) + (count == 1 ? " edge is" : " edges are") +
-                    " shared by more than two faces (first: edge " + edgeName(edges, first) + " with faces " +
-                    faces + ")");
+    std::string message = std::to_string(count) + (count == 1 ? " edge is" : " edges are") +
+                          " shared by more than two faces (first: edge " + edgeName(edges, first) + " with faces " +
+                          faces + ")";
+    if (!filter.oppositePairs.empty())
+      message += ", even after dropping " + plural(int64_t(filter.oppositePairs.size()), "two-sided face pair", "two-sided face pairs") +
+                 " (" + pairName(filter) + " are the same triangle with opposite orientation)";
+    return fail(Code::NonManifoldEdge, message);
   }
   return Status::success();
 }
@@ -111,11 +120,15 @@ Status prepareImpl(const Mesh& welded, PreparedMesh& out) {
                                            edgeName(edges, orientation.conflictEdge[c]));
 
   const int32_t nt = static_cast<int32_t>(welded.numTriangles());
-  const int32_t kept = nt - filter.degenerate - filter.duplicate;
+  const int32_t twoSided = 2 * static_cast<int32_t>(filter.oppositePairs.size());
+  const int32_t kept = nt - filter.degenerate - filter.duplicate - twoSided;
+  if (nt == 0) return fail(Code::EmptyInput, "the mesh has no faces");
   if (kept == 0)
-    return fail(Code::EmptyInput, "no faces left after dropping " + std::to_string(filter.degenerate) +
-                                      " degenerate and " + std::to_string(filter.duplicate) +
-                                      " duplicate faces");
+    return fail(Code::EmptyInput, "no faces left after dropping " + plural(filter.degenerate, "degenerate face", "degenerate faces") +
+                                      ", " + plural(filter.duplicate, "duplicate face", "duplicate faces") + " and " +
+                                      plural(twoSided, "two-sided face", "two-sided faces") +
+                                      (twoSided ? " (" + pairName(filter) + " are the same triangle with opposite orientation)"
+                                                : std::string()));
 
   const VertexFans fans = splitVertexFans(welded, filter.keep, edges);
   const ComponentTopology topo = countComponents(welded, edges, fans, orientation);
@@ -166,11 +179,42 @@ Status prepareImpl(const Mesh& welded, PreparedMesh& out) {
   }
   out.droppedDegenerate = filter.degenerate;
   out.droppedDuplicate = filter.duplicate;
+  out.droppedTwoSided = twoSided;
+  if (!filter.oppositePairs.empty()) out.firstTwoSidedPair = filter.oppositePairs.front();
   out.splitVertices = fans.extraCopies;
+  const std::vector<ComponentRepairs> repairs =
+      countComponentRepairs(welded, filter, fans, orientation, out.droppedDetached);
+  for (size_t c = 0; c < repairs.size() && c < out.components.size(); ++c) out.components[c].repaired = repairs[c];
+
+  if (out.droppedDegenerate > 0)
+    out.warnings.push_back(plural(out.droppedDegenerate, "face repeats a vertex", "faces repeat a vertex") + " (dropped)");
+  if (out.droppedDuplicate > 0)
+    out.warnings.push_back(plural(out.droppedDuplicate, "face is a duplicate", "faces are duplicates") + " (dropped)");
+  if (twoSided > 0)
+    out.warnings.push_back(plural(twoSided / 2, "two-sided face pair", "two-sided face pairs") +
+                           " (the same triangle twice with opposite orientation; first: " + pairName(filter) +
+                           ") dropped; what remains is a manifold");
+  if (out.splitVertices > 0)
+    out.warnings.push_back(plural(int64_t(fans.multiFan.size()), "non-manifold vertex is", "non-manifold vertices are") +
+                           " split into one copy per fan (" + plural(out.splitVertices, "extra vertex", "extra vertices") +
+                           ")");
+  if (out.flippedFaces > 0)
+    out.warnings.push_back(plural(out.flippedFaces, "face was", "faces were") + " re-oriented (consistent and outward)");
   return Status::success();
 }
 
 }  // namespace
+
+Status prepareForDecomposition(const Mesh& welded, PreparedMesh& out) {
+  const Status status = prepare(welded, out);
+  if (!status.ok()) return status;
+  int64_t genus = 0;
+  for (const ComponentInfo& c : out.components) genus += std::max(0, c.genus);
+  if (genus == 0)
+    return fail(Code::GenusZero, out.components.size() == 1 ? "genus 0: nothing to decompose"
+                                                            : "every component has genus 0: nothing to decompose");
+  return Status::success();
+}
 
 Status prepare(const Mesh& welded, PreparedMesh& out) {
   try {

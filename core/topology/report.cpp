@@ -14,6 +14,7 @@
 #include "topology/face_filter.h"
 #include "topology/face_orientation.h"
 #include "topology/prepare.h"
+#include "topology/repairs.h"
 #include "topology/vertex_fans.h"
 
 namespace toricut {
@@ -60,11 +61,6 @@ void fillComponents(const Mesh& mesh, const FaceFilter& filter, const EdgeTable&
     const int32_t c = orientation.component[faceOf(edges.halfedges[edges.offset[e]])];
     if (edges.degree(e) > 2 && firstBadEdge[c] < 0) firstBadEdge[c] = e;
   }
-  std::vector<int32_t> firstOpposite(orientation.numComponents, -1);
-  for (size_t i = 0; i < filter.oppositePairs.size(); ++i) {
-    const int32_t c = orientation.component[filter.oppositePairs[i].first];
-    if (firstOpposite[c] < 0) firstOpposite[c] = int32_t(i);
-  }
   r.genusDefined = true;
   r.genus = 0;
   for (int32_t c = 0; c < orientation.numComponents; ++c) {
@@ -76,14 +72,10 @@ void fillComponents(const Mesh& mesh, const FaceFilter& filter, const EdgeTable&
     out.boundaryEdges = k.boundaryEdges;
     out.boundaryLoops = k.boundaryLoops;
     out.euler = k.euler();
-    out.manifold = firstBadEdge[c] < 0 && firstOpposite[c] < 0;
+    out.manifold = firstBadEdge[c] < 0;
     out.orientable = orientation.conflictFace[c] < 0;
     out.genusDefined = out.manifold && out.orientable;
-    if (firstOpposite[c] >= 0) {
-      const auto& p = filter.oppositePairs[firstOpposite[c]];
-      out.genusUndefinedReason = "not a manifold: faces " + std::to_string(p.first) + " and " +
-                                 std::to_string(p.second) + " are the same triangle with opposite orientation";
-    } else if (firstBadEdge[c] >= 0) {
+    if (firstBadEdge[c] >= 0) {
       const int32_t e = firstBadEdge[c];
       out.genusUndefinedReason = "not a manifold: edge " + std::to_string(edges.lo[e]) + "-" +
                                  std::to_string(edges.hi[e]) + " is shared by " + std::to_string(edges.degree(e)) +
@@ -103,47 +95,47 @@ void fillComponents(const Mesh& mesh, const FaceFilter& filter, const EdgeTable&
   if (!r.genusDefined) r.genus = 0;
 }
 
-void decide(const Mesh& welded, const FaceFilter& filter, Report& r) {
-  if (r.faces == 0) {
-    r.decomposable = false;
-    r.reasonCode = Code::EmptyInput;
-    r.reason = r.inputTriangles == 0 ? "the file holds no faces"
-                                     : "no faces left after dropping " + plural(filter.degenerate + filter.duplicate +
-                                                                                    filter.invalid,
-                                                                                "degenerate face", "degenerate faces");
-    return;
+// The decision and its reason are prepareForDecomposition()'s, the function
+// decompose() runs (topology/prepare.h): `info` and `decompose` accept and
+// refuse the same meshes with the same code and message.
+void decide(const Mesh& welded, Report& r, PreparedMesh& prepared, bool& prepared_ok) {
+  const Status status = prepareForDecomposition(welded, prepared);
+  prepared_ok = status.ok() || status.code == Code::GenusZero;
+  if (prepared_ok) {
+    r.flippedFacesDefined = true;
+    r.flippedFaces = prepared.flippedFaces;
   }
-  PreparedMesh prepared;
-  const Status status = prepare(welded, prepared);
   if (!status.ok()) {
     r.decomposable = false;
     r.reasonCode = status.code;
     r.reason = status.message;
     return;
   }
-  r.flippedFacesDefined = true;
-  r.flippedFaces = prepared.flippedFaces;
   int64_t positive = 0;
   for (const ReportComponent& c : r.components) positive += c.genus > 0 ? 1 : 0;
-  if (r.genus == 0) {
-    r.decomposable = false;
-    r.reasonCode = Code::GenusZero;
-    r.reason = r.components.size() == 1 ? "genus 0: nothing to decompose"
-                                        : "every component has genus 0: nothing to decompose";
-    return;
-  }
   r.decomposable = true;
   r.reasonCode = Code::Ok;
   r.reason = "genus " + std::to_string(r.genus) + ": can be cut into " + plural(r.genus, "part", "parts") +
              " of genus 1";
   if (r.components.size() > 1)
     r.reason += " (" + plural(positive, "component", "components") + " of genus >= 1 out of " +
-                std::to_string(r.components.size()) + ")";
+                std::to_string(r.components.size()) + "; genus-0 components stay whole)";
 }
 
-void addWarnings(Report& r) {
+// When preparation got through (decomposable or genus 0), its own repair lines
+// (the ones `decompose` reports too); otherwise the same kinds from the counts.
+void addWarnings(Report& r, const PreparedMesh* prepared) {
   if (r.unreferencedVertices > 0)
     r.warnings.push_back(plural(r.unreferencedVertices, "vertex is", "vertices are") + " not used by any face (ignored)");
+  if (prepared) {
+    r.warnings.insert(r.warnings.end(), prepared->warnings.begin(), prepared->warnings.end());
+    if (r.zeroAreaFaces > 0)
+      r.warnings.push_back(plural(r.zeroAreaFaces, "face has", "faces have") + " zero area (kept)");
+    return;
+  }
+  if (r.twoSidedFaces > 0)
+    r.warnings.push_back(plural(r.twoSidedFaces, "face is", "faces are") +
+                         " in two-sided pairs (the same triangle twice with opposite orientation; dropped)");
   if (r.degenerateFaces > 0)
     r.warnings.push_back(plural(r.degenerateFaces, "face repeats a vertex", "faces repeat a vertex") + " (dropped)");
   if (r.duplicateFaces > 0)
@@ -169,7 +161,8 @@ static Report diagnoseImpl(const Mesh& welded, const ReadInfo& info) {
   r.degenerateFaces = filter.degenerate;
   r.duplicateFaces = filter.duplicate;
   r.oppositeDuplicateFaces = static_cast<int64_t>(filter.oppositePairs.size());
-  r.faces = r.inputTriangles - filter.invalid - filter.degenerate - filter.duplicate;
+  r.twoSidedFaces = 2 * r.oppositeDuplicateFaces;
+  r.faces = r.inputTriangles - filter.invalid - filter.degenerate - filter.duplicate - r.twoSidedFaces;
 
   const EdgeTable edges = buildEdgeTable(welded, filter.keep);
   r.edges = edges.numEdges();
@@ -188,6 +181,10 @@ static Report diagnoseImpl(const Mesh& welded, const ReadInfo& info) {
   r.boundaryLoops = topo.numLoops;
   fillComponents(welded, filter, edges, orientation, topo, r);
   countZeroArea(welded, filter, edges, r);
+  int32_t detached = 0;
+  const std::vector<ComponentRepairs> repairs = countComponentRepairs(welded, filter, fans, orientation, detached);
+  for (size_t c = 0; c < repairs.size() && c < r.components.size(); ++c) r.components[c].repaired = repairs[c];
+  r.detachedDroppedFaces = detached;
 
   for (int32_t v = 0; v < fans.numVertices(); ++v) {
     const Vec3 p = welded.position(fans.origin[v]);
@@ -197,8 +194,10 @@ static Report diagnoseImpl(const Mesh& welded, const ReadInfo& info) {
     }
     r.hasBoundingBox = true;
   }
-  decide(welded, filter, r);
-  addWarnings(r);
+  PreparedMesh prepared;
+  bool preparedOk = false;
+  decide(welded, r, prepared, preparedOk);
+  addWarnings(r, preparedOk ? &prepared : nullptr);
   return r;
 }
 

@@ -12,6 +12,7 @@
 #include "io/read.h"
 #include "mesh/mesh.h"
 #include "mesh/status.h"
+#include "topology/repairs.h"
 
 namespace toricut {
 
@@ -20,7 +21,7 @@ struct ReportComponent {
   int32_t faces = 0, vertices = 0, edges = 0;
   int32_t boundaryEdges = 0, boundaryLoops = 0;
   int64_t euler = 0;
-  bool manifold = true;        // no edge with more than two faces, no opposite duplicate face pair
+  bool manifold = true;        // no edge with more than two faces (two-sided pairs already dropped)
   // No orientation conflict over its two-face edges. For a non-manifold
   // component without a conflict orientability is undefined (JSON null): an
   // edge with more than two faces has no "other side" to agree with.
@@ -28,10 +29,12 @@ struct ReportComponent {
   bool genusDefined = true;
   int32_t genus = 0;           // valid when genusDefined
   std::string genusUndefinedReason;
+  ComponentRepairs repaired;   // faces dropped next to it, vertices split in it (topology/repairs.h)
 };
 
 struct Report {
-  // After welding, over the faces that remain (no repeated vertex, no duplicate).
+  // After welding, over the faces that remain (no repeated vertex, no duplicate,
+  // no two-sided pair).
   int64_t vertices = 0;              // welded vertices used by those faces
   int64_t edges = 0;
   int64_t faces = 0;
@@ -41,7 +44,9 @@ struct Report {
   int64_t degenerateFaces = 0;       // repeated vertex (dropped)
   int64_t zeroAreaFaces = 0;         // kept, but area <= kZeroAreaFraction * (mean edge length)^2
   int64_t duplicateFaces = 0;        // same vertices and orientation as an earlier face (dropped)
-  int64_t oppositeDuplicateFaces = 0;  // same vertices as an earlier face, opposite orientation
+  int64_t oppositeDuplicateFaces = 0;  // pairs: same vertices as an earlier face, opposite orientation
+  int64_t twoSidedFaces = 0;         // the faces of those pairs (2 per pair, dropped)
+  int64_t detachedDroppedFaces = 0;  // dropped faces sharing no vertex with a kept face
   int64_t boundaryEdges = 0;         // edges with exactly one face
   int64_t boundaryLoops = 0;
   int64_t nonManifoldEdges = 0;      // edges with more than two faces
@@ -75,5 +80,9 @@ Report diagnose(const Mesh& welded, const ReadInfo& info);
 
 // Stable JSON (docs/info-schema.md): {"ok":true,"input":{...},"mesh":{...},...}.
 std::string reportToJson(const Report& report, const ReadInfo& info);
+
+// {"degenerateFaces","duplicateFaces","twoSidedFaces","splitVertices"}: the
+// "repaired" object of a component in info's and decompose's JSON.
+std::string repairsToJsonText(const ComponentRepairs& repaired);
 
 }  // namespace toricut

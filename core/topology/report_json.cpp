@@ -6,6 +6,15 @@
 
 namespace toricut {
 
+static nlohmann::ordered_json repairsToJson(const ComponentRepairs& r) {
+  return {{"degenerateFaces", r.degenerateFaces},
+          {"duplicateFaces", r.duplicateFaces},
+          {"twoSidedFaces", r.twoSidedFaces},
+          {"splitVertices", r.splitVertices}};
+}
+
+std::string repairsToJsonText(const ComponentRepairs& repaired) { return repairsToJson(repaired).dump(); }
+
 std::string reportToJson(const Report& r, const ReadInfo& info) {
   using Json = nlohmann::ordered_json;
   Json j;
@@ -25,6 +34,8 @@ std::string reportToJson(const Report& r, const ReadInfo& info) {
   j["zeroAreaFaces"] = r.zeroAreaFaces;
   j["duplicateFaces"] = r.duplicateFaces;
   j["oppositeDuplicateFaces"] = r.oppositeDuplicateFaces;
+  j["twoSidedFaces"] = r.twoSidedFaces;
+  j["detachedDroppedFaces"] = r.detachedDroppedFaces;
   Json edges = Json::array();
   for (const auto& e : r.firstNonManifoldEdges) edges.push_back({e[0], e[1]});
   j["nonManifoldEdges"] = {{"count", r.nonManifoldEdges}, {"first", edges}};
@@ -48,6 +59,7 @@ std::string reportToJson(const Report& r, const ReadInfo& info) {
                {"orientable", c.manifold || !c.orientable ? Json(c.orientable) : Json(nullptr)},
                {"genus", c.genusDefined ? Json(c.genus) : Json(nullptr)}};
     if (!c.genusDefined) jc["genusUndefinedReason"] = c.genusUndefinedReason;
+    jc["repaired"] = repairsToJson(c.repaired);
     components.push_back(std::move(jc));
   }
   j["componentCount"] = r.components.size();

@@ -4,7 +4,7 @@ expected.txt. Each manifest line: <file> <stage> <expectation>
   read     <code>         toricut::readMesh fails with <code> (core/mesh/status.h names)
   prepare  <code>         reading succeeds, toricut::prepare fails with <code>
   prepare  ok k=v ...     reading and prepare succeed; k=v: components=N genus=a,b
-                          boundaries=a,b split=N duplicate=N degenerate=N
+                          boundaries=a,b split=N duplicate=N degenerate=N twosided=N
   decompose <code|ok>     reading succeeds, toricut::decompose gives <code>
                           (checked by decompose_degenerate_test)
 Regression inputs found by fuzzing (fuzz-*) are added to expected.txt by hand.
@@ -216,8 +216,16 @@ put("off_wrong_magic.off", "OFX\n" + off(tetra_v, tetra_f)[4:], "read", "unknown
 # three triangles on edge (0,1)
 put("topo_nonmanifold_edge.obj", obj([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1)],
                                      [(0, 1, 2), (1, 0, 3), (0, 1, 4)]), "prepare", "non_manifold_edge")
-# the same triangle twice with opposite orientation
-put("topo_opposite_duplicate_face.obj", obj(tetra_v, tetra_f + [(0, 1, 2)]), "prepare", "non_manifold_edge")
+# the same triangle twice with opposite orientation (a two-sided sheet): the pair is
+# dropped, what remains (the tetrahedron without face 0) is a manifold disk
+put("topo_opposite_duplicate_face.obj", obj(tetra_v, tetra_f + [(0, 1, 2)]), "prepare",
+    "ok components=1 genus=0 boundaries=1 twosided=2")
+# a two-face pillow: dropping the pair leaves nothing
+put("topo_two_sided_pillow.obj", obj(tetra_v[:3], [(0, 1, 2), (0, 2, 1)]), "prepare", "empty_input")
+# three faces on edge 0-1 plus a two-sided pair elsewhere: dropping the pair does not make it a manifold
+nm_v = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (5, 5, 5), (6, 5, 5), (5, 6, 5)]
+put("topo_two_sided_and_nonmanifold_edge.obj", obj(nm_v, [(0, 1, 2), (1, 0, 3), (0, 1, 4), (5, 6, 7), (5, 7, 6)]),
+    "prepare", "non_manifold_edge")
 # Moebius strip: a band of 3 quads with a half twist
 mob_v = []
 for k in range(6):

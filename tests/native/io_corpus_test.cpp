@@ -133,6 +133,7 @@ TEST_P(CorpusFile, GivesItsExpectedCodeWithoutAllocatingBeyondTheInput) {
     else if (key == "split") EXPECT_EQ(std::to_string(prepared.splitVertices), value) << entry.file;
     else if (key == "duplicate") EXPECT_EQ(std::to_string(prepared.droppedDuplicate), value) << entry.file;
     else if (key == "degenerate") EXPECT_EQ(std::to_string(prepared.droppedDegenerate), value) << entry.file;
+    else if (key == "twosided") EXPECT_EQ(std::to_string(prepared.droppedTwoSided), value) << entry.file;
     else ADD_FAILURE() << entry.file << ": unknown manifest key " << key;
   }
 }

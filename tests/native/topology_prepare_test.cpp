@@ -166,21 +166,70 @@ TEST(Prepare, ThreeTrianglesOnOneEdgeAreRejectedNamingTheEdge) {
   EXPECT_NE(s.message.find("faces 0, 1, 2"), std::string::npos) << s.message;
 }
 
-TEST(Prepare, SameTriangleWithOppositeOrientationIsRejectedAsNonManifold) {
+TEST(Prepare, TwoSidedPairIsDroppedWhenWhatRemainsIsAManifold) {
   Mesh m = tetrahedron();
-  m.triangles.insert(m.triangles.end(), {0, 1, 2});  // face 0 reversed
+  m.triangles.insert(m.triangles.end(), {0, 1, 2});  // face 0 reversed: a two-sided sheet with face 0
+  PreparedMesh p;
+  const Status s = prepare(m, p);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_EQ(p.droppedTwoSided, 2);
+  EXPECT_EQ(p.firstTwoSidedPair, std::make_pair(0, 4));
+  EXPECT_EQ(p.mesh.numTriangles(), 3u);  // the tetrahedron without face 0: a disk
+  ASSERT_EQ(p.components.size(), 1u);
+  EXPECT_EQ(p.components[0].boundaryLoops, 1);
+  EXPECT_EQ(p.components[0].genus, 0);
+  EXPECT_EQ(p.components[0].repaired.twoSidedFaces, 2);
+  for (int32_t t : p.inputTriangle) EXPECT_TRUE(t != 0 && t != 4) << "a face of the pair survived";
+  bool warned = false;
+  for (const std::string& w : p.warnings) warned = warned || w.find("faces 0 and 4") != std::string::npos;
+  EXPECT_TRUE(warned) << "the warning names the pair";
+}
+
+TEST(Prepare, TwoSidedPairIsRefusedWithTheFacesNamedWhenWhatRemainsIsNotAManifold) {
+  Mesh m;
+  m.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 5, 5, 5, 6, 5, 5, 5, 6, 5};
+  m.triangles = {0, 1, 2, 1, 0, 3, 0, 1, 4, 5, 6, 7, 5, 7, 6};  // edge 0-1 in three faces; faces 3, 4 a pair
   PreparedMesh p;
   const Status s = prepare(m, p);
   EXPECT_EQ(s.code, Code::NonManifoldEdge);
-  EXPECT_NE(s.message.find("faces 0 and 4"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("edge 0-1"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("faces 3 and 4"), std::string::npos) << s.message;
 }
 
-TEST(Prepare, TwoFacePillowIsRejectedAsNonManifold) {
+TEST(Prepare, TwoFacePillowLeavesNothing) {
   Mesh m;
   m.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   m.triangles = {0, 1, 2, 0, 2, 1};
   PreparedMesh p;
-  EXPECT_EQ(prepare(m, p).code, Code::NonManifoldEdge);
+  const Status s = prepare(m, p);
+  EXPECT_EQ(s.code, Code::EmptyInput);
+  EXPECT_NE(s.message.find("faces 0 and 1"), std::string::npos) << s.message;
+}
+
+TEST(Prepare, RepairsAreCountedPerComponent) {
+  // Two tetrahedra far apart; the second gets a face that repeats a vertex and a duplicate.
+  Mesh m = tetrahedron();
+  const size_t n = m.numVertices();
+  for (size_t i = 0; i < 3 * n; ++i) m.positions.push_back(m.positions[i] + (i % 3 == 0 ? 10.0 : 0.0));
+  const size_t nt = m.numTriangles();
+  for (size_t i = 0; i < 3 * nt; ++i) m.triangles.push_back(m.triangles[i] + int32_t(n));
+  m.triangles.insert(m.triangles.end(), {int32_t(n), int32_t(n), int32_t(n + 1)});
+  m.triangles.insert(m.triangles.end(), m.triangles.begin() + 3 * nt, m.triangles.begin() + 3 * nt + 3);
+  PreparedMesh p;
+  ASSERT_TRUE(prepare(m, p).ok());
+  ASSERT_EQ(p.components.size(), 2u);
+  EXPECT_EQ(p.components[0].repaired.degenerateFaces + p.components[0].repaired.duplicateFaces, 0);
+  EXPECT_EQ(p.components[1].repaired.degenerateFaces, 1);
+  EXPECT_EQ(p.components[1].repaired.duplicateFaces, 1);
+  EXPECT_EQ(p.droppedDetached, 0);
+}
+
+TEST(Prepare, GenusZeroIsTheSharedDecisionNotAPreparationFailure) {
+  PreparedMesh p;
+  EXPECT_TRUE(prepare(tetrahedron(), p).ok());
+  const Status s = prepareForDecomposition(tetrahedron(), p);
+  EXPECT_EQ(s.code, Code::GenusZero);
+  EXPECT_EQ(p.components.size(), 1u) << "the prepared mesh is still filled in";
 }
 
 TEST(Prepare, DegenerateAndDuplicateFacesAreDroppedAndMapped) {

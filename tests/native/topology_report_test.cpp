@@ -147,15 +147,17 @@ TEST(Report, DegenerateZeroAreaDuplicateAndUnreferencedAreCountedSeparately) {
   EXPECT_EQ(r.faces, 5);
 }
 
-TEST(Report, OppositeDuplicateIsNotAManifold) {
+TEST(Report, TwoFacePillowIsDroppedAsAPairLeavingNothing) {
   Mesh m;
   m.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   m.triangles = {0, 1, 2, 0, 2, 1};
   const Report r = diagnoseOnly(m);
   EXPECT_EQ(r.oppositeDuplicateFaces, 1);
-  EXPECT_FALSE(r.components[0].manifold);
+  EXPECT_EQ(r.twoSidedFaces, 2);
+  EXPECT_EQ(r.faces, 0);
+  EXPECT_TRUE(r.components.empty());
   EXPECT_FALSE(r.decomposable);
-  EXPECT_EQ(r.reasonCode, Code::NonManifoldEdge);
+  EXPECT_EQ(r.reasonCode, Code::EmptyInput);
 }
 
 TEST(Report, PerComponentCountsEqualPrepareOnGeneratedMeshes) {
