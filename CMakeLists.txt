@@ -80,6 +80,20 @@ endfunction()
 # The pipeline, in order (see README "Architecture").
 toricut_stage(mesh)
 toricut_stage(io mesh)
+# Compressed glTF in the native reader (core/io/gltf.cpp, docs/robustness.md):
+# KHR_draco_mesh_compression with Debian's libdraco-dev. The emscripten build
+# leaves it to the page's three.js decoders and compiles without it.
+if(NOT EMSCRIPTEN)
+  option(TORICUT_NATIVE_COMPRESSED_GLTF "Decode Draco-compressed glTF natively (libdraco-dev)" ON)
+  if(TORICUT_NATIVE_COMPRESSED_GLTF)
+    find_package(draco CONFIG)
+    if(NOT draco_FOUND)
+      message(FATAL_ERROR "libdraco-dev not found: run scripts/setup.sh, or configure with -DTORICUT_NATIVE_COMPRESSED_GLTF=OFF")
+    endif()
+    target_link_libraries(tc_io PUBLIC draco::draco)
+    target_compile_definitions(tc_io PRIVATE TORICUT_HAVE_DRACO=1)
+  endif()
+endif()
 toricut_stage(topology mesh io)
 toricut_stage(generate mesh)
 toricut_stage(curvature mesh)

@@ -25,6 +25,10 @@
 
 #include "io/parsers.h"
 
+#ifdef TORICUT_HAVE_DRACO
+#include <draco/compression/decode.h>
+#endif
+
 namespace toricut::io {
 namespace {
 
@@ -101,8 +105,15 @@ Status checkJsonDepth(const char* json, size_t length) {
 // assimp-testmodels' glTF/ directory). Without allowExternalFiles every buffer
 // must be embedded (data: URI or the GLB BIN chunk): name the first one that is
 // not, before tinygltf tries to open it.
-Status checkJsonDocument(const char* json, size_t length, bool allowExternalFiles) {
-  const nlohmann::json doc = nlohmann::json::parse(json, json + length, nullptr, /*allow_exceptions=*/false);
+//
+// `rewritten` receives a corrected JSON text when tinygltf would refuse a valid
+// file: a KHR_draco_mesh_compression primitive's "indices" accessor has no
+// bufferView (the faces are in the Draco data), which tinygltf 2.8 rejects as
+// "invalid bufferView"; such a primitive's "indices" is removed (the reader
+// takes the faces from the Draco data). Empty when nothing needed changing.
+Status checkJsonDocument(const char* json, size_t length, bool allowExternalFiles, std::string& rewritten) {
+  rewritten.clear();
+  nlohmann::json doc = nlohmann::json::parse(json, json + length, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) return fail(Code::ParseError, "glTF JSON is malformed");
   if (!doc.is_object()) return fail(Code::ParseError, "glTF JSON is not an object");
   auto asset = doc.find("asset");
@@ -123,6 +134,25 @@ Status checkJsonDocument(const char* json, size_t length, bool allowExternalFile
   }
   if (auto scene = doc.find("scene"); scene != doc.end() && scene->is_string())
     return fail(Code::BadHeader, std::string(kGltf1Refused) + " (\"scene\" names an id, as in glTF 1.0)");
+  bool changed = false;
+  auto meshes = doc.find("meshes");
+  auto accessors = doc.find("accessors");
+  if (meshes != doc.end() && meshes->is_array() && accessors != doc.end() && accessors->is_array())
+    for (nlohmann::json& mesh : *meshes) {
+      if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+      for (nlohmann::json& primitive : mesh["primitives"]) {
+        if (!primitive.is_object() || !primitive.contains("extensions") || !primitive["extensions"].is_object() ||
+            !primitive["extensions"].contains("KHR_draco_mesh_compression") || !primitive.contains("indices") ||
+            !primitive["indices"].is_number_unsigned())
+          continue;
+        const size_t index = primitive["indices"].get<size_t>();
+        if (index < accessors->size() && (*accessors)[index].is_object() && !(*accessors)[index].contains("bufferView")) {
+          primitive.erase("indices");
+          changed = true;
+        }
+      }
+    }
+  if (changed) rewritten = doc.dump();
   if (allowExternalFiles) return Status::success();
   auto buffers = doc.find("buffers");
   if (buffers == doc.end() || !buffers->is_array()) return Status::success();
@@ -339,6 +369,59 @@ Eigen::Matrix4d localTransform(const tinygltf::Node& node) {
   return t.matrix();
 }
 
+#ifdef TORICUT_HAVE_DRACO
+// KHR_draco_mesh_compression (Khronos extension spec): the primitive's
+// extension names a bufferView holding a Draco mesh and the Draco attribute id
+// of POSITION. Decoded with Debian's libdraco (the decoder the page's
+// draco3d is built from): positions per Draco point (dequantised), and the
+// faces in Draco's order as indices into the points -- the same vertex and
+// triangle order the page's DRACOLoader and glTF-Transform give.
+Status decodeDraco(const tinygltf::Model& model, const tinygltf::Value& ext, const std::string& what,
+                   size_t maxTriangles, std::vector<double>& xyz, size_t& numPositions,
+                   std::vector<double>& indices) {
+  const std::string name = what + " KHR_draco_mesh_compression";
+  if (!ext.IsObject() || !ext.Get("bufferView").IsInt() || !ext.Get("attributes").IsObject())
+    return fail(Code::BadHeader, name + " needs an integer \"bufferView\" and an \"attributes\" object");
+  const tinygltf::Value& position = ext.Get("attributes").Get("POSITION");
+  if (!position.IsInt() || position.Get<int>() < 0)
+    return fail(Code::BadHeader, name + " has no POSITION attribute id");
+  const uint8_t* begin;
+  size_t length, stride;
+  if (Status s = viewRange(model, ext.Get("bufferView").Get<int>(), name, begin, length, stride); !s.ok()) return s;
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(begin), length);
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok())
+    return fail(Code::ParseError, name + ": the Draco data (bufferView " + std::to_string(ext.Get("bufferView").Get<int>()) +
+                                      ", " + std::to_string(length) + " bytes) does not decode: " +
+                                      decoded.status().error_msg_string());
+  const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+  const draco::PointAttribute* attribute = mesh->GetAttributeByUniqueId(uint32_t(position.Get<int>()));
+  if (!attribute)
+    return fail(Code::BadHeader, name + ": the Draco mesh has no attribute with id " + std::to_string(position.Get<int>()) +
+                                     " (named as POSITION)");
+  if (attribute->num_components() != 3)
+    return fail(Code::BadHeader, name + ": the Draco POSITION attribute has " +
+                                     std::to_string(int(attribute->num_components())) + " components, not 3");
+  if (size_t(mesh->num_faces()) > maxTriangles)
+    return fail(Code::TooLarge, name + " decodes to " + std::to_string(mesh->num_faces()) + " triangles, over maxTriangles = " +
+                                    std::to_string(maxTriangles));
+  numPositions = mesh->num_points();
+  xyz.resize(3 * numPositions);
+  for (draco::PointIndex p(0); p < mesh->num_points(); ++p) {
+    float v[3];
+    if (!attribute->ConvertValue<float>(attribute->mapped_index(p), 3, v))
+      return fail(Code::ParseError, name + ": Draco point " + std::to_string(p.value()) + " has no position");
+    for (int k = 0; k < 3; ++k) xyz[3 * size_t(p.value()) + k] = v[k];
+  }
+  indices.resize(3 * size_t(mesh->num_faces()));
+  for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) indices[3 * size_t(f.value()) + k] = double(mesh->face(f)[k].value());
+  return Status::success();
+}
+#endif
+
 struct Collector {
   const tinygltf::Model& model;
   const ReadOptions& options;
@@ -346,6 +429,7 @@ struct Collector {
   ReadInfo& info;
   int64_t skippedPrimitives = 0;
   int64_t primitivesWithoutPositions = 0;
+  int64_t dracoPrimitives = 0;
 
   Status addMesh(int meshIndex, const Eigen::Matrix4d& world) {
     if (meshIndex < 0 || size_t(meshIndex) >= model.meshes.size())
@@ -357,7 +441,7 @@ struct Collector {
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& primitive = mesh.primitives[p];
       const std::string what = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(p);
-      const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+      int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
       if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
         ++skippedPrimitives;
         continue;
@@ -369,14 +453,32 @@ struct Collector {
       }
       std::vector<double> xyz;
       size_t numPositions = 0;
+      std::vector<double> indexValues;
+      size_t numIndices = 0;
+      bool indexed = primitive.indices >= 0;
       // At most 3 vertices per triangle (and int32 indices) for a mesh within the limits.
       const size_t maxZeroFilled = std::min(size_t(std::numeric_limits<int32_t>::max()),
                                             3 * std::min(options.maxTriangles, size_t(1) << 40) + 2);
-      if (Status s = readAccessor(model, position->second, TINYGLTF_TYPE_VEC3, what + " POSITION", maxZeroFilled, xyz, numPositions); !s.ok())
-        return s;
-      std::vector<double> indexValues;
-      size_t numIndices = numPositions;
-      if (primitive.indices >= 0) {
+      auto draco = primitive.extensions.find("KHR_draco_mesh_compression");
+      if (draco != primitive.extensions.end()) {
+#ifdef TORICUT_HAVE_DRACO
+        // The decoded mesh replaces the accessors (they only give counts and bounds).
+        if (Status s = decodeDraco(model, draco->second, what, options.maxTriangles, xyz, numPositions, indexValues); !s.ok())
+          return s;
+        numIndices = indexValues.size();
+        indexed = true;
+        mode = TINYGLTF_MODE_TRIANGLES;  // Draco decodes to a triangle list
+        ++dracoPrimitives;
+#else
+        return fail(Code::ParseError, what + " is KHR_draco_mesh_compression-compressed, which this build does not "
+                                             "decode (the native build decodes it with libdraco; the page with three.js)");
+#endif
+      } else {
+        if (Status s = readAccessor(model, position->second, TINYGLTF_TYPE_VEC3, what + " POSITION", maxZeroFilled, xyz, numPositions); !s.ok())
+          return s;
+        numIndices = numPositions;
+      }
+      if (draco == primitive.extensions.end() && primitive.indices >= 0) {
         if (primitive.indices < int(model.accessors.size())) {
           const int ct = model.accessors[size_t(primitive.indices)].componentType;
           if (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
@@ -406,7 +508,7 @@ struct Collector {
       }
       std::vector<int32_t> corner(numIndices);
       for (size_t i = 0; i < numIndices; ++i) {
-        const double value = primitive.indices >= 0 ? indexValues[i] : double(i);
+        const double value = indexed ? indexValues[i] : double(i);
         if (!(value < double(numPositions)))
           return fail(Code::IndexOutOfRange, what + " index " + std::to_string(i) + " is " + describeNumber(value) +
                                                  " but the primitive has " + std::to_string(numPositions) + " vertices");
@@ -464,9 +566,31 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   if (binary)
     if (Status s = checkGlb(data, size, length, jsonOffset, jsonLength); !s.ok()) return s;
   if (Status s = checkJsonDepth(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength); !s.ok()) return s;
-  if (Status s = checkJsonDocument(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength, options.allowExternalFiles);
+  std::string rewritten;
+  if (Status s = checkJsonDocument(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength, options.allowExternalFiles,
+                                   rewritten);
       !s.ok())
     return s;
+  // A rewritten JSON replaces the original: the text itself, or the GLB's JSON
+  // chunk (padded with spaces to 4 bytes, spec §4.4.3) followed by the original chunks after it.
+  std::vector<uint8_t> replaced;
+  if (!rewritten.empty()) {
+    if (binary) {
+      while (rewritten.size() % 4) rewritten.push_back(' ');
+      const size_t rest = length - (jsonOffset + jsonLength);
+      const uint64_t total = 20 + uint64_t(rewritten.size()) + rest;
+      if (total > std::numeric_limits<uint32_t>::max()) return fail(Code::TooLarge, "GLB over 4 GiB");
+      replaced.resize(size_t(total));
+      const uint32_t header[5] = {kGlbMagic, 2, uint32_t(total), uint32_t(rewritten.size()), kChunkJson};
+      std::memcpy(replaced.data(), header, sizeof header);
+      std::memcpy(replaced.data() + 20, rewritten.data(), rewritten.size());
+      if (rest) std::memcpy(replaced.data() + 20 + rewritten.size(), data + jsonOffset + jsonLength, rest);
+    } else {
+      replaced.assign(rewritten.begin(), rewritten.end());
+    }
+    data = replaced.data();
+    length = replaced.size();
+  }
 
   tinygltf::Model model;
   std::string err, warn;
@@ -488,8 +612,14 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
     const bool missingFile = err.find("File not found") != std::string::npos || err.find("File read error") != std::string::npos;
     return fail(missingFile ? Code::ExternalResource : Code::ParseError, "glTF: " + err);
   }
+  // Supported natively (docs/robustness.md): KHR_draco_mesh_compression with
+  // libdraco (TORICUT_HAVE_DRACO, CMake option TORICUT_NATIVE_COMPRESSED_GLTF).
+  // The WASM build leaves compressed glTF to the page's three.js decoders.
   for (const std::string& ext : model.extensionsRequired) {
-    if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression")
+#ifdef TORICUT_HAVE_DRACO
+    if (ext == "KHR_draco_mesh_compression") continue;
+#endif
+    if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression")
       return fail(Code::ParseError, "glTF requires extension " + ext + ", which this reader does not decode");
   }
 
@@ -514,6 +644,9 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   if (!s.ok()) return s;
   if (collector.skippedPrimitives > 0)
     info.warnings.push_back("skipped " + std::to_string(collector.skippedPrimitives) + " point / line primitives");
+  if (collector.dracoPrimitives > 0)
+    info.warnings.push_back("decoded " + std::to_string(collector.dracoPrimitives) +
+                            " KHR_draco_mesh_compression primitives (positions as quantised by the encoder)");
   if (collector.primitivesWithoutPositions > 0)
     info.warnings.push_back("skipped " + std::to_string(collector.primitivesWithoutPositions) +
                             " primitives without POSITION");
