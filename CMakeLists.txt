@@ -81,17 +81,22 @@ endfunction()
 toricut_stage(mesh)
 toricut_stage(io mesh)
 # Compressed glTF in the native reader (core/io/gltf.cpp, docs/robustness.md):
-# KHR_draco_mesh_compression with Debian's libdraco-dev. The emscripten build
+# KHR_draco_mesh_compression with Debian's libdraco-dev, EXT_meshopt_compression
+# with libmeshoptimizer-dev (0.18: not KHR_meshopt_compression). The emscripten build
 # leaves it to the page's three.js decoders and compiles without it.
 if(NOT EMSCRIPTEN)
-  option(TORICUT_NATIVE_COMPRESSED_GLTF "Decode Draco-compressed glTF natively (libdraco-dev)" ON)
+  option(TORICUT_NATIVE_COMPRESSED_GLTF "Decode Draco- and meshopt-compressed glTF natively (libdraco-dev, libmeshoptimizer-dev)" ON)
   if(TORICUT_NATIVE_COMPRESSED_GLTF)
     find_package(draco CONFIG)
     if(NOT draco_FOUND)
       message(FATAL_ERROR "libdraco-dev not found: run scripts/setup.sh, or configure with -DTORICUT_NATIVE_COMPRESSED_GLTF=OFF")
     endif()
-    target_link_libraries(tc_io PUBLIC draco::draco)
-    target_compile_definitions(tc_io PRIVATE TORICUT_HAVE_DRACO=1)
+    find_package(meshoptimizer CONFIG)
+    if(NOT meshoptimizer_FOUND)
+      message(FATAL_ERROR "libmeshoptimizer-dev not found: run scripts/setup.sh, or configure with -DTORICUT_NATIVE_COMPRESSED_GLTF=OFF")
+    endif()
+    target_link_libraries(tc_io PUBLIC draco::draco meshoptimizer::meshoptimizer)
+    target_compile_definitions(tc_io PRIVATE TORICUT_HAVE_DRACO=1 TORICUT_HAVE_MESHOPT=1)
   endif()
 endif()
 toricut_stage(topology mesh io)

@@ -14,9 +14,10 @@ cd "$root"
 # clang + libclang-rt-14-dev (libFuzzer, ASan/UBSan runtimes; only recommended
 # by clang, so named here), llvm (llvm-symbolizer for readable crash stacks) and
 # assimp-testmodels (seed inputs) are for scripts/fuzz.sh.
-# libdraco-dev: KHR_draco_mesh_compression in the native glTF reader (CMake
-# option TORICUT_NATIVE_COMPRESSED_GLTF; docs/robustness.md).
-packages=(cmake g++ make emscripten libeigen3-dev libboost-graph-dev libtinygltf-dev nlohmann-json3-dev libdraco-dev
+# libdraco-dev, libmeshoptimizer-dev: KHR_draco_mesh_compression and
+# EXT_meshopt_compression in the native glTF reader (CMake option
+# TORICUT_NATIVE_COMPRESSED_GLTF; docs/robustness.md).
+packages=(cmake g++ make emscripten libeigen3-dev libboost-graph-dev libtinygltf-dev nlohmann-json3-dev libdraco-dev libmeshoptimizer-dev
           libgtest-dev chromium fonts-liberation libgl1-mesa-dri
           clang libclang-rt-14-dev llvm assimp-testmodels)
 # Node.js and npm: this machine kind ships them (NodeSource build, npm bundled);

@@ -28,6 +28,9 @@
 #ifdef TORICUT_HAVE_DRACO
 #include <draco/compression/decode.h>
 #endif
+#ifdef TORICUT_HAVE_MESHOPT
+#include <meshoptimizer.h>
+#endif
 
 namespace toricut::io {
 namespace {
@@ -152,6 +155,38 @@ Status checkJsonDocument(const char* json, size_t length, bool allowExternalFile
         }
       }
     }
+#ifdef TORICUT_HAVE_MESHOPT
+  // tinygltf keeps extension numbers as 32-bit ints (2^40 became 0): check
+  // EXT_meshopt_compression's numbers here, where they are exact.
+  if (auto views = doc.find("bufferViews"); views != doc.end() && views->is_array())
+    for (size_t i = 0; i < views->size(); ++i) {
+      const nlohmann::json& view = (*views)[i];
+      if (!view.is_object() || !view.contains("extensions") || !view["extensions"].is_object()) continue;
+      auto ext = view["extensions"].find("EXT_meshopt_compression");
+      if (ext == view["extensions"].end() || !ext->is_object()) continue;
+      for (const char* key : {"buffer", "byteOffset", "byteLength", "byteStride", "count"}) {
+        auto v = ext->find(key);
+        if (v != ext->end() && v->is_number() && !(v->get<double>() <= double(std::numeric_limits<int32_t>::max())))
+          return fail(Code::TooLarge, "bufferView " + std::to_string(i) + " EXT_meshopt_compression " + key + " " +
+                                          v->dump() + " is over 2^31-1");
+      }
+    }
+  // EXT_meshopt_compression: a buffer marked "fallback" has no data (only
+  // uncompressed readers would need it) and tinygltf cannot load it. It
+  // becomes a one-byte embedded buffer; the compressed bufferViews that point
+  // into it are decoded after loading (decodeMeshoptViews).
+  if (auto buffers = doc.find("buffers"); buffers != doc.end() && buffers->is_array())
+    for (nlohmann::json& buffer : *buffers) {
+      if (!buffer.is_object() || buffer.contains("uri") || !buffer.contains("extensions") ||
+          !buffer["extensions"].is_object() || !buffer["extensions"].contains("EXT_meshopt_compression"))
+        continue;
+      const nlohmann::json& ext = buffer["extensions"]["EXT_meshopt_compression"];
+      if (!ext.is_object() || !ext.value("fallback", false)) continue;
+      buffer["uri"] = "data:application/octet-stream;base64,AA==";  // one zero byte (tinygltf refuses an empty one)
+      buffer["byteLength"] = 1;
+      changed = true;
+    }
+#endif
   if (changed) rewritten = doc.dump();
   if (allowExternalFiles) return Status::success();
   auto buffers = doc.find("buffers");
@@ -422,6 +457,96 @@ Status decodeDraco(const tinygltf::Model& model, const tinygltf::Value& ext, con
 }
 #endif
 
+#ifdef TORICUT_HAVE_MESHOPT
+// EXT_meshopt_compression (Khronos extension spec, the EXT version): each
+// compressed bufferView names a source range in another buffer, a mode
+// (ATTRIBUTES, TRIANGLES, INDICES), count, byteStride and a filter (NONE,
+// OCTAHEDRAL, QUATERNION, EXPONENTIAL). Decoded with Debian's
+// libmeshoptimizer 0.18 (vertex codec version 0, index codecs 0 and 1: what
+// EXT_meshopt_compression allows; KHR_meshopt_compression's newer codecs are not
+// in 0.18) into a new buffer the view then points at.
+Status decodeMeshoptViews(tinygltf::Model& model, size_t maxBytes, int64_t& decodedViews) {
+  const size_t views = model.bufferViews.size();
+  uint64_t total = 0;
+  for (size_t i = 0; i < views; ++i) {
+    auto it = model.bufferViews[i].extensions.find("EXT_meshopt_compression");
+    if (it == model.bufferViews[i].extensions.end()) continue;
+    const tinygltf::Value& ext = it->second;
+    const std::string name = "bufferView " + std::to_string(i) + " EXT_meshopt_compression";
+    auto integer = [&](const char* key, int64_t fallback, int64_t& out) {
+      const tinygltf::Value& v = ext.Get(key);
+      if (!v.IsNumber() && !v.IsInt()) {
+        out = fallback;
+        return fallback >= 0;
+      }
+      const double d = v.GetNumberAsDouble();
+      if (!(d >= 0 && d <= 9.0e15) || d != std::floor(d)) return false;
+      out = int64_t(d);
+      return true;
+    };
+    int64_t buffer, offset, length, stride, count;
+    if (!ext.IsObject() || !integer("buffer", -1, buffer) || !integer("byteOffset", 0, offset) ||
+        !integer("byteLength", -1, length) || !integer("byteStride", -1, stride) || !integer("count", -1, count))
+      return fail(Code::BadHeader, name + " needs non-negative integers buffer, byteLength, byteStride and count");
+    const std::string mode = ext.Get("mode").IsString() ? ext.Get("mode").Get<std::string>() : "";
+    const std::string filter = ext.Get("filter").IsString() ? ext.Get("filter").Get<std::string>() : "NONE";
+    if (size_t(buffer) >= model.buffers.size())
+      return fail(Code::BadHeader, name + " refers to buffer " + std::to_string(buffer) + ", which does not exist");
+    const std::vector<unsigned char>& source = model.buffers[size_t(buffer)].data;
+    if (uint64_t(offset) > source.size() || uint64_t(length) > source.size() - uint64_t(offset))
+      return fail(Code::Truncated, name + " reads bytes " + std::to_string(offset) + ".." + std::to_string(offset + length) +
+                                       " of buffer " + std::to_string(buffer) + ", which has " +
+                                       std::to_string(source.size()) + " bytes");
+    if (mode == "ATTRIBUTES") {
+      if (stride == 0 || stride % 4 != 0 || stride > 256)
+        return fail(Code::BadHeader, name + ": ATTRIBUTES byteStride " + std::to_string(stride) + " is not a multiple of 4 in 4..256");
+    } else if (mode == "TRIANGLES" || mode == "INDICES") {
+      if (stride != 2 && stride != 4) return fail(Code::BadHeader, name + ": " + mode + " byteStride must be 2 or 4");
+      if (mode == "TRIANGLES" && count % 3 != 0) return fail(Code::BadHeader, name + ": TRIANGLES count is not a multiple of 3");
+      if (filter != "NONE") return fail(Code::BadHeader, name + ": " + mode + " data cannot have a filter");
+    } else {
+      return fail(Code::BadHeader, name + ": unknown mode '" + mode + "' (ATTRIBUTES, TRIANGLES or INDICES)");
+    }
+    const uint64_t bytes = uint64_t(stride) * uint64_t(count);
+    total += bytes;
+    if (bytes > maxBytes || total > maxBytes)
+      return fail(Code::TooLarge, name + " decodes to " + std::to_string(bytes) + " bytes, over maxBytes " + std::to_string(maxBytes));
+    std::vector<unsigned char> out(static_cast<size_t>(bytes));
+    const unsigned char* in = source.data() + offset;
+    int rc = 0;
+    if (mode == "ATTRIBUTES") rc = meshopt_decodeVertexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
+    else if (mode == "TRIANGLES") rc = meshopt_decodeIndexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
+    else rc = meshopt_decodeIndexSequence(out.data(), size_t(count), size_t(stride), in, size_t(length));
+    if (rc != 0)
+      return fail(Code::ParseError, name + " (" + mode + ", " + std::to_string(count) + " elements of " + std::to_string(stride) +
+                                        " bytes) does not decode" +
+                                        (rc == -1 ? ": its codec version is newer than libmeshoptimizer 0.18 decodes"
+                                                  : ": the data is malformed"));
+    if (filter == "OCTAHEDRAL") {
+      if (stride != 4 && stride != 8) return fail(Code::BadHeader, name + ": OCTAHEDRAL filter needs byteStride 4 or 8");
+      meshopt_decodeFilterOct(out.data(), size_t(count), size_t(stride));
+    } else if (filter == "QUATERNION") {
+      if (stride != 8) return fail(Code::BadHeader, name + ": QUATERNION filter needs byteStride 8");
+      meshopt_decodeFilterQuat(out.data(), size_t(count), size_t(stride));
+    } else if (filter == "EXPONENTIAL") {
+      meshopt_decodeFilterExp(out.data(), size_t(count), size_t(stride));
+    } else if (filter != "NONE") {
+      return fail(Code::BadHeader, name + ": unknown filter '" + filter + "'");
+    }
+    tinygltf::Buffer decoded;
+    decoded.data = std::move(out);
+    model.buffers.push_back(std::move(decoded));
+    tinygltf::BufferView& view = model.bufferViews[i];
+    view.buffer = int(model.buffers.size() - 1);
+    view.byteOffset = 0;
+    view.byteLength = size_t(bytes);
+    if (mode == "ATTRIBUTES") view.byteStride = size_t(stride);
+    ++decodedViews;
+  }
+  return Status::success();
+}
+#endif
+
 struct Collector {
   const tinygltf::Model& model;
   const ReadOptions& options;
@@ -613,16 +738,27 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
     return fail(missingFile ? Code::ExternalResource : Code::ParseError, "glTF: " + err);
   }
   // Supported natively (docs/robustness.md): KHR_draco_mesh_compression with
-  // libdraco (TORICUT_HAVE_DRACO, CMake option TORICUT_NATIVE_COMPRESSED_GLTF).
-  // The WASM build leaves compressed glTF to the page's three.js decoders.
+  // libdraco (TORICUT_HAVE_DRACO) and EXT_meshopt_compression with
+  // libmeshoptimizer 0.18 (TORICUT_HAVE_MESHOPT), both under the CMake option
+  // TORICUT_NATIVE_COMPRESSED_GLTF. The WASM build leaves compressed glTF to
+  // the page's three.js decoders.
   for (const std::string& ext : model.extensionsRequired) {
 #ifdef TORICUT_HAVE_DRACO
     if (ext == "KHR_draco_mesh_compression") continue;
+#endif
+#ifdef TORICUT_HAVE_MESHOPT
+    if (ext == "EXT_meshopt_compression") continue;
 #endif
     if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression")
       return fail(Code::ParseError, "glTF requires extension " + ext + ", which this reader does not decode");
   }
 
+#ifdef TORICUT_HAVE_MESHOPT
+  int64_t meshoptViews = 0;
+  if (Status s = decodeMeshoptViews(model, options.maxBytes, meshoptViews); !s.ok()) return s;
+  if (meshoptViews > 0)
+    info.warnings.push_back("decoded " + std::to_string(meshoptViews) + " EXT_meshopt_compression bufferViews");
+#endif
   Collector collector{model, options, soup, info};
   Status s;
   if (!model.scenes.empty()) {

@@ -75,7 +75,9 @@ std::string checkAgreement(const std::string& path, Counts& counts) {
   const Status decision = prepareForDecomposition(mesh, prepared);
   EXPECT_EQ(infoCode, codeName(decision.code)) << path << ": info says " << info.value("reason", "")
                                                 << "; decompose's preparation says " << decision.message;
-  if (!decision.ok()) EXPECT_EQ(info.value("reason", ""), decision.message) << path;
+  if (!decision.ok()) {
+    EXPECT_EQ(info.value("reason", ""), decision.message) << path;
+  }
   EXPECT_EQ(info.value("decomposable", false), decision.ok()) << path;
   // decompose() prepares every refined level again: the refinement must not
   // change the decision (a refined face that repeats a vertex once became a
