@@ -128,13 +128,33 @@ bool buildOracleMesh(const Mesh& mesh, const std::vector<int32_t>& labels, Oracl
     keptKeys.push_back(key);
   }
   std::sort(keptKeys.begin(), keptKeys.end());
+  // Two-sided sheets (docs/robustness.md): a triangle present in the input with
+  // both orientations may be dropped, every copy of it. Orientation class of
+  // (a,b,c): with the smallest id rotated to the front, is the rest ascending?
+  std::vector<std::pair<std::array<int32_t, 3>, int>> oriented;  // (sorted key, 1 even / 2 odd)
+  for (size_t f = 0; f < nf; ++f) {
+    if (degenerate[f]) continue;
+    std::array<int32_t, 3> r = all[f];
+    std::rotate(r.begin(), std::min_element(r.begin(), r.end()), r.end());
+    std::array<int32_t, 3> key = all[f];
+    std::sort(key.begin(), key.end());
+    oriented.push_back({key, r[1] < r[2] ? 1 : 2});
+  }
+  std::sort(oriented.begin(), oriented.end());
+  auto twoSided = [&](const std::array<int32_t, 3>& key) {
+    auto lo = std::lower_bound(oriented.begin(), oriented.end(), std::make_pair(key, 0));
+    int mask = 0;
+    for (auto it = lo; it != oriented.end() && it->first == key; ++it) mask |= it->second;
+    return mask == 3;
+  };
   for (size_t f = 0; f < nf; ++f) {
     if (labels[f] != -2 || degenerate[f]) continue;
     std::array<int32_t, 3> key = all[f];
     std::sort(key.begin(), key.end());
-    if (!std::binary_search(keptKeys.begin(), keptKeys.end(), key))
+    if (!std::binary_search(keptKeys.begin(), keptKeys.end(), key) && !twoSided(key))
       failures.push_back("O-1 labels: triangle " + std::to_string(f) +
-                         " is labelled -2 (dropped) but is neither degenerate nor a duplicate of a kept face");
+                         " is labelled -2 (dropped) but is neither degenerate, nor a duplicate of a kept face, nor "
+                         "in a two-sided pair");
   }
   if (!buildEdges(m, failures)) return false;
 

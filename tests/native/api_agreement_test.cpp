@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "api/api.h"
+#include "generate/generate.h"
+#include "io/write.h"
 #include "io/read.h"
 #include "mesh/subdivide.h"
 #include "support/fixtures.h"
@@ -131,6 +133,47 @@ TEST(ApiAgreement, InfoAndDecomposeDecideAlikeOnAssimpTestmodels) {
               counts.files, counts.accepted, counts.refused, counts.unreadable);
   EXPECT_GE(counts.files, 90);
   EXPECT_GT(counts.accepted, 0);
+}
+
+TEST(ApiAgreement, InfoAndDecomposeReportTheSameRepairsPerComponent) {
+  // A torus with a face that repeats one of its vertices, and apart from it a
+  // square whose first triangle is there twice, with opposite orientations.
+  Mesh m = makeTorus(2.0, 0.6, 16, 8);
+  const int32_t a = m.triangles[0], b = m.triangles[1];
+  m.triangles.insert(m.triangles.end(), {a, a, b});
+  std::string obj = writeObj(m);
+  obj += "v 10 0 0\nv 11 0 0\nv 10 1 0\nv 11 1 0\n";
+  const int32_t n = int32_t(m.numVertices());
+  obj += "f " + std::to_string(n + 1) + " " + std::to_string(n + 2) + " " + std::to_string(n + 3) + "\n";
+  obj += "f " + std::to_string(n + 1) + " " + std::to_string(n + 3) + " " + std::to_string(n + 2) + "\n";
+  obj += "f " + std::to_string(n + 2) + " " + std::to_string(n + 4) + " " + std::to_string(n + 3) + "\n";
+  const auto* bytes = reinterpret_cast<const uint8_t*>(obj.data());
+  const nlohmann::json info = nlohmann::json::parse(infoJson(bytes, obj.size(), "repaired.obj", "{}"));
+  const nlohmann::json dec = nlohmann::json::parse(decomposeJson(bytes, obj.size(), "repaired.obj", "{}"));
+  ASSERT_TRUE(info.value("decomposable", false)) << info.dump().substr(0, 400);
+  ASSERT_TRUE(dec.value("ok", false)) << dec.dump().substr(0, 400);
+  ASSERT_EQ(info["components"].size(), dec["components"].size());
+  ASSERT_EQ(info["components"].size(), 2u);  // the torus and the remaining triangle of the sheet
+  for (size_t i = 0; i < info["components"].size(); ++i)
+    EXPECT_EQ(info["components"][i]["repaired"], dec["components"][i]["repaired"]) << "component " << i;
+  EXPECT_EQ(dec["components"][0]["repaired"]["degenerateFaces"], 1);
+  EXPECT_EQ(dec["components"][1]["repaired"]["twoSidedFaces"], 2);
+  EXPECT_EQ(dec["repaired"]["twoSidedFaces"], 2);
+  EXPECT_EQ(dec["repaired"]["degenerateFaces"], 1);
+  // The dropped faces are labelled -2, the genus-0 sheet -1, the torus's faces a part.
+  const std::vector<int> labels = dec["labels"].get<std::vector<int>>();
+  const size_t torusFaces = m.numTriangles() - 1;
+  EXPECT_EQ(labels[torusFaces], -2);
+  EXPECT_EQ(labels[torusFaces + 1], -2);
+  EXPECT_EQ(labels[torusFaces + 2], -2);
+  EXPECT_EQ(labels[torusFaces + 3], -1);
+  auto mentions = [](const nlohmann::json& warnings, const char* text) {
+    for (const auto& w : warnings)
+      if (w.get<std::string>().find(text) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(mentions(info["warnings"], "two-sided")) << info["warnings"].dump();
+  EXPECT_TRUE(mentions(dec["warnings"], "two-sided")) << dec["warnings"].dump();
 }
 
 }  // namespace

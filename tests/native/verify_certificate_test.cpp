@@ -326,7 +326,20 @@ TEST(Certificate, AcceptsDroppedDegenerateFacesLabelledMinusTwo) {
   EXPECT_TRUE(hasFailure(c, "degenerate after welding")) << allFailures(c);
   labels.back() = -2;
   labels[0] = -2;  // a real face cannot be dropped
-  EXPECT_TRUE(hasFailure(check(m, labels), "neither degenerate nor a duplicate"));
+  EXPECT_TRUE(hasFailure(check(m, labels), "neither degenerate, nor a duplicate"));
+}
+
+TEST(Certificate, AcceptsADroppedTwoSidedPairButNotAFaceOfOneOrientationOnly) {
+  Mesh m = makeTorus(2.0, 0.6, 12, 6);
+  const int32_t n = int32_t(m.numVertices());
+  m.positions.insert(m.positions.end(), {10, 0, 0, 11, 0, 0, 10, 1, 0});
+  m.triangles.insert(m.triangles.end(), {n, n + 1, n + 2, n, n + 2, n + 1});  // a two-sided sheet
+  std::vector<int32_t> labels(m.numTriangles(), 0);
+  labels[labels.size() - 1] = labels[labels.size() - 2] = -2;
+  EXPECT_TRUE(check(m, labels).ok) << allFailures(check(m, labels));
+  m.triangles.resize(m.triangles.size() - 3);  // only one orientation left: it may not be dropped
+  labels.pop_back();
+  EXPECT_TRUE(hasFailure(check(m, labels), "nor in a two-sided pair")) << allFailures(check(m, labels));
 }
 
 TEST(Certificate, AcceptsTouchingCutsOfATwoByTwoPlateAsArcsBetweenJunctions) {
