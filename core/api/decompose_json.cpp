@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/api.h"
+#include "topology/report.h"
 
 namespace toricut {
 
@@ -73,7 +74,7 @@ double cutLength(const Mesh& m, const std::vector<std::vector<int32_t>>& cuts, c
 }  // namespace
 
 std::string resultToJson(const Status& status, const DecomposeResult& r, const ReadInfo& info,
-                         const DecomposeRequest& request) {
+                         const DecomposeRequest& request, const PreparedMesh* prepared) {
   json j;
   j["ok"] = status.ok();
   if (!status.ok()) {
@@ -98,7 +99,19 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                      {"terminalsFromBasis", c.terminalsFromBasis}, {"terminalsExtracted", c.terminalsExtracted},
                      {"seedSource", {{"terminals", c.seedsFromTerminals}, {"loops", c.seedsFromLoops}}},
                      {"maxFlows", c.maxFlows}});
+  // decompose() numbers components as prepare() does on the input (by smallest
+  // input triangle; refinement keeps that order), so entry i is component i.
+  if (prepared && prepared->components.size() == comps.size())
+    for (size_t i = 0; i < comps.size(); ++i)
+      comps[i]["repaired"] = json::parse(repairsToJsonText(prepared->components[i].repaired));
   j["components"] = std::move(comps);
+  if (prepared)
+    j["repaired"] = {{"degenerateFaces", prepared->droppedDegenerate},
+                     {"duplicateFaces", prepared->droppedDuplicate},
+                     {"twoSidedFaces", prepared->droppedTwoSided},
+                     {"detachedDroppedFaces", prepared->droppedDetached},
+                     {"splitVertices", prepared->splitVertices},
+                     {"flippedFaces", prepared->flippedFaces}};
   j["measures"] = {{"bboxDiagonal", boundingBoxDiagonal(r.mesh)}, {"cutLength", cutLength(r.mesh, r.cuts, r.cutClosed)}};
   j["cuts"] = points(r.mesh, r.cuts);
   j["cutVertices"] = r.cuts;
@@ -130,7 +143,10 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   j["refinementLevels"] = r.refinementLevels;
   if (r.refinementLevels > 0)
     j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}, {"inputTriangle", r.inputTriangle}};
-  j["warnings"] = r.warnings;
+  std::vector<std::string> warnings = info.warnings;
+  if (prepared) warnings.insert(warnings.end(), prepared->warnings.begin(), prepared->warnings.end());
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  j["warnings"] = std::move(warnings);
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -149,10 +165,14 @@ std::string decomposeJson(const uint8_t* data, size_t size, const std::string& f
     st = readMesh(data, size, fileName, ro, mesh, info);
     if (!st.ok()) return errorJson(st);
     if (progress) progress("read", 1);
+    // The decision `info` gives (topology/prepare.h), before any work.
+    PreparedMesh prepared;
+    st = prepareForDecomposition(mesh, prepared);
+    if (!st.ok()) return errorJson(st);
     DecomposeResult result;
     st = decompose(mesh, request.options, result, progress);
     if (!st.ok() && st.code != Code::VerifyFailed) return errorJson(st);
-    return resultToJson(st, result, info, request);
+    return resultToJson(st, result, info, request, &prepared);
   } catch (const std::bad_alloc&) {
     return errorJson(fail(Code::OutOfMemory, "out of memory"));
   } catch (const std::exception& e) {

@@ -25,8 +25,17 @@
 
 #include "io/parsers.h"
 
+#ifdef TORICUT_HAVE_DRACO
+#include <draco/compression/decode.h>
+#endif
+#ifdef TORICUT_HAVE_MESHOPT
+#include <meshoptimizer.h>
+#endif
+
 namespace toricut::io {
 namespace {
+
+constexpr const char* kGltf1Refused = "glTF 1.0 is not supported; convert to 2.0 (for example with the Khronos glTF-Pipeline or Blender)";
 
 constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr uint32_t kChunkJson = 0x4E4F534A;
@@ -44,6 +53,7 @@ Status checkGlb(const uint8_t* data, size_t size, size_t& length, size_t& jsonOf
   if (size < 12) return fail(Code::Truncated, "GLB needs a 12-byte header but the file has " + std::to_string(size) + " bytes");
   if (readU32(data) != kGlbMagic) return fail(Code::BadHeader, "GLB does not start with 'glTF'");
   const uint32_t version = readU32(data + 4);
+  if (version == 1) return fail(Code::BadHeader, std::string(kGltf1Refused) + " (GLB container version 1)");
   if (version != 2) return fail(Code::BadHeader, "GLB version " + std::to_string(version) + " (only glTF 2 is supported)");
   length = readU32(data + 8);
   if (length > size)
@@ -92,11 +102,93 @@ Status checkJsonDepth(const char* json, size_t length) {
   return Status::success();
 }
 
-// Without allowExternalFiles every buffer must be embedded (data: URI or the GLB
-// BIN chunk): name the first one that is not, before tinygltf tries to open it.
-Status checkNoExternalBuffers(const char* json, size_t length) {
-  const nlohmann::json doc = nlohmann::json::parse(json, json + length, nullptr, /*allow_exceptions=*/false);
+// glTF 1.0 (asset.version "1.x", or the 1.0 structure: top-level dictionaries
+// keyed by id instead of arrays, "scene" naming an id) is refused by name
+// before tinygltf reads it as a 2.0 file with nothing in it (docs/robustness.md:
+// assimp-testmodels' glTF/ directory). Without allowExternalFiles every buffer
+// must be embedded (data: URI or the GLB BIN chunk): name the first one that is
+// not, before tinygltf tries to open it.
+//
+// `rewritten` receives a corrected JSON text when tinygltf would refuse a valid
+// file: a KHR_draco_mesh_compression primitive's "indices" accessor has no
+// bufferView (the faces are in the Draco data), which tinygltf 2.8 rejects as
+// "invalid bufferView"; such a primitive's "indices" is removed (the reader
+// takes the faces from the Draco data). Empty when nothing needed changing.
+Status checkJsonDocument(const char* json, size_t length, bool allowExternalFiles, std::string& rewritten) {
+  rewritten.clear();
+  nlohmann::json doc = nlohmann::json::parse(json, json + length, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) return fail(Code::ParseError, "glTF JSON is malformed");
+  if (!doc.is_object()) return fail(Code::ParseError, "glTF JSON is not an object");
+  auto asset = doc.find("asset");
+  if (asset != doc.end() && asset->is_object()) {
+    auto version = asset->find("version");
+    if (version != asset->end()) {
+      const bool one = (version->is_string() && version->get<std::string>().rfind("1", 0) == 0 &&
+                        (version->get<std::string>().size() == 1 || version->get<std::string>()[1] == '.')) ||
+                       (version->is_number() && version->get<double>() >= 1 && version->get<double>() < 2);
+      if (one) return fail(Code::BadHeader, std::string(kGltf1Refused) + " (asset.version is " + version->dump() + ")");
+    }
+  }
+  for (const char* key : {"accessors", "bufferViews", "buffers", "meshes", "nodes", "scenes"}) {
+    auto it = doc.find(key);
+    if (it != doc.end() && it->is_object())
+      return fail(Code::BadHeader, std::string(kGltf1Refused) + " (\"" + key +
+                                       "\" is a dictionary, as in glTF 1.0, not an array)");
+  }
+  if (auto scene = doc.find("scene"); scene != doc.end() && scene->is_string())
+    return fail(Code::BadHeader, std::string(kGltf1Refused) + " (\"scene\" names an id, as in glTF 1.0)");
+  bool changed = false;
+  auto meshes = doc.find("meshes");
+  auto accessors = doc.find("accessors");
+  if (meshes != doc.end() && meshes->is_array() && accessors != doc.end() && accessors->is_array())
+    for (nlohmann::json& mesh : *meshes) {
+      if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+      for (nlohmann::json& primitive : mesh["primitives"]) {
+        if (!primitive.is_object() || !primitive.contains("extensions") || !primitive["extensions"].is_object() ||
+            !primitive["extensions"].contains("KHR_draco_mesh_compression") || !primitive.contains("indices") ||
+            !primitive["indices"].is_number_unsigned())
+          continue;
+        const size_t index = primitive["indices"].get<size_t>();
+        if (index < accessors->size() && (*accessors)[index].is_object() && !(*accessors)[index].contains("bufferView")) {
+          primitive.erase("indices");
+          changed = true;
+        }
+      }
+    }
+#ifdef TORICUT_HAVE_MESHOPT
+  // tinygltf keeps extension numbers as 32-bit ints (2^40 became 0): check
+  // EXT_meshopt_compression's numbers here, where they are exact.
+  if (auto views = doc.find("bufferViews"); views != doc.end() && views->is_array())
+    for (size_t i = 0; i < views->size(); ++i) {
+      const nlohmann::json& view = (*views)[i];
+      if (!view.is_object() || !view.contains("extensions") || !view["extensions"].is_object()) continue;
+      auto ext = view["extensions"].find("EXT_meshopt_compression");
+      if (ext == view["extensions"].end() || !ext->is_object()) continue;
+      for (const char* key : {"buffer", "byteOffset", "byteLength", "byteStride", "count"}) {
+        auto v = ext->find(key);
+        if (v != ext->end() && v->is_number() && !(v->get<double>() <= double(std::numeric_limits<int32_t>::max())))
+          return fail(Code::TooLarge, "bufferView " + std::to_string(i) + " EXT_meshopt_compression " + key + " " +
+                                          v->dump() + " is over 2^31-1");
+      }
+    }
+  // EXT_meshopt_compression: a buffer marked "fallback" has no data (only
+  // uncompressed readers would need it) and tinygltf cannot load it. It
+  // becomes a one-byte embedded buffer; the compressed bufferViews that point
+  // into it are decoded after loading (decodeMeshoptViews).
+  if (auto buffers = doc.find("buffers"); buffers != doc.end() && buffers->is_array())
+    for (nlohmann::json& buffer : *buffers) {
+      if (!buffer.is_object() || buffer.contains("uri") || !buffer.contains("extensions") ||
+          !buffer["extensions"].is_object() || !buffer["extensions"].contains("EXT_meshopt_compression"))
+        continue;
+      const nlohmann::json& ext = buffer["extensions"]["EXT_meshopt_compression"];
+      if (!ext.is_object() || !ext.value("fallback", false)) continue;
+      buffer["uri"] = "data:application/octet-stream;base64,AA==";  // one zero byte (tinygltf refuses an empty one)
+      buffer["byteLength"] = 1;
+      changed = true;
+    }
+#endif
+  if (changed) rewritten = doc.dump();
+  if (allowExternalFiles) return Status::success();
   auto buffers = doc.find("buffers");
   if (buffers == doc.end() || !buffers->is_array()) return Status::success();
   for (size_t i = 0; i < buffers->size(); ++i) {
@@ -312,6 +404,149 @@ Eigen::Matrix4d localTransform(const tinygltf::Node& node) {
   return t.matrix();
 }
 
+#ifdef TORICUT_HAVE_DRACO
+// KHR_draco_mesh_compression (Khronos extension spec): the primitive's
+// extension names a bufferView holding a Draco mesh and the Draco attribute id
+// of POSITION. Decoded with Debian's libdraco (the decoder the page's
+// draco3d is built from): positions per Draco point (dequantised), and the
+// faces in Draco's order as indices into the points -- the same vertex and
+// triangle order the page's DRACOLoader and glTF-Transform give.
+Status decodeDraco(const tinygltf::Model& model, const tinygltf::Value& ext, const std::string& what,
+                   size_t maxTriangles, std::vector<double>& xyz, size_t& numPositions,
+                   std::vector<double>& indices) {
+  const std::string name = what + " KHR_draco_mesh_compression";
+  if (!ext.IsObject() || !ext.Get("bufferView").IsInt() || !ext.Get("attributes").IsObject())
+    return fail(Code::BadHeader, name + " needs an integer \"bufferView\" and an \"attributes\" object");
+  const tinygltf::Value& position = ext.Get("attributes").Get("POSITION");
+  if (!position.IsInt() || position.Get<int>() < 0)
+    return fail(Code::BadHeader, name + " has no POSITION attribute id");
+  const uint8_t* begin;
+  size_t length, stride;
+  if (Status s = viewRange(model, ext.Get("bufferView").Get<int>(), name, begin, length, stride); !s.ok()) return s;
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(begin), length);
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok())
+    return fail(Code::ParseError, name + ": the Draco data (bufferView " + std::to_string(ext.Get("bufferView").Get<int>()) +
+                                      ", " + std::to_string(length) + " bytes) does not decode: " +
+                                      decoded.status().error_msg_string());
+  const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+  const draco::PointAttribute* attribute = mesh->GetAttributeByUniqueId(uint32_t(position.Get<int>()));
+  if (!attribute)
+    return fail(Code::BadHeader, name + ": the Draco mesh has no attribute with id " + std::to_string(position.Get<int>()) +
+                                     " (named as POSITION)");
+  if (attribute->num_components() != 3)
+    return fail(Code::BadHeader, name + ": the Draco POSITION attribute has " +
+                                     std::to_string(int(attribute->num_components())) + " components, not 3");
+  if (size_t(mesh->num_faces()) > maxTriangles)
+    return fail(Code::TooLarge, name + " decodes to " + std::to_string(mesh->num_faces()) + " triangles, over maxTriangles = " +
+                                    std::to_string(maxTriangles));
+  numPositions = mesh->num_points();
+  xyz.resize(3 * numPositions);
+  for (draco::PointIndex p(0); p < mesh->num_points(); ++p) {
+    float v[3];
+    if (!attribute->ConvertValue<float>(attribute->mapped_index(p), 3, v))
+      return fail(Code::ParseError, name + ": Draco point " + std::to_string(p.value()) + " has no position");
+    for (int k = 0; k < 3; ++k) xyz[3 * size_t(p.value()) + k] = v[k];
+  }
+  indices.resize(3 * size_t(mesh->num_faces()));
+  for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) indices[3 * size_t(f.value()) + k] = double(mesh->face(f)[k].value());
+  return Status::success();
+}
+#endif
+
+#ifdef TORICUT_HAVE_MESHOPT
+// EXT_meshopt_compression (Khronos extension spec, the EXT version): each
+// compressed bufferView names a source range in another buffer, a mode
+// (ATTRIBUTES, TRIANGLES, INDICES), count, byteStride and a filter (NONE,
+// OCTAHEDRAL, QUATERNION, EXPONENTIAL). Decoded with Debian's
+// libmeshoptimizer 0.18 (vertex codec version 0, index codecs 0 and 1: what
+// EXT_meshopt_compression allows; KHR_meshopt_compression's newer codecs are not
+// in 0.18) into a new buffer the view then points at.
+Status decodeMeshoptViews(tinygltf::Model& model, size_t maxBytes, int64_t& decodedViews) {
+  const size_t views = model.bufferViews.size();
+  uint64_t total = 0;
+  for (size_t i = 0; i < views; ++i) {
+    auto it = model.bufferViews[i].extensions.find("EXT_meshopt_compression");
+    if (it == model.bufferViews[i].extensions.end()) continue;
+    const tinygltf::Value& ext = it->second;
+    const std::string name = "bufferView " + std::to_string(i) + " EXT_meshopt_compression";
+    auto integer = [&](const char* key, int64_t fallback, int64_t& out) {
+      const tinygltf::Value& v = ext.Get(key);
+      if (!v.IsNumber() && !v.IsInt()) {
+        out = fallback;
+        return fallback >= 0;
+      }
+      const double d = v.GetNumberAsDouble();
+      if (!(d >= 0 && d <= 9.0e15) || d != std::floor(d)) return false;
+      out = int64_t(d);
+      return true;
+    };
+    int64_t buffer, offset, length, stride, count;
+    if (!ext.IsObject() || !integer("buffer", -1, buffer) || !integer("byteOffset", 0, offset) ||
+        !integer("byteLength", -1, length) || !integer("byteStride", -1, stride) || !integer("count", -1, count))
+      return fail(Code::BadHeader, name + " needs non-negative integers buffer, byteLength, byteStride and count");
+    const std::string mode = ext.Get("mode").IsString() ? ext.Get("mode").Get<std::string>() : "";
+    const std::string filter = ext.Get("filter").IsString() ? ext.Get("filter").Get<std::string>() : "NONE";
+    if (size_t(buffer) >= model.buffers.size())
+      return fail(Code::BadHeader, name + " refers to buffer " + std::to_string(buffer) + ", which does not exist");
+    const std::vector<unsigned char>& source = model.buffers[size_t(buffer)].data;
+    if (uint64_t(offset) > source.size() || uint64_t(length) > source.size() - uint64_t(offset))
+      return fail(Code::Truncated, name + " reads bytes " + std::to_string(offset) + ".." + std::to_string(offset + length) +
+                                       " of buffer " + std::to_string(buffer) + ", which has " +
+                                       std::to_string(source.size()) + " bytes");
+    if (mode == "ATTRIBUTES") {
+      if (stride == 0 || stride % 4 != 0 || stride > 256)
+        return fail(Code::BadHeader, name + ": ATTRIBUTES byteStride " + std::to_string(stride) + " is not a multiple of 4 in 4..256");
+    } else if (mode == "TRIANGLES" || mode == "INDICES") {
+      if (stride != 2 && stride != 4) return fail(Code::BadHeader, name + ": " + mode + " byteStride must be 2 or 4");
+      if (mode == "TRIANGLES" && count % 3 != 0) return fail(Code::BadHeader, name + ": TRIANGLES count is not a multiple of 3");
+      if (filter != "NONE") return fail(Code::BadHeader, name + ": " + mode + " data cannot have a filter");
+    } else {
+      return fail(Code::BadHeader, name + ": unknown mode '" + mode + "' (ATTRIBUTES, TRIANGLES or INDICES)");
+    }
+    const uint64_t bytes = uint64_t(stride) * uint64_t(count);
+    total += bytes;
+    if (bytes > maxBytes || total > maxBytes)
+      return fail(Code::TooLarge, name + " decodes to " + std::to_string(bytes) + " bytes, over maxBytes " + std::to_string(maxBytes));
+    std::vector<unsigned char> out(static_cast<size_t>(bytes));
+    const unsigned char* in = source.data() + offset;
+    int rc = 0;
+    if (mode == "ATTRIBUTES") rc = meshopt_decodeVertexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
+    else if (mode == "TRIANGLES") rc = meshopt_decodeIndexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
+    else rc = meshopt_decodeIndexSequence(out.data(), size_t(count), size_t(stride), in, size_t(length));
+    if (rc != 0)
+      return fail(Code::ParseError, name + " (" + mode + ", " + std::to_string(count) + " elements of " + std::to_string(stride) +
+                                        " bytes) does not decode" +
+                                        (rc == -1 ? ": its codec version is newer than libmeshoptimizer 0.18 decodes"
+                                                  : ": the data is malformed"));
+    if (filter == "OCTAHEDRAL") {
+      if (stride != 4 && stride != 8) return fail(Code::BadHeader, name + ": OCTAHEDRAL filter needs byteStride 4 or 8");
+      meshopt_decodeFilterOct(out.data(), size_t(count), size_t(stride));
+    } else if (filter == "QUATERNION") {
+      if (stride != 8) return fail(Code::BadHeader, name + ": QUATERNION filter needs byteStride 8");
+      meshopt_decodeFilterQuat(out.data(), size_t(count), size_t(stride));
+    } else if (filter == "EXPONENTIAL") {
+      meshopt_decodeFilterExp(out.data(), size_t(count), size_t(stride));
+    } else if (filter != "NONE") {
+      return fail(Code::BadHeader, name + ": unknown filter '" + filter + "'");
+    }
+    tinygltf::Buffer decoded;
+    decoded.data = std::move(out);
+    model.buffers.push_back(std::move(decoded));
+    tinygltf::BufferView& view = model.bufferViews[i];
+    view.buffer = int(model.buffers.size() - 1);
+    view.byteOffset = 0;
+    view.byteLength = size_t(bytes);
+    if (mode == "ATTRIBUTES") view.byteStride = size_t(stride);
+    ++decodedViews;
+  }
+  return Status::success();
+}
+#endif
+
 struct Collector {
   const tinygltf::Model& model;
   const ReadOptions& options;
@@ -319,6 +554,7 @@ struct Collector {
   ReadInfo& info;
   int64_t skippedPrimitives = 0;
   int64_t primitivesWithoutPositions = 0;
+  int64_t dracoPrimitives = 0;
 
   Status addMesh(int meshIndex, const Eigen::Matrix4d& world) {
     if (meshIndex < 0 || size_t(meshIndex) >= model.meshes.size())
@@ -330,7 +566,7 @@ struct Collector {
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& primitive = mesh.primitives[p];
       const std::string what = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(p);
-      const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+      int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
       if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
         ++skippedPrimitives;
         continue;
@@ -342,14 +578,32 @@ struct Collector {
       }
       std::vector<double> xyz;
       size_t numPositions = 0;
+      std::vector<double> indexValues;
+      size_t numIndices = 0;
+      bool indexed = primitive.indices >= 0;
       // At most 3 vertices per triangle (and int32 indices) for a mesh within the limits.
       const size_t maxZeroFilled = std::min(size_t(std::numeric_limits<int32_t>::max()),
                                             3 * std::min(options.maxTriangles, size_t(1) << 40) + 2);
-      if (Status s = readAccessor(model, position->second, TINYGLTF_TYPE_VEC3, what + " POSITION", maxZeroFilled, xyz, numPositions); !s.ok())
-        return s;
-      std::vector<double> indexValues;
-      size_t numIndices = numPositions;
-      if (primitive.indices >= 0) {
+      auto draco = primitive.extensions.find("KHR_draco_mesh_compression");
+      if (draco != primitive.extensions.end()) {
+#ifdef TORICUT_HAVE_DRACO
+        // The decoded mesh replaces the accessors (they only give counts and bounds).
+        if (Status s = decodeDraco(model, draco->second, what, options.maxTriangles, xyz, numPositions, indexValues); !s.ok())
+          return s;
+        numIndices = indexValues.size();
+        indexed = true;
+        mode = TINYGLTF_MODE_TRIANGLES;  // Draco decodes to a triangle list
+        ++dracoPrimitives;
+#else
+        return fail(Code::ParseError, what + " is KHR_draco_mesh_compression-compressed, which this build does not "
+                                             "decode (the native build decodes it with libdraco; the page with three.js)");
+#endif
+      } else {
+        if (Status s = readAccessor(model, position->second, TINYGLTF_TYPE_VEC3, what + " POSITION", maxZeroFilled, xyz, numPositions); !s.ok())
+          return s;
+        numIndices = numPositions;
+      }
+      if (draco == primitive.extensions.end() && primitive.indices >= 0) {
         if (primitive.indices < int(model.accessors.size())) {
           const int ct = model.accessors[size_t(primitive.indices)].componentType;
           if (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
@@ -379,7 +633,7 @@ struct Collector {
       }
       std::vector<int32_t> corner(numIndices);
       for (size_t i = 0; i < numIndices; ++i) {
-        const double value = primitive.indices >= 0 ? indexValues[i] : double(i);
+        const double value = indexed ? indexValues[i] : double(i);
         if (!(value < double(numPositions)))
           return fail(Code::IndexOutOfRange, what + " index " + std::to_string(i) + " is " + describeNumber(value) +
                                                  " but the primitive has " + std::to_string(numPositions) + " vertices");
@@ -437,8 +691,31 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   if (binary)
     if (Status s = checkGlb(data, size, length, jsonOffset, jsonLength); !s.ok()) return s;
   if (Status s = checkJsonDepth(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength); !s.ok()) return s;
-  if (!options.allowExternalFiles)
-    if (Status s = checkNoExternalBuffers(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength); !s.ok()) return s;
+  std::string rewritten;
+  if (Status s = checkJsonDocument(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength, options.allowExternalFiles,
+                                   rewritten);
+      !s.ok())
+    return s;
+  // A rewritten JSON replaces the original: the text itself, or the GLB's JSON
+  // chunk (padded with spaces to 4 bytes, spec §4.4.3) followed by the original chunks after it.
+  std::vector<uint8_t> replaced;
+  if (!rewritten.empty()) {
+    if (binary) {
+      while (rewritten.size() % 4) rewritten.push_back(' ');
+      const size_t rest = length - (jsonOffset + jsonLength);
+      const uint64_t total = 20 + uint64_t(rewritten.size()) + rest;
+      if (total > std::numeric_limits<uint32_t>::max()) return fail(Code::TooLarge, "GLB over 4 GiB");
+      replaced.resize(size_t(total));
+      const uint32_t header[5] = {kGlbMagic, 2, uint32_t(total), uint32_t(rewritten.size()), kChunkJson};
+      std::memcpy(replaced.data(), header, sizeof header);
+      std::memcpy(replaced.data() + 20, rewritten.data(), rewritten.size());
+      if (rest) std::memcpy(replaced.data() + 20 + rewritten.size(), data + jsonOffset + jsonLength, rest);
+    } else {
+      replaced.assign(rewritten.begin(), rewritten.end());
+    }
+    data = replaced.data();
+    length = replaced.size();
+  }
 
   tinygltf::Model model;
   std::string err, warn;
@@ -460,11 +737,28 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
     const bool missingFile = err.find("File not found") != std::string::npos || err.find("File read error") != std::string::npos;
     return fail(missingFile ? Code::ExternalResource : Code::ParseError, "glTF: " + err);
   }
+  // Supported natively (docs/robustness.md): KHR_draco_mesh_compression with
+  // libdraco (TORICUT_HAVE_DRACO) and EXT_meshopt_compression with
+  // libmeshoptimizer 0.18 (TORICUT_HAVE_MESHOPT), both under the CMake option
+  // TORICUT_NATIVE_COMPRESSED_GLTF. The WASM build leaves compressed glTF to
+  // the page's three.js decoders.
   for (const std::string& ext : model.extensionsRequired) {
-    if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression")
+#ifdef TORICUT_HAVE_DRACO
+    if (ext == "KHR_draco_mesh_compression") continue;
+#endif
+#ifdef TORICUT_HAVE_MESHOPT
+    if (ext == "EXT_meshopt_compression") continue;
+#endif
+    if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression")
       return fail(Code::ParseError, "glTF requires extension " + ext + ", which this reader does not decode");
   }
 
+#ifdef TORICUT_HAVE_MESHOPT
+  int64_t meshoptViews = 0;
+  if (Status s = decodeMeshoptViews(model, options.maxBytes, meshoptViews); !s.ok()) return s;
+  if (meshoptViews > 0)
+    info.warnings.push_back("decoded " + std::to_string(meshoptViews) + " EXT_meshopt_compression bufferViews");
+#endif
   Collector collector{model, options, soup, info};
   Status s;
   if (!model.scenes.empty()) {
@@ -486,6 +780,9 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   if (!s.ok()) return s;
   if (collector.skippedPrimitives > 0)
     info.warnings.push_back("skipped " + std::to_string(collector.skippedPrimitives) + " point / line primitives");
+  if (collector.dracoPrimitives > 0)
+    info.warnings.push_back("decoded " + std::to_string(collector.dracoPrimitives) +
+                            " KHR_draco_mesh_compression primitives (positions as quantised by the encoder)");
   if (collector.primitivesWithoutPositions > 0)
     info.warnings.push_back("skipped " + std::to_string(collector.primitivesWithoutPositions) +
                             " primitives without POSITION");

@@ -88,6 +88,15 @@ RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
   for (size_t e = 0; e < firstKey.size(); ++e) {
     if (!split[e]) continue;
     const Key& k = keys[firstKey[e]];
+    if (k.lo == k.hi) {
+      // A face that repeats a vertex has a zero-length edge a-a: its "midpoint"
+      // is a itself, so its children repeat a vertex too and prepare() drops
+      // them as it dropped their parent. (A new vertex there would turn each
+      // such face into a pair of opposite faces: a two-sided sheet that the
+      // input did not have.)
+      midpoint[e] = k.lo;
+      continue;
+    }
     const Vec3 a = mesh.position(k.lo), b = mesh.position(k.hi);
     Vec3 p = 0.5 * (a + b);
     // Slide a colliding midpoint to 1/2 + k/4096 of its edge (k = 1, -1, 2, -2, ...).
