@@ -377,7 +377,7 @@ function currentOptions() {
 }
 
 // The core's stages in order (core/api ProgressFn), with words for the progress line.
-// Each refinement level (the mesh subdivided 1->4 because it was too coarse to cut,
+// Each refinement level (the mesh refined where the seeds did not fit,
 // core/decompose/decompose.h) runs the stages again from "prepare": the line says so
 // and the bar starts again, rather than standing still.
 const stageWords = {
@@ -428,7 +428,7 @@ async function runDecompose() {
     }
     const { text, overall } = stageText(stage, fraction, genus);
     shown = Math.max(shown, overall);
-    const refined = level > 0 ? `Mesh too coarse to cut: refined 1→4 (level ${level}), starting again. ` : '';
+    const refined = level > 0 ? `The seeds needed room: refined where they collided (round ${level}), going on. ` : '';
     setProgress(`${refined}${text} · ${Math.round(shown * 100)} %`, shown);
     $('stage-name').dataset.stage = stage;
     $('stage-name').dataset.level = String(Math.max(0, level));
@@ -508,20 +508,19 @@ function showResult(result, elapsedMs) {
   certBox.dataset.verified = String(cert.ok === true);
   const t = result.timings || {};
   const total = typeof t.total === 'number' ? t.total : null;
+  const inputTriangles = result.input && result.input.triangles;
+  const outputTriangles = Array.isArray(result.labels) ? result.labels.length : 0;
   const refined = result.refinementLevels > 0
-    ? ` The mesh was too coarse to cut: the core subdivided it ${result.refinementLevels}× (1→4), and the view shows the refined mesh.`
+    ? ` The seeds needed room: the core split ${outputTriangles - inputTriangles} more triangles where they collided ` +
+      `(${result.refinementLevels} ${result.refinementLevels === 1 ? 'round' : 'rounds'}, ${outputTriangles} triangles for ${inputTriangles}), and the view shows the refined mesh.`
     : '';
-  const seedCuts = (result.components || []).reduce((n, c) => n + (c.seedCuts || 0), 0);
-  const thin = seedCuts > 0
-    ? ` ${seedCuts} ${seedCuts === 1 ? 'torus is a thin band' : 'tori are thin bands'} round ${seedCuts === 1 ? 'its' : 'their'} tunnel: no min-cut was found there, so the core cut off the smallest valid torus.`
-    : '';
-  const seedFills = (result.components || []).reduce((n, c) => n + (c.seedFills || 0) + (c.seedSystem || 0), 0);
-  const filled = seedFills > 0
-    ? ` ${seedFills} ${seedFills === 1 ? 'torus is' : 'tori are'} the nearest-seed cells of ${seedFills === 1 ? 'its' : 'their'} band and handle: no min-cut was accepted there, and such cells are tori by topology alone.`
+  const loops = (result.components || []).reduce((n, c) => n + ((c.seedSource && c.seedSource.loops) || 0), 0);
+  const seeded = loops > 0
+    ? ` ${loops} ${loops === 1 ? 'torus grew' : 'tori grew'} round a shortest loop where no tunnel had room.`
     : '';
   $('timings').textContent = (total !== null
     ? `Core time: ${formatSeconds(total)} (preprocessing ${formatSeconds(t.pre)}, cycles ${formatSeconds(t.cycles)}, cuts ${formatSeconds(t.decomp)}, check ${formatSeconds(t.verify)}).`
-    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined + thin + filled;
+    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined + seeded;
 
   renderLegend(parts, resultParts);
   $('result-panel').hidden = false;

@@ -12,7 +12,7 @@ export interface ToricutOptions {
   weldTolerance?: number;
   /** Algorithm 1 iteration cap, 1..10000 (default 6). */
   maxIterations?: number;
-  /** 1->4 subdivisions allowed when the mesh is too coarse to cut, 0..4 (default 4). */
+  /** Rounds of local refinement allowed where the seeds do not fit, 0..4 (default 4). */
   maxRefinements?: number;
 }
 
@@ -115,6 +115,28 @@ export interface Certificate {
   partList: { label: number; component: number; faces: number; euler: number; boundaryLoops: number; genus: number; connected: boolean }[];
 }
 
+/** One connected component of the input (docs/decompose-schema.md). */
+export interface DecomposeComponent {
+  genus: number;
+  faces: number;
+  boundaryLoops: number;
+  /** Its parts are labels firstLabel .. firstLabel + genus - 1 (-1 for genus 0). */
+  firstLabel: number;
+  pureTunnels: number;
+  pureHandles: number;
+  neither: number;
+  iterations: number;
+  goodCycles: number;
+  terminalsFromBasis: number;
+  terminalsExtracted: number;
+  /** How the seeds (one per part) were made: round a terminal tunnel, or round a shortest loop. */
+  seedSource: { terminals: number; loops: number };
+  /** Min-cuts between the seeds. */
+  maxFlows: number;
+  repaired?: Record<string, number>;
+  [key: string]: unknown;
+}
+
 /** Decomposition result (README "decompose JSON schema"). */
 export interface DecomposeResult {
   ok: true;
@@ -124,7 +146,9 @@ export interface DecomposeResult {
   /** Torus label per input triangle (per refined triangle when `refined`); -1 = in a genus-0 component. */
   labels: number[];
   parts: ResultPart[];
-  components: Record<string, number>[];
+  components: DecomposeComponent[];
+  /** Border length and bounding-box diagonal of the result's mesh. */
+  measures: { bboxDiagonal: number; cutLength: number };
   cuts: Polyline[];
   cutVertices: number[][];
   cutsClosed: boolean[];
@@ -140,8 +164,8 @@ export interface DecomposeResult {
   options: Required<ToricutOptions>;
   refined: boolean;
   refinementLevels: number;
-  /** The refined mesh (flat arrays), only when `refined`. */
-  mesh?: { positions: number[]; triangles: number[] };
+  /** The refined mesh (flat arrays), only when `refined`; inputTriangle[t] is the input triangle that t lies in. */
+  mesh?: { positions: number[]; triangles: number[]; inputTriangle: number[] };
   warnings: string[];
 }
 

@@ -20,7 +20,7 @@ int usage() {
                "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
                "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
                "                          [--max-iterations N] [--max-refinements N] [--trace] [--quiet]\n"
-               "  --max-refinements N  1->4 subdivisions allowed when the mesh is too coarse to cut (0..4, default 4)\n"
+               "  --max-refinements N  rounds of local refinement allowed where the seeds do not fit (0..4, default 4)\n"
                "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
   return 2;
 }
@@ -145,7 +145,9 @@ int runDecompose(int argc, char** argv) {
   if (!quiet) {
     std::printf("%s: %zu triangles, genus %d -> %d parts, certificate: %s\n", file.c_str(), mesh.numTriangles(),
                 r.genus, r.numParts, r.certificate.ok ? "verified" : "FAILED");
-    if (r.refinementLevels) std::printf("refined %d time(s) 1->4; labels refer to the refined mesh\n", r.refinementLevels);
+    if (r.refinementLevels)
+      std::printf("refined where the seeds needed room (%d round(s)): %zu triangles; labels refer to the refined mesh\n",
+                  r.refinementLevels, r.mesh.numTriangles());
     std::printf("%6s %9s %12s %6s %9s\n", "part", "faces", "area", "genus", "boundary");
     for (const DecomposedPart& p : r.parts)
       std::printf("%6d %9d %12.6g %6d %9d\n", p.label, p.faces, p.area, p.genus, p.boundaryLoops);

@@ -87,10 +87,9 @@ struct Carried {
 };
 
 // What one refinement level did, and what the next one needs: the triangles to
-// split, those of the seeds placed so far in the component where g seeds did
-// not fit (all of it if none was placed). Each seed is then rebuilt inside its
-// own split faces, about half as wide, and the rest gains the room it gave up
-// (docs/algorithm.md, "Local refinement").
+// split where the seeds collide in the component where g seeds did not fit
+// (docs/algorithm.md §6.6). Each seed is then rebuilt inside its own split
+// faces, about half as wide, and the rest gains the room it gave up.
 struct LevelOutcome {
   bool needRefine = false;
   std::string refineReason;
@@ -288,8 +287,9 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     if (!st.ok()) {
       if (st.code != Code::SplitFailed || lastLevel) return st;
       // No room for the seeds: refine the seeds placed (they are rebuilt thinner
-      // inside their faces) and the faces at input boundaries (which seeds keep
-      // off); the whole component when the last refinement placed no more seeds.
+      // inside their faces), the faces that touch them and those at input
+      // boundaries (which seeds keep off); the whole component when the last
+      // refinement placed no more seeds.
       outcome.needRefine = true;
       outcome.refineReason = st.message;
       outcome.red.assign(mesh.numTriangles(), 0);
@@ -308,7 +308,11 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
         if (!carried.owner.empty()) carried.owner[t] = seed;
         const bool boundary = atBoundary[s.mesh.corner(f, 0)] || atBoundary[s.mesh.corner(f, 1)] ||
                               atBoundary[s.mesh.corner(f, 2)];
-        outcome.red[t] = !placedMore || run.carry.owner.empty() || seed >= 0 || boundary;
+        bool nearSeed = false;  // the rest's faces at a seed's vertex: where the next seeds collide
+        if (!run.carry.owner.empty())
+          for (int c = 0; c < 3; ++c)
+            forEachOutgoing(s.he, s.mesh.corner(f, c), [&](int32_t h) { nearSeed = nearSeed || run.carry.owner[faceOf(h)] >= 0; });
+        outcome.red[t] = !placedMore || run.carry.owner.empty() || seed >= 0 || boundary || nearSeed;
       }
       return st;
     }

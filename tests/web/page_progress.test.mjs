@@ -28,7 +28,7 @@ test('ProgressShowsPercentagesAndSaysWhenTheMeshIsRefined', async () => {
     assert.match(s.text, / · \d+ %$/, `a percentage in "${s.text}"`);
     assert.equal(Number(s.text.match(/(\d+) %$/)[1]), s.pct, 'the line and the bar agree');
   }
-  const refined = seen.findIndex((s) => /refined 1→4 \(level 1\), starting again/.test(s.text));
+  const refined = seen.findIndex((s) => /refined where they collided \(round 1\), going on/.test(s.text));
   assert.ok(refined > 0, 'the refinement is announced');
   assert.ok(seen[refined].pct < seen[refined - 1].pct, 'the bar starts again with the refined mesh');
   assert.deepEqual(session.problems, []);
