@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// The benchmark of issue 5, native CLI and WASM build side by side.
+// The benchmark (docs/benchmark.md), native CLI and WASM build side by side.
 //   node scripts/bench.mjs [--runs N] [--quick] [--cases LIST] [--folder DIR] [--timeout S]
 //                          [--bin build/toricut] [--wasm-dir web/wasm] [--no-wasm] [--write-doc] [--merge]
 // (`npm run bench` = this script with its defaults.)

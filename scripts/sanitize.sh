@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The native test suite under AddressSanitizer + UBSan (issue 6): configures
-# build-asan with -DTORICUT_SANITIZE=ON (CMakeLists.txt), builds and runs ctest.
+# The native test suite under AddressSanitizer + UBSan (docs/robustness.md):
+# configures build-asan with -DTORICUT_SANITIZE=ON (CMakeLists.txt), builds and
+# runs ctest.
 #   scripts/sanitize.sh                 every test
 #   scripts/sanitize.sh io_ decompose_  only the test executables whose name matches (run directly)
 # Any leak, out-of-bounds access or undefined behaviour fails the test.

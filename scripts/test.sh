@@ -106,7 +106,7 @@ else
   recap+=("none    web tests (no tests/web/*.test.mjs yet)")
 fi
 
-# Robustness (issue 6, docs/robustness.md): every libFuzzer harness for 30 s
+# Robustness (docs/robustness.md): every libFuzzer harness for 30 s
 # (clang, build-fuzz/; TORICUT_FUZZ_SECONDS overrides), then the native tests
 # under ASan + UBSan (build-asan/; their counts are added to the totals).
 runFuzzSmoke() {

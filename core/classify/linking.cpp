@@ -4,12 +4,13 @@
 // This work is based on:
 //   K. Klenin, J. Langowski, "Computation of writhe in modeling of supercoiled
 //   DNA", Biopolymers 2000 (exact Gauss integral of two straight segments as a
-//   signed solid angle / 4 pi); spec §4.3 (a).
+//   signed solid angle / 4 pi); docs/algorithm.md §4.3 (a).
 //   Projection crossing count (the diagram definition of the linking number),
-//   spec §4.3 (b), used for long cycles because only segment pairs whose
-//   projections overlap contribute, so a sweep prunes almost all pairs.
+//   docs/algorithm.md §4.3 (b), used for long cycles because only segment pairs
+//   whose projections overlap contribute, so a sweep prunes almost all pairs.
 //   T. K. Dey, F. Fan, Y. Wang 2013 / Dey, Li, Sun 2007: tunnel = zero row,
-//   handle = zero column of L_ij = lk(c_i+, c_j-); spec §4.2, §4.4, §4.5.
+//   handle = zero column of L_ij = lk(c_i+, c_j-); docs/algorithm.md §4.2,
+//   §4.4, §4.5.
 //   E. H. Bareiss, "Sylvester's identity and multistep integer-preserving
 //   Gaussian elimination", 1968 (fraction-free rank).
 #include "classify/linking.h"
@@ -67,7 +68,7 @@ double gaussSum(const Polyline& a, const Polyline& b) {
   return sum;
 }
 
-// --- Projection crossing count (spec §4.3 b) --------------------------------
+// --- Projection crossing count (docs/algorithm.md §4.3 b) -------------------
 
 // A projection direction d with the right-handed frame (u, v, d); points are
 // taken relative to `center` so that the degeneracy tolerances see extents,
@@ -399,9 +400,10 @@ PushOffs pushOffImpl(const Mesh& mesh, const Halfedges& he, const std::vector<Ve
     if (!std::isfinite(minEdge)) minEdge = 0;
     eps[k] = 0.2 * minEdge;
     base[k] = p;
-    // Folded vertex (spec §4.2 step 1): the offset ray would enter some incident
-    // face; use the best-aligned incident face's normal, from a point inside
-    // that face (its centroid moved 10% towards v), so the ray leaves cleanly.
+    // Folded vertex (docs/algorithm.md §4.2, step 1): the offset ray would
+    // enter some incident face; use the best-aligned incident face's normal,
+    // from a point inside that face (its centroid moved 10% towards v), so the
+    // ray leaves cleanly.
     if (folded && bestFace >= 0) {
       nv = bestNormal;
       const Vec3 centroid = (1.0 / 3.0) * (mesh.position(mesh.corner(bestFace, 0)) +
@@ -420,8 +422,8 @@ PushOffs pushOffImpl(const Mesh& mesh, const Halfedges& he, const std::vector<Ve
   };
   for (size_t k = 0; k < n; ++k) place(k);
   if (!index) return out;
-  // Validation and repair (spec §4.2 steps 3-4): halve eps where a rung or an
-  // adjacent segment of c+ / c- meets the surface.
+  // Validation and repair (docs/algorithm.md §4.2, steps 2-3): halve eps where
+  // a rung or an adjacent segment of c+ / c- meets the surface.
   std::vector<uint8_t> bad(n, 0);
   for (int round = 0; round <= 6; ++round) {
     std::fill(bad.begin(), bad.end(), 0);

@@ -56,13 +56,13 @@ class SurfaceIndex {
 };
 
 // Push-offs of a closed vertex cycle along the given unit vertex normals, by
-// 0.2 x the shortest incident edge (spec §4.2). Folded vertices (n.n_f <= 0 on
-// an incident face) use the best incident face's normal from a point inside
-// it. Validated with `index`: no rung p -> p +- eps n and no segment of c+ or
-// c- may meet the surface (apart from the rung's own base faces); offending
-// vertices get eps halved, at most 6 times. With outward orientation a clean
-// rung leaving through the positive side of its faces puts c+ outside and c-
-// inside, so no ray-parity test is needed.
+// 0.2 x the shortest incident edge (docs/algorithm.md §4.2). Folded vertices
+// (n.n_f <= 0 on an incident face) use the best incident face's normal from a
+// point inside it. Validated with `index`: no rung p -> p +- eps n and no
+// segment of c+ or c- may meet the surface (apart from the rung's own base
+// faces); offending vertices get eps halved, at most 6 times. With outward
+// orientation a clean rung leaving through the positive side of its faces puts
+// c+ outside and c- inside, so no ray-parity test is needed.
 struct PushOffs {
   Polyline outward, inward;
   int unresolved = 0;  // vertices still failing validation after the halvings

@@ -1,7 +1,7 @@
 // toricut bench [--runs N] [--quick] [--cases LIST] [--folder DIR] [--meshes DIR]
 //               [--timeout SECONDS] [--json OUT|-] [--list]
 //
-// The benchmark of issue 5: the paper's Table 1 (Chen & Gopi, §6) reproduced
+// The benchmark (docs/benchmark.md): the paper's Table 1 (paper §6) reproduced
 // with procedural meshes of the same triangle count and genus, a scaling series
 // in #triangles and in genus, and real meshes (libcgal-demo). Each case runs in
 // a forked child process, so its peak memory (ru_maxrss from wait4) is that

@@ -4,7 +4,8 @@
 //   S. Rusinkiewicz, "Estimating curvatures and their derivatives on triangle
 //   meshes", 3DPVT 2004 (per-face second fundamental form by least squares on
 //   the normal differences along the three edges, rotated into vertex frames
-//   and accumulated with Voronoi / mixed-area weights); spec §2.1-2.2.
+//   and accumulated with Voronoi / mixed-area weights); docs/algorithm.md
+//   §2.1-2.2.
 //   M. Meyer et al., "Discrete differential-geometry operators for triangulated
 //   2-manifolds", 2003 (mixed Voronoi corner areas).
 //
@@ -131,9 +132,10 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     }
     for (double& x : ca)
       if (!std::isfinite(x) || x < 0) x = area / 3.0;
-    // Angle-weighted vertex normals (pseudo-normals, spec §2.1). A needle has an
-    // angle near pi but a normal made of round-off, so unusable faces are left
-    // out (a vertex with no usable face borrows its neighbours' normals below).
+    // Angle-weighted vertex normals (pseudo-normals, docs/algorithm.md §2.1). A
+    // needle has an angle near pi but a normal made of round-off, so unusable
+    // faces are left out (a vertex with no usable face borrows its neighbours'
+    // normals below).
     if (!faceUsable[f]) continue;
     for (int i = 0; i < 3; ++i) {
       const Vec3 x = p[(i + 1) % 3] - p[i], y = p[(i + 2) % 3] - p[i];

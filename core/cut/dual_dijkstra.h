@@ -1,6 +1,6 @@
 // Multi-source Dijkstra on the dual graph of a triangle mesh (faces are nodes,
-// adjacent across an edge). Used for the geodesic-Voronoi cells of the terminal
-// bands and for the strip seed of Algorithm 2 (shared/design/algorithm.md §6.5).
+// adjacent across an edge). Used for the seeds' strips (docs/algorithm.md §6.1)
+// and for the geodesic-Voronoi windows of Algorithm 2 among the seeds (§6.5).
 // Reusable: scratch arrays are sized to the mesh once and only the faces a run
 // touched are reset by the next run, so a small search costs O(its area).
 #pragma once

@@ -1,10 +1,10 @@
 // Minimum s-t cut on (a window of) the dual graph of a triangle mesh with
 // Boost.Graph's boykov_kolmogorov_max_flow (Boykov & Kolmogorov, PAMI 2004),
-// as set up in shared/design/algorithm.md §6.2: faces are nodes, every mesh
+// as set up in docs/algorithm.md §6.5: faces are nodes, every mesh
 // edge between two node faces gives two opposite arcs of the edge's capacity
 // that are each other's reverse, s -> source faces and sink faces -> t carry an
 // "infinite" capacity. Capacities are int64 so the cut is exact and identical
-// on every platform (spec §14).
+// on every platform (docs/algorithm.md §14).
 #pragma once
 
 #include <cstdint>

@@ -140,7 +140,8 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     if (span.add(coords.coords(last[i]))) good.push_back(last[i]);
   }
   // Tightening keeps each loop's homotopy class, so the set stays a basis and
-  // every loop keeps its kind; it makes tunnels hug their holes (spec §3.8).
+  // every loop keeps its kind; it makes tunnels hug their holes
+  // (docs/algorithm.md §3.8).
   if (options.tighten) {
     CycleTightener tightener(mesh, he, virtualVertex);
     for (Cycle& c : good) c = tightener.tighten(c);

@@ -4,7 +4,7 @@
 // pure handles aligned with d_max) with near-zero weights so they reappear.
 // Independence, which the paper only argues, is guaranteed by a Z2 rank test
 // against fixed reference coordinates, and the set is completed from the last
-// basis (spec algorithm.md §3.6-3.7).
+// basis (docs/algorithm.md §3.6-3.7).
 #pragma once
 
 #include <cstdint>
@@ -18,10 +18,10 @@
 namespace toricut {
 
 struct CycleOptions {
-  int maxIterations = 6;    // the paper uses 5g; a handful suffices (spec §9.3 S1)
+  int maxIterations = 6;    // the paper uses 5g; a handful suffices (docs/algorithm.md §9.3)
   double delta = 0.1;       // direction weight floor: w = (l/lbar)(delta + a*theta)
   double goodAlignment = 0.3;
-  bool tighten = true;       // homotopy-preserving shortening of the final loops (§3.8)
+  bool tighten = true;       // homotopy-preserving shortening of the final loops (docs/algorithm.md §3.8)
 };
 
 struct FundamentalCycles {
@@ -34,7 +34,8 @@ struct FundamentalCycles {
   double maxRoundingError = 0;               // of the linking numbers
 };
 
-// Per-edge direction weights (spec §2.3) for the line field d (per vertex).
+// Per-edge direction weights (docs/algorithm.md §2.3) for the line field d
+// (per vertex).
 std::vector<double> directionWeights(const Mesh& mesh, const Halfedges& he, const Curvature& curvature,
                                      const std::vector<Vec3>& direction, double delta);
 

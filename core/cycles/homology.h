@@ -1,8 +1,8 @@
-// Z2 homology coordinates from a fixed reference tree-cotree (spec
-// algorithm.md §3.4, after Eppstein 2003): every edge gets a 2g-bit vector so
-// that the class of any cycle in H1(M; Z2) is the XOR over its edges. Used to
-// guarantee the independence the paper's Algorithm 1 (§4.2) only hopes for,
-// and to pick independent terminals (§5).
+// Z2 homology coordinates from a fixed reference tree-cotree (docs/algorithm.md
+// §3.4, after Eppstein 2003): every edge gets a 2g-bit vector so that the class
+// of any cycle in H1(M; Z2) is the XOR over its edges. Used to guarantee the
+// independence the paper's Algorithm 1 (§4.2) only hopes for, and to pick
+// independent terminals (docs/algorithm.md §5).
 #pragma once
 
 #include <cstdint>

@@ -235,7 +235,8 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
     }
   }
 
-  // 2. Batches from the coned complement of the chosen ones (spec §5.3).
+  // 2. Batches from the coned complement of the chosen ones
+  //    (docs/algorithm.md §5.3).
   const std::vector<double> wMin = directionWeights(mesh, he, curvature, curvature.dMin, 0.1);
   while (static_cast<int32_t>(terminals.size()) < genus) {
     ++stats.batches;
@@ -246,8 +247,8 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
     std::string why;
     {
       // M minus the stars of the chosen loops: genus g - |chosen| when their
-      // stars are disjoint (spec §5.3). Nearness is priced below, not removed,
-      // so thin bars between chosen holes stay.
+      // stars are disjoint (docs/algorithm.md §5.3). Nearness is priced below,
+      // not removed, so thin bars between chosen holes stay.
       std::vector<uint8_t> blocked(nv, 0);
       for (int32_t v = 0; v < nv; ++v) blocked[v] = hop[v] == 0;
       const bool built = buildComplement(mesh, he, virtualVertex, blocked, comp);

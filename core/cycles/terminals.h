@@ -1,11 +1,12 @@
-// The terminal system for the min-cuts (spec algorithm.md §5): g pairwise
+// The terminal system (docs/algorithm.md §5): up to g pairwise
 // disjoint (hop distance >= 3), Z2-independent, tunnel-like cycles. The paper
 // (§5.1) takes the faces around each tunnel as terminals, but tree-cotree
 // tunnels share vertices, which makes the max-flow infinite; disjointness plus
-// independence is exactly what makes every min-cut side a one-holed torus
-// (§5.1 of the spec). Pure tunnels are preferred (the torus is then "the
-// region around one hole"), then cycles whose linking column raises the rank
-// (tunnel-like), extracted batch by batch from the complement of the chosen ones.
+// independence is what lets each terminal become the core of its own one-holed
+// torus seed (docs/algorithm.md §5.1, §6.1). Pure tunnels are preferred (the
+// torus is then "the region around one hole"), then cycles whose linking column
+// raises the rank (tunnel-like), extracted batch by batch from the complement
+// of the chosen ones.
 #pragma once
 
 #include <cstdint>

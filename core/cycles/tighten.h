@@ -1,6 +1,6 @@
 // Cycle tightening: homotopy-preserving local shortening (the paper's
-// "localized" cycles, §4.2 via [CJG18]; spec algorithm.md §3.8). A window of
-// consecutive loop vertices is replaced by a shorter path inside the star of
+// "localized" cycles, paper §4.2 via [CJG18]; docs/algorithm.md §3.8). A window
+// of consecutive loop vertices is replaced by a shorter path inside the star of
 // its interior vertices, but only when that star is an embedded disk (one
 // component, Euler characteristic 1, one boundary loop, no pinch vertex), so
 // old and new paths are homotopic and the loop keeps its class.

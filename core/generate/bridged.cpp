@@ -1,8 +1,8 @@
-// G3/G7/G8/G12 of algorithm.md §8: tori joined by bridge tubes. On each body a
-// small rectangle of parameter quads is removed where the bridge attaches, and
-// a tube of rings stitches the two hole loops (equal vertex counts, matched by
-// the rotation of minimum total distance). Every genus adds up: a chain of k
-// tori has genus k, two bridged tori genus 2.
+// G3/G7/G8/G12 of docs/algorithm.md §8: tori joined by bridge tubes. On each
+// body a small rectangle of parameter quads is removed where the bridge
+// attaches, and a tube of rings stitches the two hole loops (equal vertex
+// counts, matched by the rotation of minimum total distance). Every genus adds
+// up: a chain of k tori has genus k, two bridged tori genus 2.
 #include <algorithm>
 #include <cmath>
 #include <vector>

@@ -1,7 +1,7 @@
 // Assembly helpers shared by the procedural generators (internal to
 // core/generate): an indexed-mesh builder with face removal and vertex
 // compaction, the torus parameter grid, and the tube that bridges two hole
-// loops (algorithm.md §8, G7: "connected sum / bridge").
+// loops (docs/algorithm.md §8, G7: "connected sum / bridge").
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Mesh modifier for the tests and the gallery: Gaussian vertex noise (G10 of
-// algorithm.md §8, paper Fig. 13b). 1->4 subdivision is mesh/subdivide.
+// docs/algorithm.md §8, paper Fig. 13b). 1->4 subdivision is mesh/subdivide.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// G2-G5 of algorithm.md §8: thick plates of unit cells with square holes.
+// G2-G5 of docs/algorithm.md §8: thick plates of unit cells with square holes.
 // The solid region is a set of unit cells in the xy plane; the top (z = +h) and
 // bottom (z = -h) skins are s x s grids per cell, and every cell side that faces
 // a hole or the outside gets a wall of s x nz quads. Vertices live on an

@@ -1,4 +1,5 @@
-// G1 of algorithm.md §8: the parametric torus, each parameter quad split by a diagonal.
+// G1 of docs/algorithm.md §8: the parametric torus, each parameter quad split by
+// a diagonal.
 #include <algorithm>
 
 #include "generate/generate.h"

@@ -1,4 +1,4 @@
-// G6 of algorithm.md §8: a tube around the trefoil knot
+// G6 of docs/algorithm.md §8: a tube around the trefoil knot
 // c(t) = (sin t + 2 sin 2t, cos t - 2 cos 2t, -sin 3t). The cross-section
 // frame is parallel-transported along the samples; transport around a closed
 // curve returns rotated by a holonomy angle, which is spread linearly over the

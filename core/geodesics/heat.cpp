@@ -3,7 +3,7 @@
 // This work is based on:
 //   K. Crane, C. Weischedel, M. Wardetzky, "Geodesics in heat", TOG 2013
 //   (heat flow (A - tL) u = delta_S, normalised negative gradient X, Poisson
-//   L phi = div X); spec §2.4.
+//   L phi = div X); docs/algorithm.md §2.4.
 //   N. Sharp, K. Crane, "A Laplacian for nonmanifold triangle meshes", SGP 2020
 //   (intrinsic mollification: add one constant to every edge length so that all
 //   triangles satisfy the triangle inequality by a margin, making cotangents

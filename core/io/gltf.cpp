@@ -260,7 +260,7 @@ size_t componentSize(int componentType) {
   }
 }
 
-// One component as double. Normalized integers map to [0,1] / [-1,1] (spec §3.11).
+// One component as double. Normalized integers map to [0,1] / [-1,1] (glTF 2.0 spec §3.11).
 double readComponent(const uint8_t* p, int componentType, bool normalized) {
   switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
@@ -560,7 +560,7 @@ struct Collector {
     if (meshIndex < 0 || size_t(meshIndex) >= model.meshes.size())
       return fail(Code::BadHeader, "a node refers to mesh " + std::to_string(meshIndex) + ", which does not exist");
     const tinygltf::Mesh& mesh = model.meshes[size_t(meshIndex)];
-    // A mirroring transform reverses the winding (spec §3.7.4): flip to keep the
+    // A mirroring transform reverses the winding (glTF 2.0 spec §3.7.4): flip to keep the
     // faces counter-clockwise seen from outside.
     const bool flip = world.topLeftCorner<3, 3>().determinant() < 0;
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
@@ -647,7 +647,7 @@ struct Collector {
         if (mode == TINYGLTF_MODE_TRIANGLES) {
           emit(corner[3 * t], corner[3 * t + 1], corner[3 * t + 2]);
         } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-          // Spec §3.7.2.1: p_i = {v_i, v_{i+(1+i%2)}, v_{i+(2-i%2)}} keeps a consistent winding.
+          // glTF 2.0 spec §3.7.2.1: p_i = {v_i, v_{i+(1+i%2)}, v_{i+(2-i%2)}} keeps a consistent winding.
           emit(corner[t], corner[t + 1 + t % 2], corner[t + 2 - t % 2]);
         } else {
           emit(corner[0], corner[t + 1], corner[t + 2]);
@@ -697,7 +697,7 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
       !s.ok())
     return s;
   // A rewritten JSON replaces the original: the text itself, or the GLB's JSON
-  // chunk (padded with spaces to 4 bytes, spec §4.4.3) followed by the original chunks after it.
+  // chunk (padded with spaces to 4 bytes, glTF 2.0 spec §4.4.3) followed by the original chunks after it.
   std::vector<uint8_t> replaced;
   if (!rewritten.empty()) {
     if (binary) {

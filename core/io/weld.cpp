@@ -1,4 +1,4 @@
-// Vertex welding (algorithm.md §1.1). Exact mode merges vertices whose
+// Vertex welding (docs/algorithm.md §1.1). Exact mode merges vertices whose
 // positions are bit-identical after mapping -0.0 to +0.0 (seam duplicates from
 // glTF / OBJ / STL exporters are bit-identical, and an exact weld can never fuse
 // two distinct sheets). Tolerance mode merges vertices closer than `tolerance`

@@ -1,4 +1,4 @@
-// Filling boundary loops with cones (spec algorithm.md §1.6): one virtual apex
+// Filling boundary loops with cones (docs/algorithm.md §1.6): one virtual apex
 // per loop at the centroid of its vertices, joined to every boundary edge.
 // Topology below then runs on a closed surface with the same genus, and inside
 // and outside are defined for the handle/tunnel classification.

@@ -3,7 +3,7 @@
 // terminals. Seed i's faces are the source, every other seed's faces the sink,
 // and Boost.Graph's Boykov-Kolmogorov max-flow (core/cut/min_cut.h) finds the
 // cheapest border under eq. (1)'s capacities. By the seed lemma
-// (docs/algorithm.md) every connected face set holding all of one seed and no
+// (docs/algorithm.md §6.0) every connected face set holding all of one seed and no
 // face of another has genus 1, so each cut is accepted as it comes: the cell
 // is the source side's component holding seed i, plus the pieces of the rest
 // that hold no seed (each touches the cell across an edge). There is no genus

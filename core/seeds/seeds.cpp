@@ -47,7 +47,7 @@ class SeedBuilder {
   void place(int32_t k, const std::vector<int32_t>& seed);
   void placeTerminalSeeds();
   // No vertex of the seed is on another seed: the rest then stays a surface
-  // without pinches and loses exactly one handle (docs/algorithm.md, "Seeds").
+  // without pinches and loses exactly one handle (docs/algorithm.md §6.3).
   bool apartFromSeeds(const std::vector<int32_t>& seed) const {
     for (int32_t f : seed)
       if (touches(blocked_, f)) return false;
@@ -247,10 +247,10 @@ void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
     }
 }
 
-// Terminals first (the paper's tori around each tunnel, §5.1): every band is
-// reserved before any strip is routed, so no strip crosses a later band. A
-// terminal whose seed does not fit (or that runs next to an input boundary) is
-// left to the loops.
+// Terminals first (docs/algorithm.md §6.1; the paper's tori around each tunnel,
+// paper §5.1): every band is reserved before any strip is routed, so no strip
+// crosses a later band. A terminal whose seed does not fit (or that runs next
+// to an input boundary) is left to the loops.
 void SeedBuilder::placeTerminalSeeds() {
   const int32_t g = in_.genus;
   const int32_t nt = std::min<int32_t>(g, static_cast<int32_t>(in_.terminals.size()));

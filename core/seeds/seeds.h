@@ -1,12 +1,12 @@
 // Seeds: g pairwise face-disjoint one-holed tori in a surface of genus g, the
-// stage that makes every later partition valid (docs/algorithm.md, "The seed
-// lemma"): once they exist, every connected face set holding all of one seed
-// and no face of another has genus exactly 1, so the min-cuts of
-// core/partition only choose where the borders go.
+// stage that makes every later partition valid (the seed lemma,
+// docs/algorithm.md §6.0): once they exist, every connected face set holding
+// all of one seed and no face of another has genus exactly 1, so the min-cuts
+// of core/partition only choose where the borders go.
 //
-// Not in the paper as such: its terminals (§5.1, the faces around each tunnel)
-// are the bands here, and a band plus a dual strip joining its two sides (the
-// handle through the tunnel) is the seed. Seeds are made
+// Not in the paper as such: its terminals (paper §5.1, the faces around each
+// tunnel) are the bands here, and a band plus a dual strip joining its two
+// sides (the handle through the tunnel) is the seed. Seeds are made
 //   1. from the terminal tunnels (core/cycles/terminals.h), so the tori are
 //      "the region around one hole" as in the paper, and
 //   2. where a terminal does not fit, from the shortest non-trivial loops of

@@ -1,9 +1,10 @@
-// Spec §1.6: per component V, E, F (V counted after bow-tie splitting), boundary
-// loops, Euler characteristic and genus g = (2 − χ − b) / 2. Boundary loops are
-// the connected pieces of the graph of boundary edges (edges with one face) on
-// the split vertices; on an edge-manifold mesh each piece is one closed loop,
-// and counting them this way needs no orientation, so it also works for the
-// diagnosis of non-orientable input.
+// docs/algorithm.md §1.6: per component V, E, F (V counted after bow-tie
+// splitting), boundary loops, Euler characteristic and genus
+// g = (2 − χ − b) / 2. Boundary loops are the connected pieces of the graph of
+// boundary edges (edges with one face) on the split vertices; on an
+// edge-manifold mesh each piece is one closed loop, and counting them this way
+// needs no orientation, so it also works for the diagnosis of non-orientable
+// input.
 #pragma once
 
 #include <cstdint>

@@ -1,10 +1,10 @@
-// Spec §1.2: which input triangles survive into the topology. A triangle with a
-// repeated vertex (after welding) is dropped; the second copy of a triangle with
-// the same vertices and the same orientation is dropped; a pair with the same
-// vertices and opposite orientation (a two-sided sheet: a 2-face pillow, or a
-// wall glued onto a surface, common in CAD exports -- docs/robustness.md) is
-// dropped as a pair and recorded; prepare() then accepts what remains if it is
-// a manifold and refuses it, naming the pair, if not.
+// docs/algorithm.md §1.2: which input triangles survive into the topology. A
+// triangle with a repeated vertex (after welding) is dropped; the second copy
+// of a triangle with the same vertices and the same orientation is dropped; a
+// pair with the same vertices and opposite orientation (a two-sided sheet: a
+// 2-face pillow, or a wall glued onto a surface, common in CAD exports --
+// docs/robustness.md) is dropped as a pair and recorded; prepare() then accepts
+// what remains if it is a manifold and refuses it, naming the pair, if not.
 #pragma once
 
 #include <cstdint>

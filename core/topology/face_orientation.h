@@ -1,9 +1,10 @@
-// Spec §1.4–1.5: connected components by face adjacency, and a consistent
-// orientation found by breadth-first search over faces. Across an edge with
-// exactly two faces the faces must traverse it in opposite directions; an
-// unvisited neighbour is flipped to agree, a visited one that disagrees proves
-// the component non-orientable (Möbius strip, Klein bottle). Edges with more
-// than two faces join components but carry no orientation constraint.
+// docs/algorithm.md §1.4–1.5: connected components by face adjacency, and a
+// consistent orientation found by breadth-first search over faces. Across an
+// edge with exactly two faces the faces must traverse it in opposite
+// directions; an unvisited neighbour is flipped to agree, a visited one that
+// disagrees proves the component non-orientable (Möbius strip, Klein bottle).
+// Edges with more than two faces join components but carry no orientation
+// constraint.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Components and cut-open topology of face sets of a triangle mesh (the
-// "wedge" construction of docs/algorithm.md, "Counting genus"), computed in time
+// "wedge" construction of docs/algorithm.md §7.3), computed in time
 // proportional to the set, not the mesh: the seeds analyse many small face sets
 // (candidate seeds) and some large ones (the rest) per seed.
 //

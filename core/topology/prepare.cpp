@@ -1,4 +1,4 @@
-// Input preparation, spec §1.2–1.6 (algorithm.md): drop degenerate and
+// Input preparation, docs/algorithm.md §1.2–1.6: drop degenerate and
 // duplicate faces and two-sided face pairs (docs/robustness.md), reject
 // non-manifold edges, split bow-tie vertices, orient
 // every component consistently (BFS) and then outward (signed volume of the

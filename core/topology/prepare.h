@@ -1,5 +1,5 @@
-// Input preparation (spec §1): from a welded triangle mesh to an oriented,
-// manifold surface split into components, with the genus of each.
+// Input preparation (docs/algorithm.md §1): from a welded triangle mesh to an
+// oriented, manifold surface split into components, with the genus of each.
 #pragma once
 
 #include <cstdint>

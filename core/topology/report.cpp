@@ -1,5 +1,6 @@
-// Diagnosis report of issue 2: counts, defects and per-component genus of a
-// welded mesh, from the same tolerant building blocks prepare() uses (spec §1),
+// The diagnosis report of `toricut info` (docs/info-schema.md): counts, defects
+// and per-component genus of a welded mesh, from the same tolerant building
+// blocks prepare() uses (docs/algorithm.md §1),
 // plus prepare() itself to decide whether the mesh can be decomposed.
 #include "topology/report.h"
 

@@ -1,5 +1,5 @@
 // One component of the prepared mesh as a closed surface of its own: faces
-// and vertices compacted, boundary loops coned (spec algorithm.md §1.6), with
+// and vertices compacted, boundary loops coned (docs/algorithm.md §1.6), with
 // maps back to the prepared mesh.
 #pragma once
 

@@ -1,8 +1,9 @@
-// Spec §1.3 (vertex manifoldness): around every vertex, group its faces into
-// fans -- faces connected through edges incident to the vertex -- and give each
-// fan its own vertex copy. After this every vertex link of an edge-manifold mesh
-// is one cycle (interior vertex) or one path (boundary vertex). An edge shared
-// by more than two faces joins all of its faces' fans (the report only counts).
+// docs/algorithm.md §1.3 (vertex manifoldness): around every vertex, group its
+// faces into fans -- faces connected through edges incident to the vertex --
+// and give each fan its own vertex copy. After this every vertex link of an
+// edge-manifold mesh is one cycle (interior vertex) or one path (boundary
+// vertex). An edge shared by more than two faces joins all of its faces' fans
+// (the report only counts).
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,7 @@
-// O-0 of the certificate (algorithm.md §7.1): the oracle's own re-derivation
-// of the input's combinatorics from the triangles alone — exact weld by
-// position, dropped faces, its own edge table, consistent orientation and face
-// components. Shares no code with the decomposition stages on purpose.
+// O-0 of the certificate (docs/algorithm.md §7.1): the oracle's own
+// re-derivation of the input's combinatorics from the triangles alone — exact
+// weld by position, dropped faces, its own edge table, consistent orientation
+// and face components. Shares no code with the decomposition stages on purpose.
 #pragma once
 
 #include <array>

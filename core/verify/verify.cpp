@@ -1,4 +1,4 @@
-// The certificate of algorithm.md §7 ("VERIFICATION ORACLE"), driver §7.9b:
+// The certificate of docs/algorithm.md §7, its checks in this order:
 // O-0 re-derive the input (oracle_mesh), O-1 label coverage and counts, O-2
 // part connectivity, O-3 part genus as its own cut-open surface
 // (wedge_topology), O-4 genus bookkeeping and the Euler identity, O-5 reported
@@ -143,10 +143,10 @@ void checkCycles(const CertificateInput& in, const OracleMesh& m, const GroupTop
                            static_cast<int64_t>(cycles.size()) == 2 * static_cast<int64_t>(cert.inputGenus);
 }
 
-// O-7e (algorithm.md §7.7e): each terminal is a closed edge loop lying inside
-// one part (both faces of each of its edges carry that part's label), the
-// parts of different terminals differ and every part has one, the loops share
-// no vertex, and they are independent in H1(M; Z2).
+// O-7e (docs/algorithm.md §7.7 e): each terminal is a closed edge loop lying
+// inside one part (both faces of each of its edges carry that part's label),
+// the parts of different terminals differ and every part has one, the loops
+// share no vertex, and they are independent in H1(M; Z2).
 void checkTerminals(const CertificateInput& in, const OracleMesh& m, const GroupTopology& comp,
                     const std::vector<int32_t>& faceLabel, Certificate& cert) {
   const auto& terminals = *in.terminals;

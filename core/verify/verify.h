@@ -1,4 +1,4 @@
-// The certificate (shared/design/algorithm.md §7), written independently of the
+// The certificate (docs/algorithm.md §7), written independently of the
 // decomposition stages: it re-derives the topology of the input from the
 // triangles alone and checks the claimed labels and cycles.
 #pragma once

@@ -1,6 +1,6 @@
 // Reported vertex loops (cut pieces, tunnel/handle cycles) turned into the
-// oracle's own edges, with the well-formedness checks of algorithm.md §7.5 and
-// §7.7 a: ids in range, consecutive vertices joined by a mesh edge, and (on
+// oracle's own edges, with the well-formedness checks of docs/algorithm.md §7.5
+// and §7.7 a: ids in range, consecutive vertices joined by a mesh edge, and (on
 // bow-tie vertices) consecutive edges meeting in the same vertex copy.
 #pragma once
 

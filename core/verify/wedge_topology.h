@@ -1,11 +1,12 @@
-// O-2/O-3 core routine of the certificate (algorithm.md §7.3): the topology of
-// face sets *as their own surfaces*. Every group of faces (a component, or a
-// part = label class) is cut open along the edges where its faces meet faces
-// of another group; a vertex then splits into one copy ("wedge") per fan of
-// group faces joined through edges whose both faces are in the group. So a
-// part that touches itself at a single vertex counts that vertex twice, as the
-// cut-open surface does. chi = wedges - edges + faces; boundary loops are the
-// cycles of the permutation wedge -> wedge given by the group's boundary halfedges.
+// O-2/O-3 core routine of the certificate (docs/algorithm.md §7.3): the
+// topology of face sets *as their own surfaces*. Every group of faces (a
+// component, or a part = label class) is cut open along the edges where its
+// faces meet faces of another group; a vertex then splits into one copy
+// ("wedge") per fan of group faces joined through edges whose both faces are in
+// the group. So a part that touches itself at a single vertex counts that
+// vertex twice, as the cut-open surface does. chi = wedges - edges + faces;
+// boundary loops are the cycles of the permutation wedge -> wedge given by the
+// group's boundary halfedges.
 #pragma once
 
 #include <cstdint>

@@ -1,12 +1,13 @@
-// O-7b of the certificate (algorithm.md §7.7 b, §3.4): Z2 homology coordinates
-// of closed edge loops from the oracle's own reference tree-cotree. The oracle
-// cones every boundary loop of its own copy (one apex per loop, after bow-tie
-// vertices are split into wedges) so the basis lives on a closed surface; the
-// primal tree is a BFS tree on real edges with each apex hung on one spoke, the
-// other spokes are taken into the dual cotree first, so no generator is a spoke.
-// Each edge gets a 2g-bit vector h(e): e_k on the k-th generator, 0 on tree
-// edges, and on cotree edges the XOR of the other two edges of the child face,
-// processed leaves-first. A loop's coordinates are the XOR of h over its edges.
+// O-7b of the certificate (docs/algorithm.md §7.7 b, §3.4): Z2 homology
+// coordinates of closed edge loops from the oracle's own reference tree-cotree.
+// The oracle cones every boundary loop of its own copy (one apex per loop,
+// after bow-tie vertices are split into wedges) so the basis lives on a closed
+// surface; the primal tree is a BFS tree on real edges with each apex hung on
+// one spoke, the other spokes are taken into the dual cotree first, so no
+// generator is a spoke. Each edge gets a 2g-bit vector h(e): e_k on the k-th
+// generator, 0 on tree edges, and on cotree edges the XOR of the other two
+// edges of the child face, processed leaves-first. A loop's coordinates are the
+// XOR of h over its edges.
 #pragma once
 
 #include <cstdint>

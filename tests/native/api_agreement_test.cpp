@@ -1,4 +1,4 @@
-// `info` and `decompose` decide alike (issue 21, docs/robustness.md): over
+// `info` and `decompose` decide alike (docs/robustness.md): over
 // every file of the malformed corpus (tests/corpus) and every OBJ / STL / PLY /
 // OFF / glTF / GLB file of Debian's assimp-testmodels (installed by
 // scripts/setup.sh), the code `info` gives (the reader's, or its reasonCode)

@@ -1,9 +1,9 @@
-// Degenerate geometry through the whole pipeline (issue 6 item 4): near-zero
-// length edges, exactly zero-area triangles, caps, coincident vertices merged
-// by welding (their faces dropped) and needle triangles (a CAD-like plate
-// stretched 200:1). Curvature and heat geodesics stay finite, decompose()
-// succeeds and its independent certificate accepts the result. Also the
-// decompose entries of the malformed corpus (tests/corpus/expected.txt).
+// Degenerate geometry through the whole pipeline (docs/robustness.md):
+// near-zero length edges, exactly zero-area triangles, caps, coincident
+// vertices merged by welding (their faces dropped) and needle triangles (a
+// CAD-like plate stretched 200:1). Curvature and heat geodesics stay finite,
+// decompose() succeeds and its independent certificate accepts the result. Also
+// the decompose entries of the malformed corpus (tests/corpus/expected.txt).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,9 +1,9 @@
-// The seed lemma (docs/algorithm.md): once g face-disjoint one-holed tori are
-// placed (core/seeds), every partition into connected cells holding one seed
-// each has parts of genus 1. The min-cuts of core/partition only choose where
-// the borders go, whatever the capacities: shown here with eq. (1) replaced by
-// random ones, on procedural meshes with knotted and interlocked tunnels,
-// noise and boundaries; every cell is counted independently.
+// The seed lemma (docs/algorithm.md §6.0): once g face-disjoint one-holed tori
+// are placed (core/seeds), every partition into connected cells holding one
+// seed each has parts of genus 1. The min-cuts of core/partition only choose
+// where the borders go, whatever the capacities: shown here with eq. (1)
+// replaced by random ones, on procedural meshes with knotted and interlocked
+// tunnels, noise and boundaries; every cell is counted independently.
 #include <gtest/gtest.h>
 
 #include <memory>

@@ -1,7 +1,7 @@
-// The malformed-input corpus (tests/corpus, issue 6): every file gives the
-// error code its manifest line names (expected.txt written by make_corpus.py,
-// expected-fuzz.txt for inputs found by fuzzing), and no reader allocates
-// beyond what the input can hold: header counts are checked against
+// The malformed-input corpus (tests/corpus, docs/robustness.md): every file
+// gives the error code its manifest line names (expected.txt written by
+// make_corpus.py, expected-fuzz.txt for inputs found by fuzzing), and no reader
+// allocates beyond what the input can hold: header counts are checked against
 // ReadOptions::maxTriangles and the remaining bytes before any reserve.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// prepare() on literal meshes: every rule of spec §1.2–1.6 on the smallest
-// mesh that exercises it.
+// prepare() on literal meshes: every rule of docs/algorithm.md §1.2–1.6 on the
+// smallest mesh that exercises it.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // The certificate accepts genuine tori decompositions and rejects the
-// mutations of algorithm.md §7.11, naming the failed check.
+// mutations of docs/algorithm.md §7.11, naming the failed check.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -420,7 +420,7 @@ TEST(Certificate, SplitsAVertexSharedByTwoToriIntoTwoComponents) {
   EXPECT_TRUE(hasFailure(check(m, labels, nullptr, &crossing), "pinched vertex"));
 }
 
-// ---------------------------------------------------------------- rejected (§7.11)
+// ------------------------------------------------ rejected (docs/algorithm.md §7.11)
 
 TEST(Certificate, RejectsMergedLabelsAsAGenusTwoPart) {
   const Mesh m = makeTorusChain(3);

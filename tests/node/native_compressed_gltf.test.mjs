@@ -1,6 +1,6 @@
 // The native glTF reader decodes KHR_draco_mesh_compression (Debian's libdraco)
 // and EXT_meshopt_compression (libmeshoptimizer 0.18) and gives exactly the
-// triangles the npm decoders give (issue 21, docs/robustness.md). Each file is
+// triangles the npm decoders give (docs/robustness.md). Each file is
 // decoded here with glTF-Transform (+ draco3dgltf / meshoptimizer), as the page
 // decodes compressed glTF, into a world-space triangle soup in the documented
 // triangle order (default scene, depth-first nodes, primitives in order). The
