@@ -1,6 +1,6 @@
 // The cut graph of a labelling: edges whose two faces carry different part
 // labels, split into pieces (closed loops, or arcs between junction vertices
-// where cuts touch). Spec algorithm.md §6.8.
+// where cuts touch). docs/algorithm.md §6.7.
 #pragma once
 
 #include <cstdint>

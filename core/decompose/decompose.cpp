@@ -26,7 +26,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-// Eq. (1) of the paper (§5.4), corrected (docs/algorithm.md, "Capacities"): a cost
+// Eq. (1) of the paper (§5.4), corrected (docs/algorithm.md §6.4): a cost
 // density times length, w = (l/lbar)(1 + alpha(1 - dhat) + beta khat). The
 // paper's "+alpha*dist" would attract cuts to the tunnels; we want them in the
 // middle between tunnels and along concave creases (small khat).

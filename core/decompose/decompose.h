@@ -1,5 +1,5 @@
 // Tori decomposition, the whole pipeline of the paper (Chen & Gopi, §4-§5),
-// as built here (docs/algorithm.md):
+// as built here (docs/algorithm.md §0):
 // prepare -> curvature -> fundamental cycles (Algorithm 1) -> handle/tunnel
 // classification -> disjoint terminal tunnels -> seeds (g disjoint one-holed
 // tori, core/seeds) -> heat geodesics -> eq. (1) capacities -> min-cuts
