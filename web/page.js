@@ -26,7 +26,7 @@ const gallery = [
   { id: '3torus', label: 'Coarse 3-torus', note: 'genus 3, 23 faces, CGAL', file: 'samples/3torus.off' },
 ];
 
-const stages = ['read', 'diagnose', 'prepare', 'curvature', 'cycles', 'classify', 'terminals', 'geodesics', 'cuts', 'verify'];
+const stages = ['read', 'diagnose', 'prepare', 'curvature', 'cycles', 'classify', 'seeds', 'geodesics', 'cuts', 'verify'];
 
 const state = {
   tc: null,
@@ -387,7 +387,7 @@ const stageWords = {
   curvature: 'Principal curvatures',
   cycles: 'Finding handle and tunnel loops',
   classify: 'Classifying loops by linking numbers',
-  terminals: 'Choosing g tunnel loops',
+  seeds: 'Placing g disjoint seed tori round the tunnels',
   geodesics: 'Geodesic distances',
   cuts: 'Cutting',
   verify: 'Verifying the result',

@@ -11,7 +11,7 @@
 namespace toricut {
 
 // Progress: stage name ("read", "prepare", "curvature", "cycles", "classify",
-// "terminals", "geodesics", "cuts", "verify") and a fraction in [0,1] of the
+// "seeds", "geodesics", "cuts", "verify") and a fraction in [0,1] of the
 // whole job's components.
 using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
 

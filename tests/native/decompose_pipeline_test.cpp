@@ -53,6 +53,24 @@ TEST(DecomposePipeline, CoarseEightByEightGridIsRefinedAndGivesSixtyFourTori) {
   expectTori(makeGridPlate(8, 8, 3, 1), 64);
 }
 
+// A field of 70 holes close together, coarse (3 cells per unit, one wall layer):
+// the seeds collide, the mesh is refined where they do, and every part is a torus.
+TEST(DecomposePipeline, AFieldOfSeventyHolesCloseTogetherGivesSeventyTori) {
+  DecomposeResult r;
+  const Mesh field = makeGridPlate(7, 10, 3, 1);
+  const Status s = decompose(field, {}, r);
+  ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+  EXPECT_GT(r.refinementLevels, 0);
+  ASSERT_EQ(r.inputTriangle.size(), r.mesh.numTriangles());
+  for (int32_t t : r.inputTriangle) ASSERT_TRUE(t >= 0 && t < static_cast<int32_t>(field.numTriangles()));
+  ASSERT_EQ(r.numParts, 70);
+  for (int32_t l = 0; l < 70; ++l) {
+    const PartCount c = countPart(r.mesh, r.labels, l);
+    EXPECT_EQ(c.components, 1) << "part " << l;
+    EXPECT_EQ(c.genus, 1) << "part " << l;
+  }
+}
+
 TEST(DecomposePipeline, WithoutRefinementTheCoarseGridIsReportedAsTooCoarse) {
   DecomposeOptions o;
   o.maxRefinements = 0;

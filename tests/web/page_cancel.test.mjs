@@ -12,7 +12,7 @@ test('CancelDuringALargeJobKeepsThePageResponsiveAndTheNextJobSucceeds', async (
   const { page } = session;
   await page.click('[data-id="grid-64-large"]');
   // Wait until the decomposition itself runs (a stage past reading).
-  await page.waitForFunction(() => ['curvature', 'cycles', 'classify', 'terminals', 'geodesics', 'cuts']
+  await page.waitForFunction(() => ['curvature', 'cycles', 'classify', 'seeds', 'geodesics', 'cuts']
     .includes(document.getElementById('stage-name').dataset.stage), null, { timeout: 120_000, polling: 50 });
   const t0 = Date.now();
   const answered = await page.evaluate(() => 1 + 1);
@@ -32,7 +32,7 @@ test('CancelDuringALargeJobKeepsThePageResponsiveAndTheNextJobSucceeds', async (
 test('OpeningAnotherMeshDuringALongJobDoesNotWaitForIt', async () => {
   const { page } = session;
   await page.click('[data-id="grid-64-large"]');
-  await page.waitForFunction(() => ['curvature', 'cycles', 'classify', 'terminals', 'geodesics', 'cuts']
+  await page.waitForFunction(() => ['curvature', 'cycles', 'classify', 'seeds', 'geodesics', 'cuts']
     .includes(document.getElementById('stage-name').dataset.stage), null, { timeout: 120_000, polling: 50 });
   const t0 = Date.now();
   await page.click('[data-id="torus"]');
