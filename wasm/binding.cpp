@@ -105,6 +105,18 @@ std::string decompose(const val& bytes, const std::string& fileName, const std::
 }
 #endif
 
+// {ok: true, positions, triangles}; slice() copies out of the heap, so the
+// returned arrays survive memory growth.
+val meshObject(const toricut::Mesh& mesh) {
+  val result = val::object();
+  result.set("ok", true);
+  result.set("positions",
+             val(emscripten::typed_memory_view(mesh.positions.size(), mesh.positions.data())).call<val>("slice"));
+  result.set("triangles",
+             val(emscripten::typed_memory_view(mesh.triangles.size(), mesh.triangles.data())).call<val>("slice"));
+  return result;
+}
+
 // paramsJson: {"holes": 3, "resolution": 2, "noise": 0.1, ...}; "" means {}.
 val generate(const std::string& kind, const std::string& paramsJson) {
   try {
@@ -122,14 +134,7 @@ val generate(const std::string& kind, const std::string& paramsJson) {
     toricut::Mesh mesh;
     toricut::Status status = toricut::generate(kind, params, mesh);
     if (!status.ok()) return errorObject(status.code, status.message);
-    val result = val::object();
-    result.set("ok", true);
-    // slice() copies out of the heap: the returned arrays survive memory growth.
-    result.set("positions",
-               val(emscripten::typed_memory_view(mesh.positions.size(), mesh.positions.data())).call<val>("slice"));
-    result.set("triangles",
-               val(emscripten::typed_memory_view(mesh.triangles.size(), mesh.triangles.data())).call<val>("slice"));
-    return result;
+    return meshObject(mesh);
   } catch (const std::bad_alloc&) {
     return errorObject(toricut::Code::OutOfMemory, "generate: out of memory");
   } catch (const std::exception& e) {
@@ -161,13 +166,8 @@ val read(const val& bytes, const std::string& fileName, const std::string& optio
     toricut::ReadInfo info;
     toricut::Status status = toricut::readMesh(data.data(), data.size(), fileName, options, mesh, info);
     if (!status.ok()) return errorObject(status.code, status.message);
-    val result = val::object();
-    result.set("ok", true);
+    val result = meshObject(mesh);
     result.set("format", info.format);
-    result.set("positions",
-               val(emscripten::typed_memory_view(mesh.positions.size(), mesh.positions.data())).call<val>("slice"));
-    result.set("triangles",
-               val(emscripten::typed_memory_view(mesh.triangles.size(), mesh.triangles.data())).call<val>("slice"));
     return result;
   } catch (const std::bad_alloc&) {
     return errorObject(toricut::Code::OutOfMemory, "read: out of memory");
