@@ -10,22 +10,6 @@ set_target_properties(toricut_wasm PROPERTIES OUTPUT_NAME toricut_core SUFFIX ".
 target_link_libraries(toricut_wasm PRIVATE toricut_core tc_generate)
 target_compile_definitions(toricut_wasm PRIVATE TORICUT_VERSION="${PROJECT_VERSION}")
 
-# decompose() is exported once core/api defines toricut::decomposeJson (written
-# after infoJson). The sources are scanned for the definition and listed as
-# configure dependencies, so adding it re-runs this check on the next build.
-file(GLOB api_srcs ${PROJECT_SOURCE_DIR}/core/api/*.cpp)
-set(has_decompose 0)
-foreach(src ${api_srcs})
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${src})
-  file(READ ${src} text)
-  if(text MATCHES "std::string[ \t\r\n]+(toricut::)?decomposeJson[ \t\r\n]*\\(")
-    set(has_decompose 1)
-  endif()
-endforeach()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/api)
-target_compile_definitions(toricut_wasm PRIVATE TORICUT_HAS_DECOMPOSE_JSON=${has_decompose})
-message(STATUS "toricut_wasm: decompose() export ${has_decompose}")
-
 target_link_options(toricut_wasm PRIVATE
   --bind
   -sMODULARIZE=1

@@ -82,7 +82,6 @@ std::string info(const val& bytes, const std::string& fileName, const std::strin
   }
 }
 
-#if TORICUT_HAS_DECOMPOSE_JSON
 std::string decompose(const val& bytes, const std::string& fileName, const std::string& optionsJson,
                       const val& onProgress) {
   try {
@@ -103,7 +102,6 @@ std::string decompose(const val& bytes, const std::string& fileName, const std::
     return errorJson(toricut::Code::InvalidArgument, "decompose: unexpected C++ exception");
   }
 }
-#endif
 
 // {ok: true, positions, triangles}; slice() copies out of the heap, so the
 // returned arrays survive memory growth.
@@ -184,9 +182,7 @@ std::string version() { return TORICUT_VERSION; }
 
 EMSCRIPTEN_BINDINGS(toricut) {
   emscripten::function("info", &info);
-#if TORICUT_HAS_DECOMPOSE_JSON
   emscripten::function("decompose", &decompose);
-#endif
   emscripten::function("generate", &generate);
   emscripten::function("read", &read);
   emscripten::function("version", &version);
