@@ -82,18 +82,19 @@ std::vector<uint8_t> uncuttableEdges(const Surface& s) {
 // Seeds kept across a refinement: per triangle of the current mesh, the seed
 // that holds it (-1 none), and how each seed was made.
 struct Carried {
-  std::vector<int32_t> owner;
-  std::vector<SeedSource> source;
+  std::vector<int32_t> owner;                   // seed index within the triangle's component, -1 none
+  std::vector<std::vector<SeedSource>> source;  // per component
 };
 
 // What one refinement level did, and what the next one needs: the triangles to
-// split where the seeds collide in the component where g seeds did not fit
+// split where the seeds collide in each component where g seeds did not fit
 // (docs/algorithm.md §6.6). Each seed is then rebuilt inside its own split
 // faces, about half as wide, and the rest gains the room it gave up.
 struct LevelOutcome {
   bool needRefine = false;
   std::string refineReason;
   std::vector<uint8_t> red;
+  std::vector<int32_t> refinedComponents;
 };
 
 std::string componentName(int32_t ci) { return "component " + std::to_string(ci) + ": "; }
@@ -117,16 +118,23 @@ void traceLoops(const Mesh& mesh, const std::string& name, const char* what,
 
 // One component of genus >= 1: Algorithm 1's basis, the seeds, the cuts. On
 // success `faceLabel` (per face of s) holds parts 0..g-1 and `loops` one seed
-// loop per part; on a failure for lack of room `carry` holds the seeds so far
-// (owner per face of s), which a refinement keeps.
+// loop per part; on a failure for lack of room `carryOwner` (per face of s)
+// and `carrySource` hold the seeds so far, which a refinement keeps.
 struct ComponentRun {
   std::vector<int32_t> faceLabel;
   std::vector<std::vector<int32_t>> loops;
-  Carried carry;
+  std::vector<int32_t> carryOwner;
+  std::vector<SeedSource> carrySource;
+};
+
+// Seeds given to a component (per face of s, and how each was made).
+struct ComponentSeeds {
+  std::vector<int32_t> owner;
+  std::vector<SeedSource> source;
 };
 
 Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& options,
-                          const Carried& carried, bool lastLevel, DecomposedComponent& dc,
+                          const ComponentSeeds& carried, bool lastLevel, DecomposedComponent& dc,
                           DecomposeResult& r, ComponentRun& run, const std::function<void(const char*, double)>& report,
                           const std::function<std::vector<int32_t>(const Cycle&)>& toWelded) {
   const std::string name = componentName(ci);
@@ -200,7 +208,10 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
                       std::to_string(dc.seedsFromTerminals) + " round terminals, " +
                       std::to_string(seeds.rejected) + " candidates rejected)" + (st.ok() ? "" : ": " + st.message));
   if (!st.ok()) {
-    if (!lastLevel) run.carry = {std::move(seeds.owner), std::move(seeds.source)};
+    if (!lastLevel) {
+      run.carryOwner = std::move(seeds.owner);
+      run.carrySource = std::move(seeds.source);
+    }
     return st;
   }
 
@@ -232,8 +243,36 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   return Status::success();
 }
 
+// Where g seeds did not fit in component s: refine the seeds placed (they are
+// rebuilt thinner inside their faces), the faces that touch them and those at
+// input boundaries (which seeds keep off); the whole component when its last
+// refinement placed no more seeds (docs/algorithm.md §6.6).
+void markRefinement(const Surface& s, const PreparedMesh& prep, const ComponentRun& run, bool placedMore,
+                    std::vector<uint8_t>& red, std::vector<int32_t>& carryOwner) {
+  std::vector<uint8_t> atBoundary(s.mesh.numVertices(), 0);
+  for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
+    for (int c = 0; c < 3; ++c) atBoundary[s.mesh.corner(f, c)] = 1;
+  const bool seeds = !run.carryOwner.empty();
+  for (int32_t f = 0; f < s.realFaces; ++f) {
+    const int32_t t = prep.inputTriangle[s.faceOrigin[f]];
+    const int32_t seed = seeds ? run.carryOwner[f] : -1;
+    carryOwner[t] = seed;
+    bool near = false;  // at an input boundary, or at a seed's vertex: where the next seeds collide
+    for (int c = 0; c < 3; ++c) {
+      const int32_t v = s.mesh.corner(f, c);
+      near = near || atBoundary[v];
+      if (seeds) forEachOutgoing(s.he, v, [&](int32_t h) { near = near || run.carryOwner[faceOf(h)] >= 0; });
+    }
+    red[t] = !placedMore || !seeds || seed >= 0 || near;
+  }
+}
+
+// One pass over the components of `mesh`. A component whose seeds do not fit,
+// and which may still be refined (rounds[ci] < maxRefinements), is marked in
+// `outcome` with the seeds it keeps in `carried`; the others are decomposed.
 Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, DecomposeResult& r,
-                      const StageProgress& progress, bool lastLevel, Carried& carried, LevelOutcome& outcome) {
+                      const StageProgress& progress, std::vector<int>& rounds, Carried& carried,
+                      LevelOutcome& outcome) {
   const auto tStart = Clock::now();
   if (progress) progress("prepare", 0);
   PreparedMesh prep;
@@ -247,6 +286,10 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
 
   int32_t nextLabel = 0;
   const int32_t numComp = static_cast<int32_t>(prep.components.size());
+  rounds.resize(numComp, 0);  // components keep their numbers across refinement (smallest input triangle)
+  Carried next;               // what the next level keeps
+  next.owner.assign(mesh.numTriangles(), -1);
+  next.source.resize(numComp);
   for (int32_t ci = 0; ci < numComp; ++ci) {
     const ComponentInfo& info = prep.components[ci];
     DecomposedComponent dc;
@@ -267,59 +310,41 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
       return out;
     };
     // Seeds carried from the coarser level, per face of s (empty for none).
-    Carried carriedHere;
-    if (!carried.owner.empty()) {
-      carriedHere.owner.assign(s.mesh.numTriangles(), -1);
-      bool any = false;
-      for (int32_t f = 0; f < s.realFaces; ++f) {
-        carriedHere.owner[f] = carried.owner[prep.inputTriangle[s.faceOrigin[f]]];
-        any = any || carriedHere.owner[f] >= 0;
-      }
-      if (any) carriedHere.source = carried.source;
-      else carriedHere.owner.clear();
+    ComponentSeeds given;
+    if (ci < static_cast<int32_t>(carried.source.size()) && !carried.source[ci].empty()) {
+      given.owner.assign(s.mesh.numTriangles(), -1);
+      for (int32_t f = 0; f < s.realFaces; ++f) given.owner[f] = carried.owner[prep.inputTriangle[s.faceOrigin[f]]];
+      given.source = carried.source[ci];
     }
     auto report = [&](const char* stage, double within) {
       if (progress) progress(stage, (ci + within) / numComp);
     };
     dc.firstLabel = nextLabel;
     ComponentRun run;
-    st = decomposeComponent(s, ci, options, carriedHere, lastLevel, dc, r, run, report, toWelded);
+    const bool lastLevel = rounds[ci] >= options.maxRefinements;
+    st = decomposeComponent(s, ci, options, given, lastLevel, dc, r, run, report, toWelded);
     if (!st.ok()) {
       if (st.code != Code::SplitFailed || lastLevel) return st;
-      // No room for the seeds: refine the seeds placed (they are rebuilt thinner
-      // inside their faces), the faces that touch them and those at input
-      // boundaries (which seeds keep off); the whole component when the last
-      // refinement placed no more seeds.
+      if (!outcome.needRefine) outcome.refineReason = st.message;
       outcome.needRefine = true;
-      outcome.refineReason = st.message;
-      outcome.red.assign(mesh.numTriangles(), 0);
-      const bool placedMore = carriedHere.owner.empty() || run.carry.source.size() > carriedHere.source.size();
-      std::vector<uint8_t> atBoundary(s.mesh.numVertices(), 0);
-      for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
-        for (int c = 0; c < 3; ++c) atBoundary[s.mesh.corner(f, c)] = 1;
-      carried = Carried{};
-      if (!run.carry.owner.empty()) {
-        carried.owner.assign(mesh.numTriangles(), -1);
-        carried.source = std::move(run.carry.source);
-      }
-      for (int32_t f = 0; f < s.realFaces; ++f) {
-        const int32_t t = prep.inputTriangle[s.faceOrigin[f]];
-        const int32_t seed = run.carry.owner.empty() ? -1 : run.carry.owner[f];
-        if (!carried.owner.empty()) carried.owner[t] = seed;
-        const bool boundary = atBoundary[s.mesh.corner(f, 0)] || atBoundary[s.mesh.corner(f, 1)] ||
-                              atBoundary[s.mesh.corner(f, 2)];
-        bool nearSeed = false;  // the rest's faces at a seed's vertex: where the next seeds collide
-        if (!run.carry.owner.empty())
-          for (int c = 0; c < 3; ++c)
-            forEachOutgoing(s.he, s.mesh.corner(f, c), [&](int32_t h) { nearSeed = nearSeed || run.carry.owner[faceOf(h)] >= 0; });
-        outcome.red[t] = !placedMore || run.carry.owner.empty() || seed >= 0 || boundary || nearSeed;
-      }
-      return st;
+      outcome.refinedComponents.push_back(ci);
+      outcome.red.resize(mesh.numTriangles(), 0);
+      markRefinement(s, prep, run, run.carrySource.size() > given.source.size(), outcome.red, next.owner);
+      next.source[ci] = std::move(run.carrySource);
+      continue;
+    }
+    if (!given.source.empty()) {  // done with the seeds it was given: it keeps them, for the same result next time
+      for (int32_t f = 0; f < s.realFaces; ++f) next.owner[prep.inputTriangle[s.faceOrigin[f]]] = given.owner[f];
+      next.source[ci] = given.source;
     }
     for (const Cycle& loop : run.loops) r.terminals.push_back(toWelded(loop));
     for (int32_t f = 0; f < s.realFaces; ++f) r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + run.faceLabel[f];
     nextLabel += info.genus;
     r.components.push_back(dc);
+  }
+  if (outcome.needRefine) {
+    carried = std::move(next);
+    return fail(Code::SplitFailed, outcome.refineReason);
   }
   r.numParts = nextLabel;
 
@@ -346,17 +371,20 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     r = DecomposeResult{};
     r.options = options;
     Mesh current = welded;
-    Carried carried;  // seeds per triangle of `current`, kept across refinement
+    Carried carried;          // seeds per triangle of `current`, kept across refinement
+    std::vector<int> rounds;  // per component: refinements so far
     std::vector<int32_t> origin(welded.numTriangles());  // per triangle of `current`: its input triangle
     for (size_t t = 0; t < origin.size(); ++t) origin[t] = static_cast<int32_t>(t);
     Status st;
+    // Each level refines at least one component that may still be refined, so
+    // this ends after at most maxRefinements levels per component.
     for (int level = 0;; ++level) {
       DecomposeResult attempt;
       attempt.options = options;
       attempt.timings = r.timings;
       LevelOutcome outcome;
-      st = decomposeLevel(current, options, attempt, progress, level >= options.maxRefinements, carried, outcome);
-      if (st.ok() || !outcome.needRefine || level >= options.maxRefinements) {
+      st = decomposeLevel(current, options, attempt, progress, rounds, carried, outcome);
+      if (st.ok() || !outcome.needRefine) {
         auto warnings = r.warnings;  // earlier levels' refinement notes first, then this level's
         warnings.insert(warnings.end(), attempt.warnings.begin(), attempt.warnings.end());
         auto trace = std::move(r.trace);
@@ -369,19 +397,23 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       }
       r.timings = attempt.timings;
       r.trace.insert(r.trace.end(), attempt.trace.begin(), attempt.trace.end());
+      std::string which;
+      for (int32_t ci : outcome.refinedComponents) {
+        ++rounds[ci];
+        which += (which.empty() ? "" : ", ") + std::to_string(ci);
+      }
       RefinedMesh refined = refineLocally(current, outcome.red);
       r.warnings.push_back("refined " + std::to_string(refined.red) + " triangles 1->4 and bisected " +
                            std::to_string(refined.green) + " (level " + std::to_string(level + 1) +
-                           "), where the seeds need room: " + outcome.refineReason);
+                           ", component " + which + "), where the seeds need room: " + outcome.refineReason);
       current = std::move(refined.mesh);
-      std::vector<int32_t> finerOrigin(current.numTriangles());
-      for (size_t t = 0; t < finerOrigin.size(); ++t) finerOrigin[t] = origin[refined.parent[t]];
-      origin = std::move(finerOrigin);
-      if (!carried.owner.empty()) {
-        std::vector<int32_t> finer(current.numTriangles());
-        for (size_t t = 0; t < finer.size(); ++t) finer[t] = carried.owner[refined.parent[t]];
-        carried.owner = std::move(finer);
+      std::vector<int32_t> finerOrigin(current.numTriangles()), finerOwner(current.numTriangles());
+      for (size_t t = 0; t < finerOrigin.size(); ++t) {
+        finerOrigin[t] = origin[refined.parent[t]];
+        finerOwner[t] = carried.owner[refined.parent[t]];
       }
+      origin = std::move(finerOrigin);
+      carried.owner = std::move(finerOwner);
     }
     r.mesh = std::move(current);
     r.inputTriangle = std::move(origin);
