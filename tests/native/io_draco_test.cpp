@@ -26,13 +26,6 @@ namespace fs = std::filesystem;
 const std::string kDir = "/usr/share/assimp/models/glTF2/draco";
 const std::string kGltf = kDir + "/2CylinderEngine.gltf";
 
-#define TORICUT_REQUIRE_FILE(path)                                                      \
-  do {                                                                                  \
-    if (!fs::exists(path)) {                                                            \
-      if (std::getenv("CI")) FAIL() << "assimp-testmodels missing on CI: " << (path);   \
-      GTEST_SKIP() << "assimp-testmodels not installed (scripts/setup.sh): " << (path); \
-    }                                                                                   \
-  } while (0)
 
 nlohmann::json readJson(const std::string& path) {
   const std::vector<uint8_t> bytes = testing::readBytes(path);
@@ -75,7 +68,7 @@ std::vector<uint8_t> packGlb(nlohmann::json doc, const std::vector<uint8_t>& bin
 }
 
 TEST(IoDraco, TwoCylinderEngineDecodesToTheTrianglesItsJsonPromises) {
-  TORICUT_REQUIRE_FILE(kGltf);
+  TORICUT_REQUIRE_ASSIMP(kGltf);
   Mesh mesh;
   ReadInfo info;
   const Status s = readMeshFile(kGltf, ReadOptions{}, mesh, info);
@@ -92,7 +85,7 @@ TEST(IoDraco, TwoCylinderEngineDecodesToTheTrianglesItsJsonPromises) {
 }
 
 TEST(IoDraco, TheSameFilePackedAsGlbReadsTheSameMesh) {
-  TORICUT_REQUIRE_FILE(kGltf);
+  TORICUT_REQUIRE_ASSIMP(kGltf);
   const nlohmann::json doc = readJson(kGltf);
   const std::vector<uint8_t> glb = packGlb(doc, testing::readBytes(kDir + "/" + doc["buffers"][0]["uri"].get<std::string>()));
   Mesh fromGltf, fromGlb;
@@ -105,7 +98,7 @@ TEST(IoDraco, TheSameFilePackedAsGlbReadsTheSameMesh) {
 }
 
 TEST(IoDraco, DamagedDracoDataIsRefusedByName) {
-  TORICUT_REQUIRE_FILE(kGltf);
+  TORICUT_REQUIRE_ASSIMP(kGltf);
   const nlohmann::json doc = readJson(kGltf);
   std::vector<uint8_t> bin = testing::readBytes(kDir + "/" + doc["buffers"][0]["uri"].get<std::string>());
   // Overwrite bytes of the first Draco bufferView (each mutant reads safely or is

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/read.h"
+#include "support/fixtures.h"
 
 namespace toricut {
 namespace {
@@ -19,13 +20,6 @@ namespace fs = std::filesystem;
 
 const std::string kAssimp = "/usr/share/assimp/models";
 
-#define TORICUT_REQUIRE_ASSIMP(path)                                                          \
-  do {                                                                                        \
-    if (!fs::exists(path)) {                                                                  \
-      if (std::getenv("CI")) FAIL() << "assimp-testmodels missing on CI: " << (path);         \
-      GTEST_SKIP() << "assimp-testmodels not installed (scripts/setup.sh): " << (path);       \
-    }                                                                                         \
-  } while (0)
 
 Status readText(const std::string& text, const std::string& name, Mesh& mesh, ReadInfo& info) {
   return readMesh(reinterpret_cast<const uint8_t*>(text.data()), text.size(), name, ReadOptions{}, mesh, info);

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -31,4 +33,14 @@ void expectByteFlipsAreSafe(const std::vector<uint8_t>& sample, const std::strin
       if (std::getenv("CI")) FAIL() << "libcgal-demo meshes missing on CI";         \
       GTEST_SKIP() << "libcgal-demo meshes not fetched (scripts/fetch-test-meshes.sh)"; \
     }                                                                               \
+  } while (0)
+
+// Files of Debian's assimp-testmodels (installed by scripts/setup.sh): a
+// missing one fails the test on CI and skips it elsewhere.
+#define TORICUT_REQUIRE_ASSIMP(path)                                                    \
+  do {                                                                                  \
+    if (!std::filesystem::exists(path)) {                                               \
+      if (std::getenv("CI")) FAIL() << "assimp-testmodels missing on CI: " << (path);   \
+      GTEST_SKIP() << "assimp-testmodels not installed (scripts/setup.sh): " << (path); \
+    }                                                                                   \
   } while (0)
