@@ -182,6 +182,7 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   si.halfedges = &s.he;
   si.coords = &coords;
   si.uncuttable = uncuttableEdges(s);
+  si.realFaces = s.realFaces;
   si.genus = dc.genus;
   si.initialOwner = carried.owner;
   si.initialSource = carried.source;
@@ -245,7 +246,7 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
 
 // Where g seeds did not fit in component s: refine the seeds placed (they are
 // rebuilt thinner inside their faces), the faces that touch them and those at
-// input boundaries (which seeds keep off); the whole component when its last
+// input boundaries (where a seed would take a whole cone); the whole component when its last
 // refinement placed no more seeds (docs/algorithm.md §6.6).
 void markRefinement(const Surface& s, const PreparedMesh& prep, const ComponentRun& run, bool placedMore,
                     std::vector<uint8_t>& red, std::vector<int32_t>& carryOwner) {

@@ -35,6 +35,9 @@ class SeedBuilder {
   Status run();
 
  private:
+  // Face f may join the seed being built: its unit, if any, is held by no other seed.
+  bool unitFree(int32_t f) const { return unitOf_[f] < 0 || unitOwner_[unitOf_[f]] < 0; }
+  bool isVirtual(int32_t f) const { return in_.realFaces >= 0 && f >= in_.realFaces; }
   bool touches(const std::vector<uint8_t>& flag, int32_t f) const {
     return flag[mesh_.corner(f, 0)] || flag[mesh_.corner(f, 1)] || flag[mesh_.corner(f, 2)];
   }
@@ -78,11 +81,14 @@ class SeedBuilder {
   std::unique_ptr<FaceSetAnalyzer> analyzer_;
 
   std::vector<int32_t> owner_;   // per face: seed index, -1 in the rest
-  std::vector<uint8_t> forbidden_;  // per vertex: on an uncuttable edge (no seed face may touch it)
-  std::vector<uint8_t> blocked_;  // per vertex: on a seed or forbidden
-  std::vector<uint8_t> allowed_;  // per vertex: no face of its star is in a seed or touches a forbidden vertex
+  std::vector<int32_t> unitOf_;     // per face: its cone's unit (faces at uncuttable edges), -1 none
+  std::vector<int32_t> unitOwner_;  // per unit: the seed holding faces of it, -1 none
+  std::vector<std::vector<int32_t>> unitFaces_;
+  std::vector<uint8_t> forbidden_;  // per vertex: on a cone's virtual face (no loop passes it)
+  std::vector<uint8_t> blocked_;  // per vertex: on a seed (or on a unit a seed holds)
+  std::vector<uint8_t> allowed_;  // per vertex: not forbidden, and no face of its star is in a seed
   std::vector<uint8_t> apart_;    // per vertex: it and its ring unblocked (its star keeps off every seed)
-  std::vector<uint8_t> forbiddenNear_;  // per vertex: a face of its star touches a forbidden vertex
+  std::vector<uint8_t> forbiddenNear_;  // per vertex: forbidden or next to a forbidden vertex
   std::vector<uint8_t> side_;     // per face, scratch: 1 left of the loop, 2 right, 3 both
   std::vector<uint8_t> inSet_;    // per face, scratch
   std::vector<Vec3> centroid_;
@@ -126,7 +132,7 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
       if (h == back) s = 2;
     } while (h != out);
   }
-  for (int32_t f : band) ok = ok && side_[f] != 3;
+  for (int32_t f : band) ok = ok && side_[f] != 3 && unitFree(f);
   std::vector<int32_t> left, strip;
   for (int32_t f : band)
     if (side_[f] == 1) left.push_back(f);
@@ -145,12 +151,13 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
     end = dijkstra_.run(
         left, {},
         [&](int32_t f) {
-          return side_[f] == 0 && owner_[f] < 0 && !touches(forbidden_, f) && !reservedElsewhere(f) &&
+          return side_[f] == 0 && owner_[f] < 0 && unitFree(f) && !isVirtual(f) && !reservedElsewhere(f) &&
                  (!within || (*within)[f]);
         },
         [&](int32_t h) {
           const int32_t f = faceOf(he_.twin[h]);
-          return crossing(h) * (touches(blocked_, f) || nearReservedElsewhere(f) ? kOnSeed : 1.0);
+          // A unit face makes the seed take a whole cone: also at a price.
+          return crossing(h) * (touches(blocked_, f) || nearReservedElsewhere(f) || unitOf_[f] >= 0 ? kOnSeed : 1.0);
         },
         nextToRight);
     for (int32_t f = end; f >= 0 && side_[f] == 0; f = dijkstra_.pred(f)) strip.push_back(f);
@@ -175,7 +182,6 @@ void SeedBuilder::closeGaps(std::vector<int32_t>& seed) {
   std::vector<int32_t> fan, arcStart;
   for (size_t w = 0; w < work.size() && w < 4 * seed.size() + 64; ++w) {
     const int32_t v = work[w];
-    if (forbidden_[v]) continue;
     fan.clear();
     forEachOutgoing(he_, v, [&](int32_t h) { fan.push_back(faceOf(h)); });
     auto rest = [&](int32_t f) { return owner_[f] < 0 && !inSet_[f]; };
@@ -205,7 +211,7 @@ void SeedBuilder::closeGaps(std::vector<int32_t>& seed) {
       if (a == keep) continue;
       for (size_t i = arcs[a].first; i < arcs[a].second; ++i) {
         const int32_t f = fan[i];
-        if (touches(forbidden_, f)) continue;
+        if (!unitFree(f) || isVirtual(f)) continue;
         inSet_[f] = 1;
         seed.push_back(f);
         for (int c = 0; c < 3; ++c) work.push_back(mesh_.corner(f, c));
@@ -238,7 +244,15 @@ int32_t SeedBuilder::restGenus(const std::vector<int32_t>& seed) {
 
 void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
   for (int32_t f : seed) owner_[f] = k;
-  for (int32_t f : seed)
+  // The units it holds are its own: the other seeds keep off all their faces.
+  std::vector<int32_t> held(seed);
+  for (int32_t f : seed) {
+    const int32_t u = unitOf_[f];
+    if (u < 0 || unitOwner_[u] >= 0) continue;
+    unitOwner_[u] = k;
+    held.insert(held.end(), unitFaces_[u].begin(), unitFaces_[u].end());
+  }
+  for (int32_t f : held)
     for (int c = 0; c < 3; ++c) {
       const int32_t v = mesh_.corner(f, c);
       blocked_[v] = 1;
@@ -249,8 +263,8 @@ void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
 
 // Terminals first (docs/algorithm.md §6.1; the paper's tori around each tunnel,
 // paper §5.1): every band is reserved before any strip is routed, so no strip
-// crosses a later band. A terminal whose seed does not fit (or that runs next
-// to an input boundary) is left to the loops.
+// crosses a later band. A terminal whose seed does not fit (or that passes
+// an input boundary's vertex) is left to the loops.
 void SeedBuilder::placeTerminalSeeds() {
   const int32_t g = in_.genus;
   const int32_t nt = std::min<int32_t>(g, static_cast<int32_t>(in_.terminals.size()));
@@ -305,16 +319,39 @@ Status SeedBuilder::run() {
     centroid_[f] = (1.0 / 3) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
                                 mesh_.position(mesh_.corner(f, 2)));
   blocked_.assign(nv, 0);
-  for (int32_t e = 0; e < he_.numEdges(); ++e)
-    if (in_.uncuttable[e]) blocked_[edgeTail(mesh_, he_, e)] = blocked_[edgeHead(mesh_, he_, e)] = 1;
-  forbidden_ = blocked_;
+  forbidden_.assign(nv, 0);
+  for (int32_t f = std::max(0, in_.realFaces); in_.realFaces >= 0 && f < numFaces_; ++f)
+    for (int c = 0; c < 3; ++c) forbidden_[mesh_.corner(f, c)] = 1;
+  // The cones' units: faces at uncuttable edges, joined across them.
+  unitOf_.assign(numFaces_, -1);
+  unitOwner_.clear();
+  unitFaces_.clear();
+  for (int32_t f0 = 0; f0 < numFaces_; ++f0) {
+    if (unitOf_[f0] >= 0) continue;
+    bool at = false;
+    for (int c = 0; c < 3; ++c) at = at || in_.uncuttable[he_.edge[3 * f0 + c]];
+    if (!at) continue;
+    const int32_t u = static_cast<int32_t>(unitFaces_.size());
+    unitFaces_.emplace_back(1, f0);
+    unitOf_[f0] = u;
+    for (size_t q = 0; q < unitFaces_[u].size(); ++q)
+      for (int c = 0; c < 3; ++c) {
+        const int32_t h = 3 * unitFaces_[u][q] + c;
+        if (!in_.uncuttable[he_.edge[h]] || he_.twin[h] < 0) continue;
+        const int32_t g = faceOf(he_.twin[h]);
+        if (unitOf_[g] < 0) {
+          unitOf_[g] = u;
+          unitFaces_[u].push_back(g);
+        }
+      }
+  }
+  unitOwner_.assign(unitFaces_.size(), -1);
   allowed_.assign(nv, 0);
   apart_.assign(nv, 0);
   forbiddenNear_.assign(nv, 0);
   std::vector<int32_t> free;
   for (int32_t v = 0; v < nv; ++v) {
-    bool ok = !blocked_[v] && he_.vertexHalfedge[v] >= 0;
-    forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && !blocked_[headVertex(mesh_, h)]; });
+    const bool ok = !forbidden_[v] && he_.vertexHalfedge[v] >= 0;
     allowed_[v] = apart_[v] = ok;
     bool near = forbidden_[v] != 0;
     forEachOutgoing(he_, v, [&](int32_t h) { near = near || forbidden_[headVertex(mesh_, h)]; });
@@ -347,7 +384,7 @@ Status SeedBuilder::run() {
         return fail(Code::InvalidArgument, "placeSeeds: given seed " + std::to_string(k) + " is not a one-holed torus");
       for (int32_t f : given[k]) within[f] = 1;
       const std::function<bool(int32_t)> inside = [&](int32_t v) {
-        bool ok = he_.vertexHalfedge[v] >= 0 && !blocked_[v];
+        bool ok = he_.vertexHalfedge[v] >= 0 && !blocked_[v] && !forbidden_[v];
         forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && within[faceOf(h)]; });
         return ok;
       };
@@ -517,7 +554,7 @@ Status SeedBuilder::run() {
   for (int32_t k = 0; k < g; ++k) {
     if (!out_.loops[k].empty()) continue;
     const std::function<bool(int32_t)> inside = [&](int32_t v) {
-      bool ok = he_.vertexHalfedge[v] >= 0;
+      bool ok = he_.vertexHalfedge[v] >= 0 && !forbidden_[v];
       forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && owner_[faceOf(h)] == k; });
       return ok;
     };

@@ -2,6 +2,7 @@
 // each of genus 1 counted independently here from the part's own faces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -69,6 +70,41 @@ TEST(DecomposePipeline, AFieldOfSeventyHolesCloseTogetherGivesSeventyTori) {
     EXPECT_EQ(c.components, 1) << "part " << l;
     EXPECT_EQ(c.genus, 1) << "part " << l;
   }
+}
+
+// A crack on a hole's rim (as in CAD exports): the faces at one vertex of the
+// rim are missing, so the tunnel's shortest loops run next to a boundary. The
+// seed round it holds that boundary's cone whole (docs/algorithm.md §6.3), so
+// the plate needs no refinement.
+TEST(DecomposePipeline, ABoundaryOnAHolesRimNeedsNoRefinement) {
+  const Mesh plate = makeHolePlate(3, 2, 1);
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (size_t v = 0; v < plate.numVertices(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], plate.position(v)[k]);
+      hi[k] = std::max(hi[k], plate.position(v)[k]);
+    }
+  // A top-skin vertex on a wall inside the plate's outline: a hole's rim.
+  int32_t rim = -1;
+  for (size_t t = 0; t < plate.numTriangles() && rim < 0; ++t)
+    for (int c = 0; c < 3 && rim < 0; ++c) {
+      const int32_t v = plate.corner(t, c), w = plate.corner(t, (c + 1) % 3);
+      const Vec3 p = plate.position(v);
+      if (p[2] == hi[2] && plate.position(w)[2] < hi[2] && p[0] > lo[0] && p[0] < hi[0] && p[1] > lo[1] &&
+          p[1] < hi[1])
+        rim = v;
+    }
+  ASSERT_GE(rim, 0);
+  Mesh cracked;
+  cracked.positions = plate.positions;
+  for (size_t t = 0; t < plate.numTriangles(); ++t)
+    if (plate.corner(t, 0) != rim && plate.corner(t, 1) != rim && plate.corner(t, 2) != rim)
+      cracked.triangles.insert(cracked.triangles.end(), plate.triangles.begin() + 3 * t,
+                               plate.triangles.begin() + 3 * t + 3);
+  DecomposeOptions o;
+  o.maxRefinements = 0;
+  expectTori(plate, 3, o);  // the plate itself has the room
+  expectTori(cracked, 3, o);
 }
 
 TEST(DecomposePipeline, WithoutRefinementTheCoarseGridIsReportedAsTooCoarse) {

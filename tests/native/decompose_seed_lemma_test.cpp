@@ -75,6 +75,7 @@ TEST_P(SeedLemma, EveryCellHoldingOneSeedHasGenusOneWhateverTheCapacities) {
   si.halfedges = &s.he;
   si.coords = &coords;
   si.uncuttable = uncuttable;
+  si.realFaces = s.realFaces;
   si.genus = g;
   SeedSet seeds;
   const Status st = placeSeeds(si, seeds);
