@@ -6,6 +6,7 @@
 
 #include "api/api.h"
 #include "topology/report.h"
+#include "verify/border_measures.h"
 
 namespace toricut {
 
@@ -29,6 +30,7 @@ Status parseDecomposeOptions(const std::string& text, DecomposeRequest& out) {
     else if (key == "maxIterations" && value.is_number_integer()) out.options.maxIterations = value.get<int>();
     else if (key == "maxRefinements" && value.is_number_integer()) out.options.maxRefinements = value.get<int>();
     else if (key == "disjoint" && value.is_boolean()) out.options.disjoint = value.get<bool>();
+    else if (key == "includeMesh" && value.is_boolean()) out.includeMesh = value.get<bool>();
     else return fail(Code::InvalidArgument, "unknown option or wrong type: \"" + key + "\"");
   }
   if (!(out.options.alpha >= 0) || !(out.options.beta >= 0) || !(out.weldTolerance >= 0))
@@ -112,7 +114,11 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                      {"detachedDroppedFaces", prepared->droppedDetached},
                      {"splitVertices", prepared->splitVertices},
                      {"flippedFaces", prepared->flippedFaces}};
-  j["measures"] = {{"bboxDiagonal", boundingBoxDiagonal(r.mesh)}, {"cutLength", cutLength(r.mesh, r.cuts, r.cutClosed)}};
+  // Border placement (core/verify/border_measures.h, docs/algorithm.md §6.8).
+  const BorderMeasures bm = measureBorders(r.mesh, r.labels, r.terminals);
+  j["measures"] = {{"bboxDiagonal", boundingBoxDiagonal(r.mesh)}, {"cutLength", cutLength(r.mesh, r.cuts, r.cutClosed)},
+                   {"balance", bm.balance}, {"largestPartAreaRatio", bm.largestPartAreaRatio},
+                   {"creaseFraction", bm.creaseFraction}};
   j["cuts"] = points(r.mesh, r.cuts);
   j["cutVertices"] = r.cuts;
   j["cutsClosed"] = r.cutClosed;
@@ -141,7 +147,7 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                   {"maxRefinements", request.options.maxRefinements}};
   j["refined"] = r.refinementLevels > 0;
   j["refinementLevels"] = r.refinementLevels;
-  if (r.refinementLevels > 0)
+  if (r.refinementLevels > 0 || request.includeMesh)
     j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}, {"inputTriangle", r.inputTriangle}};
   std::vector<std::string> warnings = info.warnings;
   if (prepared) warnings.insert(warnings.end(), prepared->warnings.begin(), prepared->warnings.end());

@@ -14,6 +14,7 @@ namespace toricut {
 struct DecomposeRequest {
   DecomposeOptions options;
   double weldTolerance = 0;
+  bool includeMesh = false;  // write `mesh` even when not refined (for checkers: scripts/decompose-folder.py)
 };
 
 // Parses {"alpha","beta","disjoint","weldTolerance","maxIterations"}; unknown keys are errors.

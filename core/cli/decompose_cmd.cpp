@@ -19,7 +19,8 @@ int usage() {
   std::fprintf(stderr,
                "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
                "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
-               "                          [--max-iterations N] [--max-refinements N] [--trace] [--quiet]\n"
+               "                          [--max-iterations N] [--max-refinements N] [--include-mesh] [--trace] [--quiet]\n"
+               "  --include-mesh  write the result's mesh into the JSON even when it was not refined\n"
                "  --max-refinements N  rounds of local refinement allowed where the seeds do not fit (0..4, default 4)\n"
                "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
   return 2;
@@ -66,6 +67,7 @@ int runDecompose(int argc, char** argv) {
     else if (a == "--max-refinements" && value(x) && x >= 0 && x <= 4 && x == static_cast<int>(x))
       req.options.maxRefinements = static_cast<int>(x);
     else if (a == "--disjoint") req.options.disjoint = true;
+    else if (a == "--include-mesh") req.includeMesh = true;
     else if (a == "--quiet") quiet = true;
     else if (a == "--trace") req.options.trace = true;
     else if (a == "-h" || a == "--help") return usage(), 0;
