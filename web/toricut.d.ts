@@ -2,7 +2,7 @@
 // JSON shapes: docs/info-schema.md and README "decompose JSON schema".
 
 export interface ToricutOptions {
-  /** Eq. (1): weight of the distance-to-tunnels term (cuts pushed midway between tunnels; default 1). */
+  /** Eq. (1): weight of the distance-to-tunnels term (cuts pushed midway between tunnels; default 4). */
   alpha?: number;
   /** Eq. (1): weight of the minimum-curvature term (cuts along concave creases; default 0.5). */
   beta?: number;

@@ -12,10 +12,10 @@
 #include "cycles/homology.h"
 #include "cycles/terminals.h"
 #include "decompose/cut_pieces.h"
+#include "decompose/loop_distance.h"
 #include "partition/partition.h"
 #include "seeds/seeds.h"
 #include "topology/surface.h"
-#include "geodesics/heat.h"
 #include "mesh/subdivide.h"
 #include "topology/prepare.h"
 
@@ -27,20 +27,21 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // Eq. (1) of the paper (§5.4), corrected (docs/algorithm.md §6.4): a cost
-// density times length, w = (l/lbar)(1 + alpha(1 - dhat) + beta khat). The
-// paper's "+alpha*dist" would attract cuts to the tunnels; we want them in the
-// middle between tunnels and along concave creases (small khat).
-std::vector<double> capacities(const Surface& s, const Curvature& k, const std::vector<double>& dist,
+// density times length, w = (l/lbar)(1 + alpha(1 - r) + beta khat). The
+// paper's "+alpha*dist" would attract cuts to the tunnels; we want them midway
+// between tunnels (paper §5.4, "Symmetry", Fig. 11) and along concave creases
+// (small khat). r = d1/d2 (decompose/loop_distance.h) is 1 on the bisector
+// between the two nearest seed loops and 0 on a loop, so the term is scaled by
+// the local spacing of the tunnels, not by the largest distance on the mesh.
+std::vector<double> capacities(const Surface& s, const Curvature& k, const LoopDistances& ld,
                                const DecomposeOptions& o) {
   const int32_t ne = s.he.numEdges();
   std::vector<double> len(ne), cap(ne);
-  double meanLen = 0, maxDist = 0;
+  double meanLen = 0;
   for (int32_t e = 0; e < ne; ++e)
     meanLen += (len[e] = norm(s.mesh.position(edgeHead(s.mesh, s.he, e)) - s.mesh.position(edgeTail(s.mesh, s.he, e))));
   meanLen = ne ? meanLen / ne : 1;
   if (!(meanLen > 0)) meanLen = 1;
-  for (size_t v = 0; v < dist.size(); ++v)
-    if (!s.isVirtual[v] && std::isfinite(dist[v])) maxDist = std::max(maxDist, dist[v]);
   // Percentiles of k_min over real vertices: robust to noise, unlike min/max.
   std::vector<double> km;
   for (size_t v = 0; v < k.kMin.size(); ++v)
@@ -52,14 +53,16 @@ std::vector<double> capacities(const Surface& s, const Curvature& k, const std::
     if (s.isVirtual[v] || !(p95 > p5) || !std::isfinite(k.kMin[v])) return 0.5;
     return std::clamp((k.kMin[v] - p5) / (p95 - p5), 0.0, 1.0);
   };
-  auto dhat = [&](int32_t v) {
-    if (!(maxDist > 0) || !std::isfinite(dist[v])) return 0.5;
-    return std::clamp(dist[v] / maxDist, 0.0, 1.0);
+  // Balance of a vertex between its two nearest seed loops: 1 midway.
+  auto balance = [&](int32_t v) {
+    if (s.isVirtual[v] || !std::isfinite(ld.d1[v])) return 0.5;
+    if (!std::isfinite(ld.d2[v])) return 0.0;  // only one loop reachable
+    return ld.d2[v] > 0 ? std::clamp(ld.d1[v] / ld.d2[v], 0.0, 1.0) : 1.0;
   };
   for (int32_t e = 0; e < ne; ++e) {
     const int32_t a = edgeTail(s.mesh, s.he, e), b = edgeHead(s.mesh, s.he, e);
-    const double d = 0.5 * (dhat(a) + dhat(b)), kk = 0.5 * (khat(a) + khat(b));
-    cap[e] = std::max(len[e] / meanLen, 1e-6) * (1 + o.alpha * (1 - d) + o.beta * kk);
+    const double r = 0.5 * (balance(a) + balance(b)), kk = 0.5 * (khat(a) + khat(b));
+    cap[e] = std::max(len[e] / meanLen, 1e-6) * (1 + o.alpha * (1 - r) + o.beta * kk);
   }
   return cap;
 }
@@ -215,14 +218,10 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
     return st;
   }
 
-  // Capacities from the distance to the seed loops (heat method) and curvature.
+  // Capacities from the distances to the two nearest seed loops and curvature.
   t0 = Clock::now();
   report("geodesics", 0.5);
-  HeatGeodesics heat;
-  if (!(st = heat.build(s.mesh, s.he)).ok()) return st;
-  std::vector<int32_t> sources;
-  for (const Cycle& loop : seeds.loops) sources.insert(sources.end(), loop.begin(), loop.end());
-  const std::vector<double> dist = heat.distance(sources);
+  const LoopDistances dist = twoNearestLoopDistances(s.mesh, s.he, s.isVirtual, seeds.loops);
 
   report("cuts", 0.6);
   PartitionInput pi;

@@ -22,7 +22,7 @@
 namespace toricut {
 
 struct DecomposeOptions {
-  double alpha = 1.0;    // eq. (1): weight of the distance-to-tunnels term (cuts pushed away from tunnels)
+  double alpha = 4.0;    // eq. (1): weight of the balance term, cuts midway between seed loops (docs/algorithm.md §6.4, §6.8)
   double beta = 0.5;     // eq. (1): weight of the min-curvature term (cuts along concave creases)
   bool disjoint = false; // cuts may not touch earlier cuts (best effort, Chambers et al.)
   int maxIterations = 6; // Algorithm 1 iterations (the paper: 5g)
