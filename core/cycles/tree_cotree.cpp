@@ -6,20 +6,20 @@
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/graph/kruskal_min_spanning_tree.hpp>
 #include <boost/property_map/property_map.hpp>
 
 namespace toricut {
 
 namespace {
-// Directed CSR graphs: the primal has both arcs of every edge (Dijkstra), the
-// dual one arc per interior edge (Kruskal only reads the edge list).
+// Directed CSR graph with both arcs of every edge (Dijkstra). The dual is only
+// the list of interior edges (Kruskal sorts it, see run()).
 using Csr = boost::compressed_sparse_row_graph<boost::directedS>;
 }  // namespace
 
 struct TreeCotree::Graphs {
-  Csr primal, dual;
-  std::vector<int32_t> primalArcEdge, dualArcEdge;  // CSR arc index -> mesh edge
+  Csr primal;
+  std::vector<int32_t> primalArcEdge;  // CSR arc index -> mesh edge
+  std::vector<int32_t> dualArcEdge;    // the interior edges (one dual arc each), increasing
 };
 
 int32_t findEdge(const Mesh& mesh, const Halfedges& he, int32_t a, int32_t b) {
@@ -65,25 +65,8 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
   }
   graphs_->primal = Csr(boost::edges_are_sorted, sorted.begin(), sorted.end(), mesh.numVertices());
 
-  std::vector<std::pair<size_t, size_t>> dualArcs;
-  for (int32_t e = 0; e < ne; ++e) {
-    const int32_t h = he.edgeHalfedge[e];
-    if (he.twin[h] < 0) continue;
-    dualArcs.push_back({static_cast<size_t>(faceOf(h)), static_cast<size_t>(faceOf(he.twin[h]))});
-    graphs_->dualArcEdge.push_back(e);
-  }
-  std::vector<uint32_t> dorder(dualArcs.size());
-  for (uint32_t i = 0; i < dorder.size(); ++i) dorder[i] = i;
-  std::stable_sort(dorder.begin(), dorder.end(),
-                   [&](uint32_t x, uint32_t y) { return dualArcs[x].first < dualArcs[y].first; });
-  std::vector<std::pair<size_t, size_t>> dsorted(dualArcs.size());
-  std::vector<int32_t> dEdge(dualArcs.size());
-  for (size_t i = 0; i < dorder.size(); ++i) {
-    dsorted[i] = dualArcs[dorder[i]];
-    dEdge[i] = graphs_->dualArcEdge[dorder[i]];
-  }
-  graphs_->dualArcEdge = std::move(dEdge);
-  graphs_->dual = Csr(boost::edges_are_sorted, dsorted.begin(), dsorted.end(), mesh.numTriangles());
+  for (int32_t e = 0; e < ne; ++e)
+    if (he.twin[he.edgeHalfedge[e]] >= 0) graphs_->dualArcEdge.push_back(e);
 }
 
 TreeCotree::~TreeCotree() = default;
@@ -125,25 +108,42 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   }
 
   // 2. Dual maximum spanning tree of the non-tree edges under sigma (Kruskal on
-  //    -sigma). Spokes go first (never generators), forced edges last, tree
-  //    edges after everything (a spanning cotree exists without them, so they
-  //    are always rejected).
-  std::vector<double> sigma(ne, 0), key(g.dualArcEdge.size());
-  for (size_t i = 0; i < key.size(); ++i) {
-    const int32_t e = g.dualArcEdge[i];
+  //    -sigma). Spokes go first (never generators), forced edges last. Tree
+  //    edges are left out: a spanning cotree exists without them, and an edge
+  //    in the tree is no generator whether the cotree takes it or not. The
+  //    arcs are sorted once by (key, edge id), a total order, so ties are
+  //    broken the same way on every platform; union-find over the faces
+  //    replaces Boost's edge heap (docs/benchmark.md, "Profile").
+  std::vector<double> sigma(ne, 0);
+  std::vector<std::pair<double, int32_t>> order;  // (key, edge)
+  order.reserve(g.dualArcEdge.size());
+  for (const int32_t e : g.dualArcEdge) {
     const int32_t a = edgeTail(mesh_, he_, e), b = edgeHead(mesh_, he_, e);
     sigma[e] = dist_[a] + weight[e] + dist_[b];
-    if (inTree[e]) key[i] = 1e300;
-    else if (virtual_[a] || virtual_[b]) key[i] = -1e300;
-    else if (!forcedGenerator.empty() && forcedGenerator[e]) key[i] = 1e299;
-    else key[i] = -sigma[e];
+    if (inTree[e]) continue;
+    double key = -sigma[e];
+    if (virtual_[a] || virtual_[b]) key = -1e300;
+    else if (!forcedGenerator.empty() && forcedGenerator[e]) key = 1e299;
+    order.emplace_back(key, e);
   }
-  std::vector<boost::graph_traits<Csr>::edge_descriptor> cotree;
-  cotree.reserve(mesh_.numTriangles());
-  boost::kruskal_minimum_spanning_tree(g.dual, std::back_inserter(cotree),
-                                       boost::weight_map(boost::make_iterator_property_map(key.begin(), boost::get(boost::edge_index, g.dual))));
+  std::sort(order.begin(), order.end());
+  const int32_t nf = static_cast<int32_t>(mesh_.numTriangles());
+  std::vector<int32_t> up(nf), size(nf, 1);  // union-find over faces
+  for (int32_t f = 0; f < nf; ++f) up[f] = f;
+  auto find = [&](int32_t x) {
+    while (up[x] != x) x = up[x] = up[up[x]];
+    return x;
+  };
   std::vector<uint8_t> inCotree(ne, 0);
-  for (const auto& d : cotree) inCotree[g.dualArcEdge[d.idx]] = 1;  // CSR edge descriptors carry their index
+  for (const auto& [key, e] : order) {
+    const int32_t h = he_.edgeHalfedge[e];
+    int32_t x = find(faceOf(h)), y = find(faceOf(he_.twin[h]));
+    if (x == y) continue;
+    if (size[x] < size[y]) std::swap(x, y);
+    up[y] = x;
+    size[x] += size[y];
+    inCotree[e] = 1;
+  }
 
   std::vector<int32_t> generators;
   for (int32_t e : g.dualArcEdge)
