@@ -480,7 +480,8 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
   return linkingMatrix(offs, maxRoundingError);
 }
 
-std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& offs, double* maxRoundingError) {
+std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& offs, double* maxRoundingError,
+                                                const std::vector<uint8_t>* needed) {
   const size_t k = offs.size();
   std::vector<std::vector<int32_t>> L(k, std::vector<int32_t>(k, 0));
   if (maxRoundingError) *maxRoundingError = 0;
@@ -512,6 +513,7 @@ std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& off
   }
   for (size_t i = 0; i < k; ++i)
     for (size_t j = 0; j < k; ++j) {
+      if (needed && !(*needed)[i] && !(*needed)[j]) continue;
       const Polyline &a = offs[i].outward, &b = offs[j].inward;
       if (a.size() < 2 || b.size() < 2 || disjoint(outBox[i], inBox[j])) continue;
       if (a.size() * b.size() > kDirectPairs) {

@@ -95,8 +95,11 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
                                                 std::vector<int32_t>* unresolvedPushOffs = nullptr);
 
 // The same from push-offs already made (pushOff with an index), e.g. kept for
-// cycles that recur from one call to the next.
-std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& offs, double* maxRoundingError = nullptr);
+// cycles that recur from one call to the next. With `needed` (one flag per
+// cycle, optional) only the rows and columns of the needed cycles are computed
+// (what classifyCycles reads for them); the other entries are left 0.
+std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& offs, double* maxRoundingError = nullptr,
+                                                const std::vector<uint8_t>* needed = nullptr);
 
 enum class CycleKind { Tunnel, Handle, Neither };
 // Tunnel: zero row; handle: zero column; else neither (cycles must form a basis).

@@ -87,7 +87,7 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
   // Push-offs per cycle: the memorised good cycles recur in every iteration's
   // basis, and a push-off depends on the vertex list alone.
   std::map<Cycle, PushOffs> pushed;
-  auto linking = [&](const std::vector<Cycle>& cycles, double* maxRoundingError) {
+  auto pushOffsOf = [&](const std::vector<Cycle>& cycles) {
     std::vector<PushOffs> offs;
     offs.reserve(cycles.size());
     for (const Cycle& c : cycles) {
@@ -95,7 +95,7 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
       if (it == pushed.end()) it = pushed.emplace(c, pushOff(mesh, he, curvature.normal, c, index)).first;
       offs.push_back(it->second);
     }
-    return linkingMatrix(offs, maxRoundingError);
+    return offs;
   };
 
   TreeCotree tc(mesh, he, virtualVertex);
@@ -114,13 +114,26 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     const std::vector<int32_t> gens = tc.run(w, root);
     last.clear();
     for (int32_t e : gens) last.push_back(tc.generatorCycle(e));
-    const auto L = linking(last, nullptr);
+    // Only a cycle that may join the good set needs its kind: one outside the
+    // span so far, aligned well enough with d_min (as a tunnel) or d_max (as a
+    // handle). The memorised good cycles recur in every basis and are in the
+    // span, so their pairs with each other are skipped (docs/benchmark.md,
+    // "Profile").
+    const size_t k = last.size();
+    std::vector<double> sMin(k), sMax(k);
+    std::vector<uint8_t> needed(k, 0);
+    for (size_t i = 0; i < k; ++i) {
+      sMin[i] = cycleAlignment(mesh, he, curvature, curvature.dMin, last[i]);
+      sMax[i] = cycleAlignment(mesh, he, curvature, curvature.dMax, last[i]);
+      needed[i] = (sMin[i] <= options.goodAlignment || sMax[i] <= options.goodAlignment) &&
+                  span.independent(coords.coords(last[i]));
+    }
+    const auto L = linkingMatrix(pushOffsOf(last), nullptr, &needed);
     const auto kinds = classifyCycles(L);
     std::vector<std::pair<double, int32_t>> order;
-    for (int32_t i = 0; i < static_cast<int32_t>(last.size()); ++i) {
-      if (kinds[i] == CycleKind::Neither) continue;
-      const auto& d = kinds[i] == CycleKind::Tunnel ? curvature.dMin : curvature.dMax;
-      const double s = cycleAlignment(mesh, he, curvature, d, last[i]);
+    for (int32_t i = 0; i < static_cast<int32_t>(k); ++i) {
+      if (!needed[i] || kinds[i] == CycleKind::Neither) continue;
+      const double s = kinds[i] == CycleKind::Tunnel ? sMin[i] : sMax[i];
       if (s <= options.goodAlignment) order.push_back({s, i});
     }
     std::sort(order.begin(), order.end());
@@ -147,7 +160,9 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     for (Cycle& c : good) c = tightener.tighten(c);
   }
   out.cycles = std::move(good);
-  out.linking = linking(out.cycles, &out.maxRoundingError);
+  // The push-offs are kept: terminal selection links its candidates against them.
+  out.pushOffs = pushOffsOf(out.cycles);
+  out.linking = linkingMatrix(out.pushOffs, &out.maxRoundingError);
   out.kinds = classifyCycles(out.linking);
   for (size_t i = 0; i < out.cycles.size(); ++i) {
     const auto& d = out.kinds[i] == CycleKind::Tunnel ? curvature.dMin : curvature.dMax;

@@ -28,6 +28,7 @@ struct FundamentalCycles {
   std::vector<Cycle> cycles;                 // 2g loops, a basis of H1
   std::vector<CycleKind> kinds;              // by linking numbers against this basis
   std::vector<std::vector<int32_t>> linking; // L[i][j] = lk(c_i+, c_j-)
+  std::vector<PushOffs> pushOffs;            // of `cycles` (what `linking` was computed from)
   std::vector<double> alignment;             // s(c) against d_min (tunnels) or d_max (others)
   int iterations = 0;
   int goodCycles = 0;                        // how many came from the good set (rest: completion)

@@ -180,8 +180,11 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
   for (const auto& row : basis.linking) Lint.emplace_back(row.begin(), row.end());
   const bool embedded = basis.maxRoundingError < 0.1 && integerRank(Lint) == genus;
 
-  std::vector<PushOffs> basisPush;
-  for (const Cycle& b : basis.cycles) basisPush.push_back(pushOff(mesh, he, curvature.normal, b, index));
+  // The basis' push-offs: Algorithm 1's own when it kept them.
+  std::vector<PushOffs> ownPush;
+  if (basis.pushOffs.size() != basis.cycles.size())
+    for (const Cycle& b : basis.cycles) ownPush.push_back(pushOff(mesh, he, curvature.normal, b, index));
+  const std::vector<PushOffs>& basisPush = ownPush.empty() ? basis.pushOffs : ownPush;
 
   Gf2Span z2;
   RealSpan columns;
