@@ -53,15 +53,18 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
     arcs.push_back({b, a});
   }
   // Sorted construction keeps arc order = input order within each source, so
-  // sort arcs by source ourselves and remember which edge each came from.
-  std::vector<uint32_t> order(arcs.size());
-  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t x, uint32_t y) { return arcs[x].first < arcs[y].first; });
+  // order the arcs by source ourselves (a stable counting sort) and remember
+  // which edge each came from.
+  const size_t nv = mesh.numVertices();
+  std::vector<size_t> start(nv + 1, 0);
+  for (const auto& arc : arcs) ++start[arc.first + 1];
+  for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   std::vector<std::pair<size_t, size_t>> sorted(arcs.size());
   graphs_->primalArcEdge.resize(arcs.size());
-  for (size_t i = 0; i < order.size(); ++i) {
-    sorted[i] = arcs[order[i]];
-    graphs_->primalArcEdge[i] = static_cast<int32_t>(order[i] / 2);
+  for (size_t i = 0; i < arcs.size(); ++i) {
+    const size_t at = start[arcs[i].first]++;
+    sorted[at] = arcs[i];
+    graphs_->primalArcEdge[at] = static_cast<int32_t>(i / 2);
   }
   graphs_->primal = Csr(boost::edges_are_sorted, sorted.begin(), sorted.end(), mesh.numVertices());
 
