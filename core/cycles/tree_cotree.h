@@ -40,7 +40,7 @@ class TreeCotree {
   const std::vector<int32_t>& parentEdge() const { return parentEdge_; }
 
  private:
-  struct Graphs;  // Boost CSR graphs, built once (kept out of this header)
+  struct Graphs;  // the Boost CSR primal graph and the interior edges, built once (kept out of this header)
   const Mesh& mesh_;
   const Halfedges& he_;
   std::vector<uint8_t> virtual_;
