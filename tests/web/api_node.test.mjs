@@ -21,8 +21,12 @@ before(async () => {
   tc = await createToricut();
 });
 
-test('DefaultOptionsAreThePapersAlphaBetaAndTouchingCuts', () => {
-  assert.deepEqual({ ...defaultOptions }, { alpha: 1, beta: 0.5, disjoint: false, weldTolerance: 0 });
+test('DefaultOptionsAreTheNativeCoresDefaults', () => {
+  const out = spawnSync(cli, ['decompose', eight, '--json', '-', '--quiet'], { encoding: 'utf8', maxBuffer: 1 << 28 });
+  assert.equal(out.status, 0, out.stderr);
+  const { options } = JSON.parse(out.stdout);
+  assert.deepEqual([defaultOptions.alpha, defaultOptions.beta, defaultOptions.disjoint], [options.alpha, options.beta, options.disjoint]);
+  assert.equal(defaultOptions.weldTolerance, 0, 'exact weld unless asked');
 });
 
 test('InfoOnASampleReportsItsGenusAsPlainData', async () => {

@@ -3,6 +3,7 @@
 // view with a legend, follows attribute changes and refuses a bad α.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { defaultOptions } from '../../web/toricut.js';
 import { foreignRequests, openPage } from './support/harness.mjs';
 
 let session;
@@ -19,7 +20,8 @@ test('TheElementDecomposesItsSourceAndShowsALegend', async () => {
   await page.waitForFunction(() => document.querySelector('toricut-viewer').result, null, { timeout: 120_000 });
   const r = await result(page);
   assert.deepEqual([r.genus, r.parts, r.certified], [2, 2, true]);
-  assert.deepEqual([r.options.alpha, r.options.beta, r.options.disjoint], [1, 0.5, false], 'no attributes: the defaults');
+  assert.deepEqual([r.options.alpha, r.options.beta, r.options.disjoint],
+    [defaultOptions.alpha, defaultOptions.beta, defaultOptions.disjoint], 'no attributes: the defaults');
   const legend = await page.$$eval('toricut-viewer >> li', (els) => els.map((e) => [e.textContent, e.dataset.colour]));
   assert.deepEqual(legend.map(([t]) => t), ['Torus 0', 'Torus 1']);
   assert.notEqual(legend[0][1], legend[1][1], 'two colours');
