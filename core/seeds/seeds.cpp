@@ -84,7 +84,7 @@ class SeedBuilder {
   std::vector<int32_t> unitOf_;     // per face: its cone's unit (faces at uncuttable edges), -1 none
   std::vector<int32_t> unitOwner_;  // per unit: the seed holding faces of it, -1 none
   std::vector<std::vector<int32_t>> unitFaces_;
-  std::vector<uint8_t> forbidden_;  // per vertex: on a cone's virtual face (no loop passes it)
+  std::vector<uint8_t> forbidden_;  // per vertex: a cone's apex (no loop passes it)
   std::vector<uint8_t> blocked_;  // per vertex: on a seed (or on a unit a seed holds)
   std::vector<uint8_t> allowed_;  // per vertex: not forbidden, and no face of its star is in a seed
   std::vector<uint8_t> apart_;    // per vertex: it and its ring unblocked (its star keeps off every seed)
@@ -120,7 +120,7 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
     int32_t h = out;
     do {
       const int32_t f = faceOf(h);
-      if (owner_[f] < 0) {  // a loop vertex on a seed's border: its faces in the rest
+      if (owner_[f] < 0 && !isVirtual(f)) {  // a loop vertex on a seed's border: its faces in the rest
         if (side_[f] == 0) band.push_back(f);
         side_[f] |= s;
       }
@@ -320,8 +320,14 @@ Status SeedBuilder::run() {
                                 mesh_.position(mesh_.corner(f, 2)));
   blocked_.assign(nv, 0);
   forbidden_.assign(nv, 0);
-  for (int32_t f = std::max(0, in_.realFaces); in_.realFaces >= 0 && f < numFaces_; ++f)
-    for (int c = 0; c < 3; ++c) forbidden_[mesh_.corner(f, c)] = 1;
+  // Forbidden: the cone apexes (every face at them virtual). Loops may pass a
+  // boundary's vertices; the band then holds only their real faces.
+  if (in_.realFaces >= 0)
+    for (int32_t v = 0; v < nv; ++v) {
+      bool apex = he_.vertexHalfedge[v] >= 0;
+      forEachOutgoing(he_, v, [&](int32_t h) { apex = apex && isVirtual(faceOf(h)); });
+      forbidden_[v] = apex;
+    }
   // The cones' units: faces at uncuttable edges, joined across them.
   unitOf_.assign(numFaces_, -1);
   unitOwner_.clear();

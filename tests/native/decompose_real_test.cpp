@@ -56,6 +56,19 @@ TEST(RealMeshSeeds, EveryPartHasOneSeedMadeRoundATerminalOrALoop) {
   EXPECT_TRUE(r.certificate.terminalsOk);
 }
 
+// polygon_mesh.off: 14 boundary loops, some ringing its handles so closely
+// that every loop round them passes a boundary vertex. Seeds may pass those
+// and hold the boundary's faces (docs/algorithm.md §6.3), so the tori are made
+// of the input's own triangles.
+TEST(RealMeshBoundaries, HandlesRingedByBoundariesAreCutWithoutRefinement) {
+  DecomposeResult r;
+  decomposeCgal("polygon_mesh.off", r);
+  if (::testing::Test::HasFatalFailure() || ::testing::Test::IsSkipped()) return;
+  ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
+  EXPECT_EQ(r.refinementLevels, 0);
+  EXPECT_EQ(r.numParts, 4);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Cgal, RealMesh,
     ::testing::Values(RealCase{"eight.off", 2}, RealCase{"3torus.off", 3}, RealCase{"double-torus-example.off", 2},
