@@ -17,6 +17,11 @@ export const loopStyles = {
   defects: { colour: '#ff2020', width: 4, label: 'Defects' },
 };
 
+// The cuts view (issue 18): the cut loops again, white with a dark outline, lifted off
+// the surface along its normal, so a border reads on every torus colour (light and
+// dark) and is not half-buried in the triangles it runs along.
+export const cutsViewStyle = { colour: '#ffffff', width: 3.5, outline: '#000000', outlineWidth: 7.5, lift: 0.004 };
+
 // Nearest-vertex lookup on a uniform grid (loops are assigned to the part they lie on).
 function buildVertexGrid(positions, cell) {
   const grid = new Map();
@@ -144,6 +149,10 @@ export function createViewer(container) {
     centre: new THREE.Vector3(),
     lineMaterials: [],
     hovered: null,       // label under the pointer (or hovered in the legend)
+    cuts: { polylines: [], closed: true }, // the last cut loops, for the cuts view
+    cutsView: false,
+    cutsViewGroup: null, // THREE.Group of outlined, lifted cut loops while the cuts view is on
+    vertexNormals: null,
     selected: null,      // label picked by a click
   };
   const listeners = { hover: [], pick: [] };
@@ -185,6 +194,9 @@ export function createViewer(container) {
     state.parts = [];
     state.loopObjects = {};
     state.lineMaterials = [];
+    state.cutsViewGroup = null;
+    state.cuts = { polylines: [], closed: true };
+    state.vertexNormals = null;
   }
 
   // A part's triangles (ids into the displayed mesh) as unindexed geometry with creased normals.
@@ -298,6 +310,10 @@ export function createViewer(container) {
       state.lineMaterials = state.lineMaterials.filter((m) => m !== object.material);
     }
     state.loopObjects[kind] = [];
+    if (kind === 'cuts') {
+      state.cuts = { polylines: state.mesh && polylines ? polylines : [], closed };
+      rebuildCutsView();
+    }
     if (!state.mesh || !polylines || !polylines.length) { requestRender(); return; }
     const style = loopStyles[kind] || loopStyles.cuts;
     if (merge) {
@@ -312,20 +328,112 @@ export function createViewer(container) {
       const line = polylines[n];
       const segments = polylinesToSegments([line], Array.isArray(closed) ? closed[n] !== false : closed);
       if (!segments.length) continue;
-      // The part a loop belongs to (moves with it when exploded): majority of its points' nearest vertices.
-      let label = -1;
-      if (vl) {
-        const votes = new Map();
-        for (const point of line) {
-          const l = vl[state.vertexGrid(point)];
-          if (l !== undefined) votes.set(l, (votes.get(l) || 0) + 1);
-        }
-        let best = 0;
-        for (const [l, count] of [...votes].sort((a, b) => a[0] - b[0])) if (count > best) { best = count; label = l; }
-      }
-      addLineObject(kind, style, segments, label);
+      addLineObject(kind, style, segments, loopLabel(line, vl));
     }
     applyExplode();
+  }
+
+  // The part a loop belongs to (moves with it when exploded): majority of its points' nearest vertices.
+  function loopLabel(line, vl) {
+    let label = -1;
+    if (!vl) return label;
+    const votes = new Map();
+    for (const point of line) {
+      const l = vl[state.vertexGrid(point)];
+      if (l !== undefined) votes.set(l, (votes.get(l) || 0) + 1);
+    }
+    let best = 0;
+    for (const [l, count] of [...votes].sort((a, b) => a[0] - b[0])) if (count > best) { best = count; label = l; }
+    return label;
+  }
+
+  // Unit vertex normals (area-weighted), turned outward when the mesh's signed volume
+  // says its triangles wind inward, so "lifted" means towards the outside.
+  function vertexNormals() {
+    if (state.vertexNormals) return state.vertexNormals;
+    const { positions: P, triangles: T } = state.mesh;
+    const n = new Float64Array(P.length);
+    let volume = 0;
+    for (let t = 0; t < T.length; t += 3) {
+      const a = 3 * T[t], b = 3 * T[t + 1], c = 3 * T[t + 2];
+      const ux = P[b] - P[a], uy = P[b + 1] - P[a + 1], uz = P[b + 2] - P[a + 2];
+      const vx = P[c] - P[a], vy = P[c + 1] - P[a + 1], vz = P[c + 2] - P[a + 2];
+      const x = uy * vz - uz * vy, y = uz * vx - ux * vz, z = ux * vy - uy * vx;
+      volume += P[a] * x + P[a + 1] * y + P[a + 2] * z;
+      for (const v of [a, b, c]) { n[v] += x; n[v + 1] += y; n[v + 2] += z; }
+    }
+    const sign = volume < 0 ? -1 : 1;
+    for (let v = 0; v < n.length; v += 3) {
+      const len = Math.hypot(n[v], n[v + 1], n[v + 2]) || 1;
+      n[v] *= sign / len; n[v + 1] *= sign / len; n[v + 2] *= sign / len;
+    }
+    state.vertexNormals = n;
+    return n;
+  }
+
+  function removeCutsView() {
+    const group = state.cutsViewGroup;
+    if (!group) return;
+    root.remove(group);
+    for (const line of group.children) {
+      line.traverse((o) => {
+        if (o.geometry) o.geometry.dispose();
+        if (o.material) { o.material.dispose(); state.lineMaterials = state.lineMaterials.filter((m) => m !== o.material); }
+      });
+    }
+    state.cutsViewGroup = null;
+  }
+
+  // The cuts view's lines: per cut loop an outline (wide, dark, no depth write) and a
+  // white line over it, both lifted by cutsViewStyle.lift × the model's radius along the
+  // normal of each point's nearest vertex.
+  function rebuildCutsView() {
+    removeCutsView();
+    const { polylines, closed } = state.cuts;
+    if (!state.cutsView || !state.mesh || !polylines.length) { applyExplode(); return; }
+    if (!state.vertexGrid) state.vertexGrid = buildVertexGrid(state.mesh.positions, state.radius / 40);
+    const normals = vertexNormals();
+    const lift = cutsViewStyle.lift * state.radius;
+    const vl = state.labels && state.parts.length > 1 ? vertexLabels() : null;
+    const group = new THREE.Group();
+    group.name = 'cuts-view';
+    const resolution = [renderer.domElement.width / renderer.getPixelRatio(), renderer.domElement.height / renderer.getPixelRatio()];
+    const lineMaterial = (colour, width, order) => {
+      const m = new LineMaterial({ color: colour, linewidth: width, worldUnits: false, depthTest: true, depthWrite: order > 3 });
+      m.resolution.set(...resolution);
+      state.lineMaterials.push(m);
+      return m;
+    };
+    for (let n = 0; n < polylines.length; n++) {
+      const line = polylines[n];
+      if (!Array.isArray(line) || line.length < 2) continue;
+      const lifted = line.map((p) => {
+        const v = 3 * state.vertexGrid(p);
+        return v < 0 ? p : [p[0] + lift * normals[v], p[1] + lift * normals[v + 1], p[2] + lift * normals[v + 2]];
+      });
+      const segments = polylinesToSegments([lifted], Array.isArray(closed) ? closed[n] !== false : closed);
+      if (!segments.length) continue;
+      const geometry = new LineSegmentsGeometry();
+      geometry.setPositions(segments);
+      const outline = new LineSegments2(geometry, lineMaterial(cutsViewStyle.outline, cutsViewStyle.outlineWidth, 3));
+      outline.renderOrder = 3;
+      const core = new LineSegments2(geometry, lineMaterial(cutsViewStyle.colour, cutsViewStyle.width, 4));
+      core.renderOrder = 4;
+      const piece = new THREE.Group();
+      piece.add(outline, core);
+      piece.userData.label = loopLabel(line, vl);
+      piece.userData.segments = segments.length / 6;
+      group.add(piece);
+    }
+    state.cutsViewGroup = group;
+    root.add(group);
+    applyExplode();
+  }
+
+  /** The cuts view on or off: outlined cut loops above the surface (the plain cut loops hide meanwhile). */
+  function setCutsView(on) {
+    state.cutsView = !!on;
+    rebuildCutsView();
   }
 
   function addLineObject(kind, style, segments, label) {
@@ -422,7 +530,15 @@ export function createViewer(container) {
       for (const { object, label } of state.loopObjects[kind]) {
         const part = partByLabel(label);
         object.position.copy(part ? part.object.position : new THREE.Vector3());
-        object.visible = state.loopVisible[kind] !== false && (!part || part.object.visible);
+        object.visible = state.loopVisible[kind] !== false && (!part || part.object.visible) &&
+          !(kind === 'cuts' && state.cutsViewGroup);
+      }
+    }
+    if (state.cutsViewGroup) {
+      for (const piece of state.cutsViewGroup.children) {
+        const part = partByLabel(piece.userData.label);
+        piece.position.copy(part ? part.object.position : new THREE.Vector3());
+        piece.visible = !part || part.object.visible;
       }
     }
     requestRender();
@@ -555,7 +671,10 @@ export function createViewer(container) {
     clearMesh() { clear(); state.mesh = null; state.labels = null; state.hovered = null; state.selected = null; rebuildGrid(); requestRender(); },
     setMesh, setLabels, setLoops, setExplode, setWireframe, setPartVisible, isolate, showAll, setLoopVisible,
     fit, screenshot, render: requestRender, renderNow: render, highlight, select, labelAt,
-    setZUp, setGrid, setView, worldBounds,
+    setZUp, setGrid, setView, worldBounds, setCutsView,
+    get cutsView() { return state.cutsView; },
+    /** The cuts view's THREE.Group (in the scene) while it is on and there are cuts, else null. */
+    get cutsViewObject() { return state.cutsViewGroup; },
     get zUp() { return !!state.zUp; },
     get gridVisible() { return grid.visible; },
     get view() { return currentView; },
