@@ -3,7 +3,7 @@
 // exports. All heavy work goes through toricut.js (a module worker); the viewer
 // (viewer.js) only draws.
 import { createToricut, defaultOptions } from './toricut.js';
-import { createViewer, loopStyles } from './viewer.js';
+import { createViewer, cutsViewStyle, loopStyles } from './viewer.js';
 import { coreInput, meshToOff } from './mesh_loader.js';
 import { findDefectEdges, findNonManifoldVertices } from './defects.js';
 import { explainFailure } from './messages.js';
@@ -522,10 +522,32 @@ function showResult(result, elapsedMs) {
     ? `Core time: ${formatSeconds(total)} (preprocessing ${formatSeconds(t.pre)}, cycles ${formatSeconds(t.cycles)}, cuts ${formatSeconds(t.decomp)}, check ${formatSeconds(t.verify)}).`
     : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined + seeded;
 
+  renderMeasures(result.measures);
   renderLegend(parts, resultParts);
   $('result-panel').hidden = false;
   for (const id of ['export-glb', 'export-stl', 'export-obj']) $(id).disabled = !state.labels;
   $('export-json').disabled = false;
+}
+
+// Where the borders lie (docs/decompose-schema.md `measures`, core/verify/border_measures.h):
+// balance (1 = every border midway between the tunnels of its two parts, 0 = hugging
+// a tunnel) and the total border length relative to the bounding-box diagonal. A
+// figure the core did not report is shown as "–", never guessed. The rows carry the
+// numbers as data-value (tests).
+function renderMeasures(measures) {
+  const m = measures && typeof measures === 'object' ? measures : {};
+  const num = (x) => (typeof x === 'number' && Number.isFinite(x) ? x : null);
+  const balance = num(m.balance);
+  const length = num(m.cutLength) !== null && num(m.bboxDiagonal) > 0 ? m.cutLength / m.bboxDiagonal : null;
+  const row = (key, label, value, text, title) => [
+    el('dt', { title }, label),
+    el('dd', { dataset: { key, value: value === null ? '' : String(value) }, title }, value === null ? '–' : text),
+  ];
+  $('measures').replaceChildren(
+    ...row('balance', 'border balance', balance, balance === null ? '' : balance.toFixed(2),
+      '1 = every border midway between the tunnels of the two tori it separates, 0 = borders hugging a tunnel'),
+    ...row('borderLength', 'border length', length, length === null ? '' : `${formatNumber(length, 3)} × bbox diagonal`,
+      'total length of the borders between tori ÷ the diagonal of the bounding box'));
 }
 
 function formatSeconds(ms) {
@@ -609,6 +631,7 @@ function applyToggles() {
   state.viewer.setLoopVisible('tunnels', $('show-tunnels').checked);
   state.viewer.setLoopVisible('handles', $('show-handles').checked);
   state.viewer.setLoopVisible('defects', $('show-defects').checked);
+  if (state.viewer.cutsView !== $('cuts-view').checked) state.viewer.setCutsView($('cuts-view').checked);
 }
 
 // ---------------------------------------------------------------- exports
@@ -686,18 +709,23 @@ function wireControls() {
       rerun = setTimeout(runDecompose, 250);
     });
   }
-  for (const id of ['show-cuts', 'show-tunnels', 'show-handles', 'show-defects']) $(id).addEventListener('change', applyToggles);
+  for (const id of ['show-cuts', 'show-tunnels', 'show-handles', 'show-defects', 'cuts-view']) $(id).addEventListener('change', applyToggles);
   $('wireframe').addEventListener('change', (e) => state.viewer.setWireframe(e.target.checked));
   $('explode').addEventListener('input', (e) => state.viewer.setExplode(Number(e.target.value)));
   $('fit').addEventListener('click', () => state.viewer.fit());
   $('z-up').addEventListener('change', (e) => state.viewer.setZUp(e.target.checked));
   $('show-grid').addEventListener('change', (e) => state.viewer.setGrid(e.target.checked));
   for (const b of document.querySelectorAll('[data-view]')) b.addEventListener('click', () => state.viewer.setView(b.dataset.view));
-  // Keys: Escape cancels a running job, F fits the view (not while typing in a field).
+  // Keys: Escape cancels a running job, F fits the view, C toggles the cuts view (not while typing in a field).
   window.addEventListener('keydown', (e) => {
     if (e.target instanceof HTMLInputElement && e.target.type !== 'checkbox' && e.target.type !== 'range') return;
+    const plain = !e.ctrlKey && !e.metaKey && !e.altKey;
     if (e.key === 'Escape' && state.busy) state.tc.cancel();
-    else if ((e.key === 'f' || e.key === 'F') && !e.ctrlKey && !e.metaKey && !e.altKey) state.viewer.fit();
+    else if ((e.key === 'f' || e.key === 'F') && plain) state.viewer.fit();
+    else if ((e.key === 'c' || e.key === 'C') && plain) {
+      $('cuts-view').checked = !$('cuts-view').checked;
+      applyToggles();
+    }
   });
   $('show-all').addEventListener('click', showAllParts);
   $('export-glb').addEventListener('click', onExportGlb);
@@ -709,6 +737,7 @@ function wireControls() {
     const key = document.querySelector('.key.' + kind);
     if (key) key.style.background = style.colour;
   }
+  document.querySelector('.key.cuts-view').style.background = cutsViewStyle.colour;
   const box = $('gallery');
   for (const item of gallery) {
     box.append(el('button', { type: 'button', class: 'gallery-item', dataset: { id: item.id }, onclick: () => openGalleryItem(item) },

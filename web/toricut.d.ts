@@ -147,8 +147,12 @@ export interface DecomposeResult {
   labels: number[];
   parts: ResultPart[];
   components: DecomposeComponent[];
-  /** Border length and bounding-box diagonal of the result's mesh. */
-  measures: { bboxDiagonal: number; cutLength: number };
+  /**
+   * Border length and bounding-box diagonal of the result's mesh, and where the borders lie
+   * (docs/decompose-schema.md, core/verify/border_measures.h): balance in [0, 1] (1 = midway
+   * between tunnels), largest / mean part area, fraction of the border length on concave creases.
+   */
+  measures: { bboxDiagonal: number; cutLength: number; balance: number; largestPartAreaRatio: number; creaseFraction: number };
   cuts: Polyline[];
   cutVertices: number[][];
   cutsClosed: boolean[];
