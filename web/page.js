@@ -770,4 +770,4 @@ window.addEventListener('unhandledrejection', (e) => {
 main();
 
 // For tests and the curious: the page's state, read-only in spirit.
-window.toricutPage = { state, loadBytes, runDecompose, gallery };
+window.toricutPage = { state, loadBytes, runDecompose, showResult, gallery };

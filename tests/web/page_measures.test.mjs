@@ -38,6 +38,31 @@ test('ResultPanelShowsTheBorderBalanceOfTheResult', async (t) => {
   assert.deepEqual(session.problems, []);
 });
 
+// The panel's own wiring, whatever core web/wasm holds: the result re-shown with a balance
+// written in (window.toricutPage.showResult), then without one.
+test('ResultPanelShowsTheBalanceItIsGivenAndADashWithout', async () => {
+  const { page } = session;
+  const seen = await page.evaluate(() => {
+    const p = window.toricutPage;
+    const original = p.state.result;
+    const withBalance = structuredClone(original);
+    withBalance.measures.balance = 0.625;
+    p.showResult(withBalance, 0);
+    const a = document.querySelector('#measures dd[data-key="balance"]');
+    const given = { value: a.dataset.value, text: a.textContent };
+    const without = structuredClone(original);
+    delete without.measures.balance;
+    p.showResult(without, 0);
+    const b = document.querySelector('#measures dd[data-key="balance"]');
+    const missing = { value: b.dataset.value, text: b.textContent };
+    p.showResult(original, 0);
+    return { given, missing };
+  });
+  assert.deepEqual(seen.given, { value: '0.625', text: '0.63' });
+  assert.deepEqual(seen.missing, { value: '', text: '–' });
+  assert.deepEqual(session.problems, []);
+});
+
 test('ResultPanelShowsTheBorderLengthOverTheBoundingBoxDiagonal', async () => {
   const { page } = session;
   const m = await measures(page);
