@@ -21,16 +21,11 @@ after(async () => { if (session) await session.close(); });
 const shown = (page, key) => page.$eval(`#measures dd[data-key="${key}"]`, (e) => ({ value: e.dataset.value, text: e.textContent }));
 const measures = (page) => page.evaluate(() => window.toricutPage.state.result.measures);
 
-test('ResultPanelShowsTheBorderBalanceOfTheResult', async (t) => {
+test('ResultPanelShowsTheBorderBalanceOfTheResult', async () => {
   const { page } = session;
   const m = await measures(page);
   const balance = await shown(page, 'balance');
-  if (typeof m.balance !== 'number') {
-    // web/wasm built before the core reported measures.balance: the panel says so, it never guesses.
-    assert.deepEqual(balance, { value: '', text: '–' });
-    t.skip('the core in web/wasm does not report measures.balance (rebuild the WASM)');
-    return;
-  }
+  assert.equal(typeof m.balance, 'number', 'the core reports measures.balance (rebuild web/wasm if not)');
   const value = Number(balance.value);
   assert.ok(balance.value !== '' && value >= 0 && value <= 1, `balance ${balance.value} in [0, 1]`);
   assert.equal(value, m.balance, 'the panel shows the result\'s measures.balance');
