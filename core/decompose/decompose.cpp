@@ -244,25 +244,18 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
 }
 
 // Where g seeds did not fit in component s: refine the seeds placed (they are
-// rebuilt thinner inside their faces), the faces that touch them and those at
-// input boundaries (where a seed would take a whole cone); the whole component when its last
-// refinement placed no more seeds (docs/algorithm.md §6.6).
+// rebuilt thinner inside their faces) and the faces that touch them; the whole
+// component when its last refinement placed no more seeds (docs/algorithm.md §6.6).
 void markRefinement(const Surface& s, const PreparedMesh& prep, const ComponentRun& run, bool placedMore,
                     std::vector<uint8_t>& red, std::vector<int32_t>& carryOwner) {
-  std::vector<uint8_t> atBoundary(s.mesh.numVertices(), 0);
-  for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
-    for (int c = 0; c < 3; ++c) atBoundary[s.mesh.corner(f, c)] = 1;
   const bool seeds = !run.carryOwner.empty();
   for (int32_t f = 0; f < s.realFaces; ++f) {
     const int32_t t = prep.inputTriangle[s.faceOrigin[f]];
     const int32_t seed = seeds ? run.carryOwner[f] : -1;
     carryOwner[t] = seed;
-    bool near = false;  // at an input boundary, or at a seed's vertex: where the next seeds collide
-    for (int c = 0; c < 3; ++c) {
-      const int32_t v = s.mesh.corner(f, c);
-      near = near || atBoundary[v];
-      if (seeds) forEachOutgoing(s.he, v, [&](int32_t h) { near = near || run.carryOwner[faceOf(h)] >= 0; });
-    }
+    bool near = false;  // at a seed's vertex: where the next seeds collide
+    for (int c = 0; c < 3 && seeds; ++c)
+      forEachOutgoing(s.he, s.mesh.corner(f, c), [&](int32_t h) { near = near || run.carryOwner[faceOf(h)] >= 0; });
     red[t] = !placedMore || !seeds || seed >= 0 || near;
   }
 }
