@@ -2,8 +2,9 @@
 // as built here (docs/algorithm.md §0):
 // prepare -> curvature -> fundamental cycles (Algorithm 1) -> handle/tunnel
 // classification -> disjoint terminal tunnels -> seeds (g disjoint one-holed
-// tori, core/seeds) -> heat geodesics -> eq. (1) capacities -> min-cuts
-// between the seeds (Algorithm 2, core/partition) -> certificate.
+// tori, core/seeds) -> distances to the two nearest seed loops
+// (core/decompose/loop_distance) -> eq. (1) capacities -> min-cuts between
+// the seeds (Algorithm 2, core/partition) -> certificate.
 // Each component of genus g >= 1 becomes g parts of genus 1; genus-0
 // components stay whole (label -1). Where g seeds do not fit, the mesh is
 // refined 1->4 (up to maxRefinements times), the seeds placed so far carried
