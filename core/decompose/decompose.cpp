@@ -67,19 +67,22 @@ std::vector<double> capacities(const Surface& s, const Curvature& k, const LoopD
   return cap;
 }
 
-// Input boundaries stay inside parts (§6): no edge at a boundary vertex is
-// cut (nor a spoke), so each cone lies in one part with the whole fan of
-// every vertex of its loop, and the part's real faces have the genus and
-// connectivity the split counted with the cone (a cut into a boundary
-// vertex's fan would leave the real faces pinched there).
-std::vector<uint8_t> uncuttableEdges(const Surface& s) {
-  std::vector<uint8_t> onCone(s.mesh.numVertices(), 0);
-  for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
-    for (int j = 0; j < 3; ++j) onCone[s.mesh.corner(f, j)] = 1;
-  std::vector<uint8_t> uncuttable(s.he.numEdges(), 0);
-  for (int32_t e = 0; e < s.he.numEdges(); ++e)
-    if (onCone[edgeTail(s.mesh, s.he, e)] || onCone[edgeHead(s.mesh, s.he, e)]) uncuttable[e] = 1;
-  return uncuttable;
+// The partition runs on the real faces alone (docs/algorithm.md §6.5): the seed
+// lemma holds on the surface with its boundaries (§6.0), so a cut may pass an
+// input boundary's vertices, and cells are connected across real edges only.
+// Per edge of `real`, the capacity of the same edge of s (real faces come
+// first in s, with the same corners, so halfedge 3f+c is the same in both).
+Status realFacePartitionInput(const Surface& s, const std::vector<double>& cap, Mesh& real, Halfedges& rhe,
+                              PartitionInput& pi) {
+  real.positions = s.mesh.positions;
+  real.triangles.assign(s.mesh.triangles.begin(), s.mesh.triangles.begin() + 3 * s.realFaces);
+  const Status st = buildHalfedges(real, rhe);
+  if (!st.ok()) return st;
+  pi.mesh = &real;
+  pi.halfedges = &rhe;
+  pi.capacity.assign(rhe.numEdges(), 0.0);
+  for (int32_t h = 0; h < 3 * s.realFaces; ++h) pi.capacity[rhe.edge[h]] = cap[s.he.edge[h]];
+  return Status::success();
 }
 
 // Seeds kept across a refinement: per triangle of the current mesh, the seed
@@ -184,7 +187,6 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   si.mesh = &s.mesh;
   si.halfedges = &s.he;
   si.coords = &coords;
-  si.uncuttable = uncuttableEdges(s);
   si.realFaces = s.realFaces;
   si.genus = dc.genus;
   si.initialOwner = carried.owner;
@@ -226,11 +228,11 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
 
   report("cuts", 0.6);
   PartitionInput pi;
-  pi.mesh = &s.mesh;
-  pi.halfedges = &s.he;
-  pi.capacity = capacities(s, k, dist, options);
-  pi.uncuttable = std::move(si.uncuttable);
-  pi.owner = std::move(seeds.owner);
+  Mesh real;
+  Halfedges rhe;
+  st = realFacePartitionInput(s, capacities(s, k, dist, options), real, rhe, pi);
+  if (!st.ok()) return fail(st.code, name + st.message);
+  pi.owner.assign(seeds.owner.begin(), seeds.owner.begin() + s.realFaces);
   pi.seeds = dc.genus;
   pi.disjoint = options.disjoint;
   PartitionResult part;

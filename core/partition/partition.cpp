@@ -27,13 +27,10 @@ struct Region {
 
 std::vector<int64_t> quantisedCapacities(const PartitionInput& in) {
   const size_t ne = in.capacity.size();
-  auto cuttable = [&](size_t e) { return in.uncuttable.empty() || !in.uncuttable[e]; };
   double maxCap = 0.0;
-  for (size_t e = 0; e < ne; ++e)
-    if (cuttable(e)) maxCap = std::max(maxCap, in.capacity[e]);
-  std::vector<int64_t> q(ne, -1);  // -1: uncuttable (the solver's infinite arc)
-  for (size_t e = 0; e < ne; ++e)
-    if (cuttable(e)) q[e] = std::max<int64_t>(1, std::llround(in.capacity[e] / maxCap * kCapacityScale));
+  for (size_t e = 0; e < ne; ++e) maxCap = std::max(maxCap, in.capacity[e]);
+  std::vector<int64_t> q(ne);
+  for (size_t e = 0; e < ne; ++e) q[e] = std::max<int64_t>(1, std::llround(in.capacity[e] / maxCap * kCapacityScale));
   return q;
 }
 
@@ -146,7 +143,7 @@ struct Partitioner {
         nodes, role,
         [&](int32_t e) -> int64_t {
           const int64_t c = cap[e];
-          if (c < 0 || !in.disjoint) return c;
+          if (!in.disjoint) return c;
           return onBorder[edgeTail(mesh, he, e)] || onBorder[edgeHead(mesh, he, e)] ? c * penalty : c;
         },
         cut);
@@ -254,8 +251,8 @@ Status validate(const PartitionInput& in) {
   if (!in.mesh || !in.halfedges) return fail(Code::InvalidArgument, "partitionBySeeds: mesh or halfedges missing");
   const size_t ne = static_cast<size_t>(in.halfedges->numEdges());
   const size_t nf = in.mesh->numTriangles();
-  if (in.capacity.size() != ne || (!in.uncuttable.empty() && in.uncuttable.size() != ne))
-    return fail(Code::InvalidArgument, "partitionBySeeds: capacities or uncuttable flags do not match the " +
+  if (in.capacity.size() != ne)
+    return fail(Code::InvalidArgument, "partitionBySeeds: capacities do not match the " +
                                            std::to_string(ne) + " edges");
   for (size_t e = 0; e < ne; ++e)
     if (!(in.capacity[e] > 0.0) || !std::isfinite(in.capacity[e]))

@@ -24,11 +24,11 @@
 namespace toricut {
 
 struct PartitionInput {
-  // A closed, oriented, connected surface (boundaries coned) and its halfedges.
+  // An oriented surface, connected across edges (boundaries allowed: the real
+  // faces, docs/algorithm.md §6.5), and its halfedges.
   const Mesh* mesh = nullptr;
   const Halfedges* halfedges = nullptr;
   std::vector<double> capacity;     // per edge: eq. (1), > 0 and finite
-  std::vector<uint8_t> uncuttable;  // per edge: never cut (cone spokes, input boundaries); may be empty
   std::vector<int32_t> owner;       // per face: its seed (0 .. seeds-1) or -1 (core/seeds/seeds.h)
   int32_t seeds = 0;
   // Disjoint mode (Chambers et al.): edges at an earlier border cost this much

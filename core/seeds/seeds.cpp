@@ -35,8 +35,6 @@ class SeedBuilder {
   Status run();
 
  private:
-  // Face f may join the seed being built: its unit, if any, is held by no other seed.
-  bool unitFree(int32_t f) const { return unitOf_[f] < 0 || unitOwner_[unitOf_[f]] < 0; }
   bool isVirtual(int32_t f) const { return in_.realFaces >= 0 && f >= in_.realFaces; }
   bool touches(const std::vector<uint8_t>& flag, int32_t f) const {
     return flag[mesh_.corner(f, 0)] || flag[mesh_.corner(f, 1)] || flag[mesh_.corner(f, 2)];
@@ -49,11 +47,12 @@ class SeedBuilder {
   int32_t restGenus(const std::vector<int32_t>& seed);
   void place(int32_t k, const std::vector<int32_t>& seed);
   void placeTerminalSeeds();
-  // No vertex of the seed is on another seed: the rest then stays a surface
-  // without pinches and loses exactly one handle (docs/algorithm.md §6.3).
+  // No vertex of the seed is on another seed or on an input boundary: the rest
+  // then stays a surface without pinches, the seed meets it along its one
+  // boundary loop, and the rest loses exactly one handle (docs/algorithm.md §6.3).
   bool apartFromSeeds(const std::vector<int32_t>& seed) const {
     for (int32_t f : seed)
-      if (touches(blocked_, f)) return false;
+      if (touches(blocked_, f) || touches(onBoundary_, f)) return false;
     return true;
   }
   // A face a strip of terminal current_ may not enter: another terminal's band.
@@ -81,11 +80,9 @@ class SeedBuilder {
   std::unique_ptr<FaceSetAnalyzer> analyzer_;
 
   std::vector<int32_t> owner_;   // per face: seed index, -1 in the rest
-  std::vector<int32_t> unitOf_;     // per face: its cone's unit (faces at uncuttable edges), -1 none
-  std::vector<int32_t> unitOwner_;  // per unit: the seed holding faces of it, -1 none
-  std::vector<std::vector<int32_t>> unitFaces_;
   std::vector<uint8_t> forbidden_;  // per vertex: a cone's apex (no loop passes it)
-  std::vector<uint8_t> blocked_;  // per vertex: on a seed (or on a unit a seed holds)
+  std::vector<uint8_t> blocked_;  // per vertex: on a seed
+  std::vector<uint8_t> onBoundary_;  // per vertex: on an input boundary (a vertex of a cone)
   std::vector<uint8_t> allowed_;  // per vertex: not forbidden, and no face of its star is in a seed
   std::vector<uint8_t> apart_;    // per vertex: it and its ring unblocked (its star keeps off every seed)
   std::vector<uint8_t> forbiddenNear_;  // per vertex: forbidden or next to a forbidden vertex
@@ -132,7 +129,7 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
       if (h == back) s = 2;
     } while (h != out);
   }
-  for (int32_t f : band) ok = ok && side_[f] != 3 && unitFree(f);
+  for (int32_t f : band) ok = ok && side_[f] != 3;
   std::vector<int32_t> left, strip;
   for (int32_t f : band)
     if (side_[f] == 1) left.push_back(f);
@@ -151,13 +148,12 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
     end = dijkstra_.run(
         left, {},
         [&](int32_t f) {
-          return side_[f] == 0 && owner_[f] < 0 && unitFree(f) && !isVirtual(f) && !reservedElsewhere(f) &&
+          return side_[f] == 0 && owner_[f] < 0 && !isVirtual(f) && !reservedElsewhere(f) &&
                  (!within || (*within)[f]);
         },
         [&](int32_t h) {
           const int32_t f = faceOf(he_.twin[h]);
-          // A unit face makes the seed take a whole cone: also at a price.
-          return crossing(h) * (touches(blocked_, f) || nearReservedElsewhere(f) || unitOf_[f] >= 0 ? kOnSeed : 1.0);
+          return crossing(h) * (touches(blocked_, f) || nearReservedElsewhere(f) ? kOnSeed : 1.0);
         },
         nextToRight);
     for (int32_t f = end; f >= 0 && side_[f] == 0; f = dijkstra_.pred(f)) strip.push_back(f);
@@ -184,7 +180,7 @@ void SeedBuilder::closeGaps(std::vector<int32_t>& seed) {
     const int32_t v = work[w];
     fan.clear();
     forEachOutgoing(he_, v, [&](int32_t h) { fan.push_back(faceOf(h)); });
-    auto rest = [&](int32_t f) { return owner_[f] < 0 && !inSet_[f]; };
+    auto rest = [&](int32_t f) { return owner_[f] < 0 && !inSet_[f] && !isVirtual(f); };
     // Rotate so the fan starts at a face not in the rest, then cut it into arcs.
     const size_t n = fan.size();
     size_t first = n;
@@ -211,7 +207,7 @@ void SeedBuilder::closeGaps(std::vector<int32_t>& seed) {
       if (a == keep) continue;
       for (size_t i = arcs[a].first; i < arcs[a].second; ++i) {
         const int32_t f = fan[i];
-        if (!unitFree(f) || isVirtual(f)) continue;
+        if (isVirtual(f)) continue;
         inSet_[f] = 1;
         seed.push_back(f);
         for (int c = 0; c < 3; ++c) work.push_back(mesh_.corner(f, c));
@@ -228,14 +224,15 @@ bool SeedBuilder::cleanSeed(const std::vector<int32_t>& seed) {
   return isEmbeddedOneHoledTorus(*analyzer_, mesh_, seed, inSet_);
 }
 
-// Genus of the rest once `seed` is taken too (summed over its components).
+// Genus of the rest's real faces once `seed` is taken too (summed over its
+// components): the partition runs on the real faces (docs/algorithm.md §6.0).
 int32_t SeedBuilder::restGenus(const std::vector<int32_t>& seed) {
   for (int32_t f : seed) inSet_[f] = 1;
   std::vector<int32_t> rest;
   for (int32_t f = 0; f < numFaces_; ++f)
-    if (owner_[f] < 0 && !inSet_[f]) rest.push_back(f);
+    if (owner_[f] < 0 && !inSet_[f] && !isVirtual(f)) rest.push_back(f);
   const FaceSetComponents comps =
-      analyzer_->analyze(rest, [&](int32_t f) { return owner_[f] < 0 && !inSet_[f]; });
+      analyzer_->analyze(rest, [&](int32_t f) { return owner_[f] < 0 && !inSet_[f] && !isVirtual(f); });
   for (int32_t f : seed) inSet_[f] = 0;
   int32_t genus = 0;
   for (const PartTopology& p : comps.components) genus += p.genus();
@@ -244,15 +241,7 @@ int32_t SeedBuilder::restGenus(const std::vector<int32_t>& seed) {
 
 void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
   for (int32_t f : seed) owner_[f] = k;
-  // The units it holds are its own: the other seeds keep off all their faces.
-  std::vector<int32_t> held(seed);
-  for (int32_t f : seed) {
-    const int32_t u = unitOf_[f];
-    if (u < 0 || unitOwner_[u] >= 0) continue;
-    unitOwner_[u] = k;
-    held.insert(held.end(), unitFaces_[u].begin(), unitFaces_[u].end());
-  }
-  for (int32_t f : held)
+  for (int32_t f : seed)
     for (int c = 0; c < 3; ++c) {
       const int32_t v = mesh_.corner(f, c);
       blocked_[v] = 1;
@@ -307,8 +296,7 @@ void SeedBuilder::placeTerminalSeeds() {
 Status SeedBuilder::run() {
   const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
   const int32_t g = in_.genus;
-  if (g < 1 || static_cast<int32_t>(in_.uncuttable.size()) != he_.numEdges())
-    return fail(Code::InvalidArgument, "placeSeeds: genus or uncuttable flags missing");
+  if (g < 1) return fail(Code::InvalidArgument, "placeSeeds: genus missing");
   buildFaceTopologyContext(mesh_, he_, topoCtx_);
   analyzer_ = std::make_unique<FaceSetAnalyzer>(topoCtx_);
   owner_.assign(numFaces_, -1);
@@ -328,30 +316,9 @@ Status SeedBuilder::run() {
       forEachOutgoing(he_, v, [&](int32_t h) { apex = apex && isVirtual(faceOf(h)); });
       forbidden_[v] = apex;
     }
-  // The cones' units: faces at uncuttable edges, joined across them.
-  unitOf_.assign(numFaces_, -1);
-  unitOwner_.clear();
-  unitFaces_.clear();
-  for (int32_t f0 = 0; f0 < numFaces_; ++f0) {
-    if (unitOf_[f0] >= 0) continue;
-    bool at = false;
-    for (int c = 0; c < 3; ++c) at = at || in_.uncuttable[he_.edge[3 * f0 + c]];
-    if (!at) continue;
-    const int32_t u = static_cast<int32_t>(unitFaces_.size());
-    unitFaces_.emplace_back(1, f0);
-    unitOf_[f0] = u;
-    for (size_t q = 0; q < unitFaces_[u].size(); ++q)
-      for (int c = 0; c < 3; ++c) {
-        const int32_t h = 3 * unitFaces_[u][q] + c;
-        if (!in_.uncuttable[he_.edge[h]] || he_.twin[h] < 0) continue;
-        const int32_t g = faceOf(he_.twin[h]);
-        if (unitOf_[g] < 0) {
-          unitOf_[g] = u;
-          unitFaces_[u].push_back(g);
-        }
-      }
-  }
-  unitOwner_.assign(unitFaces_.size(), -1);
+  onBoundary_.assign(nv, 0);
+  for (int32_t f = std::max<int32_t>(0, in_.realFaces); in_.realFaces >= 0 && f < numFaces_; ++f)
+    for (int c = 0; c < 3; ++c) onBoundary_[mesh_.corner(f, c)] = !forbidden_[mesh_.corner(f, c)];
   allowed_.assign(nv, 0);
   apart_.assign(nv, 0);
   forbiddenNear_.assign(nv, 0);

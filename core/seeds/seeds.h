@@ -39,11 +39,10 @@ struct SeedInput {
   const Mesh* mesh = nullptr;
   const Halfedges* halfedges = nullptr;
   const HomologyCoords* coords = nullptr;
-  // Per edge: never cut (every edge at a cone's vertex). The faces at such edges,
-  // joined across them, form one unit per cone that always falls into one part:
-  // a seed may take faces of a unit no other seed holds (docs/algorithm.md §6.3).
-  std::vector<uint8_t> uncuttable;
-  int32_t realFaces = -1;  // faces from here on are the cones' (virtual); loops keep off their vertices; -1: none
+  // Faces from here on are the cones' (virtual; -1: none). Seeds hold real faces
+  // only, loops keep off the apexes, and the rest's genus is counted on its real
+  // faces, where the partition runs (docs/algorithm.md §6.0, §6.3).
+  int32_t realFaces = -1;
   int32_t genus = 0;
   // Pairwise disjoint, Z2-independent tunnel loops, tried first (may be fewer than genus, or none).
   std::vector<std::vector<int32_t>> terminals;

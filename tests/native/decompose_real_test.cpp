@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <string>
+#include <utility>
 
 #include "decompose/decompose.h"
 #include "io/read.h"
@@ -67,6 +69,47 @@ TEST(RealMeshBoundaries, HandlesRingedByBoundariesAreCutWithoutRefinement) {
   ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
   EXPECT_EQ(r.refinementLevels, 0);
   EXPECT_EQ(r.numParts, 4);
+}
+
+// elephant-with-holes.off: 106 boundary loops, some a few edges apart. Cuts
+// may pass a boundary's vertices (the partition runs on the real faces,
+// docs/algorithm.md §6.5), so no seed needs a whole boundary for itself.
+TEST(RealMeshBoundaries, ManyBoundariesCloseTogetherNeedNoRefinement) {
+  DecomposeResult r;
+  decomposeCgal("elephant-with-holes.off", r);
+  if (::testing::Test::HasFatalFailure() || ::testing::Test::IsSkipped()) return;
+  ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
+  EXPECT_EQ(r.refinementLevels, 0);
+  EXPECT_EQ(r.numParts, 3);
+}
+
+// A CAD assembly (Debian's assimp-testmodels, the Khronos 2CylinderEngine):
+// 96 components, 25 of genus >= 1 (157 in all), 962 boundary loops, faces that
+// repeat a vertex and bow-tie vertices. Also its Draco-compressed twin, a
+// different mesh (quantised positions: genus 161). Every component of genus
+// >= 1 is decomposed into certified tori, the genus-0 ones stay whole (-1).
+TEST(RealMeshAssembly, EveryComponentOfACadAssemblyIsDecomposed) {
+  for (const auto& [file, genus] : {std::pair<std::string, int>{"glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb", 157},
+                                   {"glTF2/draco/2CylinderEngine.gltf", 161}}) {
+    const std::string path = std::string("/usr/share/assimp/models/") + file;
+    TORICUT_REQUIRE_ASSIMP(path);
+    Mesh mesh;
+    ReadInfo info;
+    ASSERT_TRUE(readMeshFile(path, {}, mesh, info).ok()) << file;
+    DecomposeResult r;
+    const Status s = decompose(mesh, {}, r);
+    ASSERT_TRUE(s.ok()) << file << ": " << codeName(s.code) << ": " << s.message;
+    ASSERT_TRUE(r.certificate.ok) << file << ": " << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
+    EXPECT_EQ(r.genus, genus) << file;
+    EXPECT_EQ(r.numParts, genus) << file;
+    int32_t whole = 0;
+    for (const DecomposedComponent& c : r.components) whole += c.genus == 0;
+    EXPECT_GT(whole, 0) << file << ": genus-0 components";
+    for (const CertificatePart& p : r.certificate.partList) {
+      EXPECT_EQ(p.genus, 1) << file << " part " << p.label;
+      EXPECT_TRUE(p.connected) << file << " part " << p.label;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

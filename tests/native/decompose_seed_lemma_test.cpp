@@ -3,7 +3,8 @@
 // seed each has parts of genus 1. The min-cuts of core/partition only choose
 // where the borders go, whatever the capacities: shown here with eq. (1)
 // replaced by random ones, on procedural meshes with knotted and interlocked
-// tunnels, noise and boundaries; every cell is counted independently.
+// tunnels, noise and boundaries (cut anywhere, even at a boundary's
+// vertices); every cell is counted independently.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -63,47 +64,49 @@ TEST_P(SeedLemma, EveryCellHoldingOneSeedHasGenusOneWhateverTheCapacities) {
   const int32_t g = prep.components[0].genus;
   ASSERT_GE(g, 2);
   const HomologyCoords coords(s.mesh, s.he, s.isVirtual);
-  // Edges at a cone (an input boundary) are never cut, as in decompose.
-  std::vector<uint8_t> onCone(s.mesh.numVertices(), 0), uncuttable(s.he.numEdges(), 0);
-  for (int32_t f = s.realFaces; f < static_cast<int32_t>(s.mesh.numTriangles()); ++f)
-    for (int c = 0; c < 3; ++c) onCone[s.mesh.corner(f, c)] = 1;
-  for (int32_t e = 0; e < s.he.numEdges(); ++e)
-    uncuttable[e] = onCone[edgeTail(s.mesh, s.he, e)] || onCone[edgeHead(s.mesh, s.he, e)];
 
   SeedInput si;
   si.mesh = &s.mesh;
   si.halfedges = &s.he;
   si.coords = &coords;
-  si.uncuttable = uncuttable;
   si.realFaces = s.realFaces;
   si.genus = g;
   SeedSet seeds;
   const Status st = placeSeeds(si, seeds);
   ASSERT_TRUE(st.ok()) << st.message;
   ASSERT_EQ(seeds.count(), g);
+  // The cells are cut on the real faces alone (the cones dropped), as in decompose:
+  // the lemma holds on the surface with its boundaries, so any edge may be cut.
+  Mesh real;
+  real.positions = s.mesh.positions;
+  real.triangles.assign(s.mesh.triangles.begin(), s.mesh.triangles.begin() + 3 * s.realFaces);
+  Halfedges rhe;
+  ASSERT_TRUE(buildHalfedges(real, rhe).ok());
+  const std::vector<int32_t> owner(seeds.owner.begin(), seeds.owner.begin() + s.realFaces);
 
   for (uint32_t trial = 1; trial <= 3; ++trial) {
     std::mt19937 random(trial);
     std::uniform_real_distribution<double> capacity(0.01, 10.0);
     PartitionInput pi;
-    pi.mesh = &s.mesh;
-    pi.halfedges = &s.he;
-    pi.capacity.resize(s.he.numEdges());
+    pi.mesh = &real;
+    pi.halfedges = &rhe;
+    pi.capacity.resize(rhe.numEdges());
     for (double& c : pi.capacity) c = capacity(random);
-    pi.uncuttable = uncuttable;
-    pi.owner = seeds.owner;
+    pi.owner = owner;
     pi.seeds = g;
     pi.disjoint = trial == 3;
     PartitionResult part;
     const Status ps = partitionBySeeds(pi, part);
     ASSERT_TRUE(ps.ok()) << ps.message;
     for (int32_t k = 0; k < g; ++k) {
-      const PartCount c = countPart(s.mesh, part.faceLabel, k);
+      const PartCount c = countPart(real, part.faceLabel, k);
       EXPECT_EQ(c.components, 1) << "cell " << k << ", trial " << trial;
       EXPECT_EQ(c.genus, 1) << "cell " << k << ", trial " << trial;
     }
     for (size_t f = 0; f < part.faceLabel.size(); ++f)
-      if (seeds.owner[f] >= 0) EXPECT_EQ(part.faceLabel[f], seeds.owner[f]) << "seed face " << f << " left its cell";
+      if (owner[f] >= 0) {
+        EXPECT_EQ(part.faceLabel[f], owner[f]) << "seed face " << f << " left its cell";
+      }
   }
 }
 

@@ -53,7 +53,6 @@ struct Prepared {
     in.mesh = &s.mesh;
     in.halfedges = &s.he;
     in.coords = coords.get();
-    in.uncuttable.assign(s.he.numEdges(), 0);
     in.genus = genus;
     in.terminals = std::move(terminals);
     in.initialOwner = std::move(initialOwner);
