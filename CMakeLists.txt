@@ -14,6 +14,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
+# The same floating-point results natively and in WebAssembly (docs/algorithm.md
+# §14): Eigen's SSE packets sum in another order than its scalar code (which the
+# WebAssembly build runs), and one ulp in a curvature can flip a tie between
+# equal tunnels (the 2CylinderEngine's rows of identical holes).
+add_compile_definitions(EIGEN_DONT_VECTORIZE)
+
 option(TORICUT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 if(TORICUT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -14,9 +14,11 @@ export interface ToricutOptions {
   maxIterations?: number;
   /** Rounds of local refinement allowed where the seeds do not fit, 0..4 (default 4). */
   maxRefinements?: number;
+  /** Return the seed and min-cut stages' diagnostics as `trace`, also with a failure (default false). */
+  trace?: boolean;
 }
 
-export declare const defaultOptions: Readonly<Required<Omit<ToricutOptions, 'maxIterations' | 'maxRefinements'>>>;
+export declare const defaultOptions: Readonly<Required<Omit<ToricutOptions, 'maxIterations' | 'maxRefinements' | 'trace'>>>;
 
 /** Stable error code names (core/mesh/status.h), plus the API's own. */
 export type ErrorCode =
@@ -31,6 +33,8 @@ export interface Failure {
   ok: false;
   code: ErrorCode | string;
   message: string;
+  /** Only from decompose() with the `trace` option. */
+  trace?: string[];
 }
 
 export type Vec3 = [number, number, number];
@@ -165,12 +169,14 @@ export interface DecomposeResult {
   certificate: Certificate;
   /** Milliseconds. */
   timings: { pre: number; cycles: number; decomp: number; verify: number; total: number };
-  options: Required<ToricutOptions>;
+  options: Required<Omit<ToricutOptions, 'trace'>>;
   refined: boolean;
   refinementLevels: number;
   /** The refined mesh (flat arrays), only when `refined`; inputTriangle[t] is the input triangle that t lies in. */
   mesh?: { positions: number[]; triangles: number[]; inputTriangle: number[] };
   warnings: string[];
+  /** Only with the `trace` option: the seed and min-cut stages' diagnostics. */
+  trace?: string[];
 }
 
 /** The certificate rejected the result: the result is still there, marked. */

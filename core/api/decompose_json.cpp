@@ -31,6 +31,7 @@ Status parseDecomposeOptions(const std::string& text, DecomposeRequest& out) {
     else if (key == "maxRefinements" && value.is_number_integer()) out.options.maxRefinements = value.get<int>();
     else if (key == "disjoint" && value.is_boolean()) out.options.disjoint = value.get<bool>();
     else if (key == "includeMesh" && value.is_boolean()) out.includeMesh = value.get<bool>();
+    else if (key == "trace" && value.is_boolean()) out.options.trace = value.get<bool>();
     else return fail(Code::InvalidArgument, "unknown option or wrong type: \"" + key + "\"");
   }
   if (!(out.options.alpha >= 0) || !(out.options.beta >= 0) || !(out.weldTolerance >= 0))
@@ -153,6 +154,7 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   if (prepared) warnings.insert(warnings.end(), prepared->warnings.begin(), prepared->warnings.end());
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   j["warnings"] = std::move(warnings);
+  if (request.options.trace) j["trace"] = r.trace;
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -177,7 +179,12 @@ std::string decomposeJson(const uint8_t* data, size_t size, const std::string& f
     if (!st.ok()) return errorJson(st);
     DecomposeResult result;
     st = decompose(mesh, request.options, result, progress);
-    if (!st.ok() && st.code != Code::VerifyFailed) return errorJson(st);
+    if (!st.ok() && st.code != Code::VerifyFailed) {
+      if (!request.options.trace) return errorJson(st);
+      json j = json::parse(errorJson(st));  // with the seed and min-cut stages' diagnostics
+      j["trace"] = result.trace;
+      return j.dump(-1, ' ', false, json::error_handler_t::replace);
+    }
     return resultToJson(st, result, info, request, &prepared);
   } catch (const std::bad_alloc&) {
     return errorJson(fail(Code::OutOfMemory, "out of memory"));

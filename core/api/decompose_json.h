@@ -17,7 +17,9 @@ struct DecomposeRequest {
   bool includeMesh = false;  // write `mesh` even when not refined (for checkers: scripts/decompose-folder.py)
 };
 
-// Parses {"alpha","beta","disjoint","weldTolerance","maxIterations"}; unknown keys are errors.
+// Parses {"alpha","beta","disjoint","weldTolerance","maxIterations","maxRefinements",
+// "includeMesh","trace"}; unknown keys are errors. With "trace", the document
+// (also a failure's) carries "trace": the seed and min-cut stages' diagnostics.
 Status parseDecomposeOptions(const std::string& json, DecomposeRequest& out);
 
 // {"ok":true, ...}. `status` is the decompose() status: for VerifyFailed the

@@ -367,8 +367,8 @@ Status SeedBuilder::run() {
                                  std::numeric_limits<double>::infinity());
         if (!c.empty()) tried.push_back(std::move(c));
       }
-      std::sort(tried.begin(), tried.end(),
-                [&](const Cycle& x, const Cycle& y) { return cycleLength(mesh_, x) < cycleLength(mesh_, y); });
+      std::stable_sort(tried.begin(), tried.end(),
+                       [&](const Cycle& x, const Cycle& y) { return cycleLength(mesh_, x) < cycleLength(mesh_, y); });
       Cycle used;
       for (const Cycle& c : tried)
         if (buildSeed(c, shrunk, &within) && shrunk.size() < given[k].size() &&

@@ -3,8 +3,8 @@
 // loops, many components), decoded as the page decodes it (npm's decoders,
 // here through glTF-Transform) and given to the core as a triangle soup.
 // Every component of genus >= 1 becomes certified tori; genus-0 components
-// stay whole (-1). (The uncompressed GLB is decomposed natively,
-// tests/native/decompose_real_test.cpp; in WASM it is not yet: docs/robustness.md.)
+// stay whole (-1). (The uncompressed GLB, genus 157, is not decomposed yet, in
+// either build: docs/robustness.md.)
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync } from 'node:fs';

@@ -170,3 +170,25 @@ test('DecomposeReportsErrorsAsValues', async (t) => {
     }
   }
 });
+
+// With {"trace": true} the document carries the seed and min-cut stages'
+// diagnostics (the lines of the CLI's --trace), also when it is a failure, so a
+// failing run can be read from Node or the page; without it, no trace.
+test('TraceIsGivenOnRequestAlsoWithAFailure', async (t) => {
+  if (skipReason) return t.skip(skipReason);
+  const double = generated('trace-double.off', ['chain', '--k', '2'])();
+  const bytes = new Uint8Array(readFileSync(double));
+  const plain = JSON.parse(core.decompose(bytes, double, '{}', null));
+  assert.equal(plain.trace, undefined);
+  const traced = JSON.parse(core.decompose(bytes, double, '{"trace":true}', null));
+  assert.equal(traced.ok, true);
+  assert.ok(traced.trace.some((l) => /seeds: 2 of 2/.test(l)), traced.trace.join('\n'));
+  assert.deepEqual(withoutTimings({ ...traced, trace: undefined, options: undefined }),
+    withoutTimings({ ...plain, trace: undefined, options: undefined }), 'tracing changes nothing else');
+  // A coarse 4 x 4 grid plate with no refinement allowed: the seeds do not fit.
+  const grid = generated('trace-grid.off', ['grid', '--rows', '4', '--cols', '4', '--s', '1'])();
+  const failed = JSON.parse(core.decompose(new Uint8Array(readFileSync(grid)), grid, '{"trace":true,"maxRefinements":0}', null));
+  assert.equal(failed.ok, false);
+  assert.equal(failed.code, 'split_failed');
+  assert.ok(failed.trace.some((l) => /seeds: \d+ of 16/.test(l)), failed.trace.join('\n'));
+});
