@@ -212,7 +212,8 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   if (options.trace)
     r.trace.push_back(name + "seeds: " + std::to_string(seeds.count()) + " of " + std::to_string(dc.genus) + " (" +
                       std::to_string(dc.seedsFromTerminals) + " round terminals, " +
-                      std::to_string(seeds.rejected) + " candidates rejected)" + (st.ok() ? "" : ": " + st.message));
+                      std::to_string(seeds.rejected) + " candidates rejected, " + std::to_string(seeds.tookMore) +
+                      " of them clean but costing the rest more than one handle)" + (st.ok() ? "" : ": " + st.message));
   if (!st.ok()) {
     if (!lastLevel) {
       run.carryOwner = std::move(seeds.owner);

@@ -521,6 +521,7 @@ Status SeedBuilder::run() {
       out_.source.push_back(SeedSource::Loop);
     } else {
       ++out_.rejected;  // the seed would pinch the rest (costing it a handle): dropped
+      ++out_.tookMore;
     }
   }
   // Seeds given at the start: a loop of each, through a vertex inside it.
