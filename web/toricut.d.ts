@@ -169,7 +169,7 @@ export interface DecomposeResult {
   certificate: Certificate;
   /** Milliseconds. */
   timings: { pre: number; cycles: number; decomp: number; verify: number; total: number };
-  options: Required<Omit<ToricutOptions, 'trace'>>;
+  options: Required<ToricutOptions>;
   refined: boolean;
   refinementLevels: number;
   /** The refined mesh (flat arrays), only when `refined`; inputTriangle[t] is the input triangle that t lies in. */

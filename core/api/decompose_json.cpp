@@ -145,7 +145,7 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   j["options"] = {{"alpha", request.options.alpha}, {"beta", request.options.beta},
                   {"disjoint", request.options.disjoint}, {"weldTolerance", request.weldTolerance},
                   {"maxIterations", request.options.maxIterations},
-                  {"maxRefinements", request.options.maxRefinements}};
+                  {"maxRefinements", request.options.maxRefinements}, {"trace", request.options.trace}};
   j["refined"] = r.refinementLevels > 0;
   j["refinementLevels"] = r.refinementLevels;
   if (r.refinementLevels > 0 || request.includeMesh)
