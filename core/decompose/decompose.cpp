@@ -5,6 +5,7 @@
 #include <cmath>
 #include <new>
 #include <string>
+#include <utility>
 
 #include "classify/linking.h"
 #include "curvature/curvature.h"
@@ -72,8 +73,15 @@ std::vector<double> capacities(const Surface& s, const Curvature& k, const LoopD
 // input boundary's vertices, and cells are connected across real edges only.
 // Per edge of `real`, the capacity of the same edge of s (real faces come
 // first in s, with the same corners, so halfedge 3f+c is the same in both).
-Status realFacePartitionInput(const Surface& s, const std::vector<double>& cap, Mesh& real, Halfedges& rhe,
+// A component without boundaries is its own real surface: s itself is used.
+Status realFacePartitionInput(const Surface& s, std::vector<double> cap, Mesh& real, Halfedges& rhe,
                               PartitionInput& pi) {
+  if (s.realFaces == static_cast<int32_t>(s.mesh.numTriangles())) {
+    pi.mesh = &s.mesh;
+    pi.halfedges = &s.he;
+    pi.capacity = std::move(cap);
+    return Status::success();
+  }
   real.positions = s.mesh.positions;
   real.triangles.assign(s.mesh.triangles.begin(), s.mesh.triangles.begin() + 3 * s.realFaces);
   const Status st = buildHalfedges(real, rhe);
