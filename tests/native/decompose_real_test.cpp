@@ -20,6 +20,15 @@ struct RealCase {
 
 class RealMesh : public ::testing::TestWithParam<RealCase> {};
 
+// The test name of a case: its file name without the extension.
+std::string caseName(const ::testing::TestParamInfo<RealCase>& i) {
+  std::string n = i.param.file;
+  n = n.substr(0, n.find('.'));
+  for (char& c : n)
+    if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+  return n;
+}
+
 // Reads a libcgal-demo mesh and decomposes it with the default options.
 void decomposeCgal(const char* file, DecomposeResult& r) {
   const std::string path = toricut::testing::cgalMesh(file);
@@ -57,30 +66,27 @@ TEST(RealMeshSeeds, EveryPartHasOneSeedMadeRoundATerminalOrALoop) {
   EXPECT_TRUE(r.certificate.terminalsOk);
 }
 
-// polygon_mesh.off: 14 boundary loops, some ringing its handles so closely
-// that every loop round them passes a boundary vertex. Seeds may pass those
-// and hold the boundary's faces (docs/algorithm.md §6.3), so the tori are made
-// of the input's own triangles.
-TEST(RealMeshBoundaries, HandlesRingedByBoundariesAreCutWithoutRefinement) {
+// Real meshes with many boundary loops. Seeds may pass a boundary's vertices
+// and hold its faces (docs/algorithm.md §6.3), and cuts may pass them too (the
+// partition runs on the real faces, §6.5), so the tori are made of the input's
+// own triangles: no refinement.
+//   polygon_mesh.off: 14 boundary loops, some ringing its handles so closely
+//     that every loop round them passes a boundary vertex;
+//   elephant-with-holes.off: 106 boundary loops, some a few edges apart.
+class RealMeshBoundaries : public ::testing::TestWithParam<RealCase> {};
+
+TEST_P(RealMeshBoundaries, ManyBoundariesCloseTogetherNeedNoRefinement) {
   DecomposeResult r;
-  decomposeCgal("polygon_mesh.off", r);
+  decomposeCgal(GetParam().file, r);
   if (::testing::Test::HasFatalFailure() || ::testing::Test::IsSkipped()) return;
   ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
   EXPECT_EQ(r.refinementLevels, 0);
-  EXPECT_EQ(r.numParts, 4);
+  EXPECT_EQ(r.numParts, GetParam().genus);
 }
 
-// elephant-with-holes.off: 106 boundary loops, some a few edges apart. Cuts
-// may pass a boundary's vertices (the partition runs on the real faces,
-// docs/algorithm.md §6.5), so no seed needs a whole boundary for itself.
-TEST(RealMeshBoundaries, ManyBoundariesCloseTogetherNeedNoRefinement) {
-  DecomposeResult r;
-  decomposeCgal("elephant-with-holes.off", r);
-  if (::testing::Test::HasFatalFailure() || ::testing::Test::IsSkipped()) return;
-  ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
-  EXPECT_EQ(r.refinementLevels, 0);
-  EXPECT_EQ(r.numParts, 3);
-}
+INSTANTIATE_TEST_SUITE_P(CgalBoundaries, RealMeshBoundaries,
+                         ::testing::Values(RealCase{"polygon_mesh.off", 4}, RealCase{"elephant-with-holes.off", 3}),
+                         caseName);
 
 // A CAD assembly (Debian's assimp-testmodels): the Khronos 2CylinderEngine,
 // Draco-compressed, 96 components of which many have genus >= 1 (161 in all),
@@ -117,12 +123,6 @@ INSTANTIATE_TEST_SUITE_P(
                       RealCase{"couplingdown.off", 9}, RealCase{"turbine.off", 11}, RealCase{"knot2.off", 2},
                       RealCase{"refined_elephant.off", 3}, RealCase{"boeing.off", 10},
                       RealCase{"elephant-with-holes.off", 3}, RealCase{"polygon_mesh.off", 4}),
-    [](const ::testing::TestParamInfo<RealCase>& i) {
-      std::string n = i.param.file;
-      n = n.substr(0, n.find('.'));
-      for (char& c : n)
-        if (!isalnum(static_cast<unsigned char>(c))) c = '_';
-      return n;
-    });
+    caseName);
 
 }  // namespace
