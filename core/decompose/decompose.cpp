@@ -148,7 +148,9 @@ struct ComponentSeeds {
 };
 
 Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& options,
-                          const ComponentSeeds& carried, bool lastLevel, DecomposedComponent& dc,
+                          const ComponentSeeds& carried, const std::vector<int32_t>& copyOf,
+                          const std::vector<uint8_t>& copyTaken, bool lastLevel,
+                          DecomposedComponent& dc,
                           DecomposeResult& r, ComponentRun& run, const std::function<void(const char*, double)>& report,
                           const std::function<std::vector<int32_t>(const Cycle&)>& toWelded) {
   const std::string name = componentName(ci);
@@ -180,9 +182,15 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   report("classify", 0.3);
   if (dc.genus == 1) {
     // The whole component is the torus; its loop is Algorithm 1's tunnel (or
-    // its first cycle when neither is a pure tunnel).
+    // its first cycle when neither is a pure tunnel), one that passes no copy
+    // of an input vertex on an earlier loop where there is one (seeds/seeds.h).
+    auto rank = [&](size_t i) {
+      const bool off = std::none_of(fc.cycles[i].begin(), fc.cycles[i].end(), [&](int32_t v) { return copyTaken[v] != 0; });
+      return 2 * !off + (fc.kinds[i] != CycleKind::Tunnel);
+    };
     size_t t = 0;
-    while (t + 1 < fc.cycles.size() && fc.kinds[t] != CycleKind::Tunnel) ++t;
+    for (size_t i = 1; i < fc.cycles.size(); ++i)
+      if (rank(i) < rank(t)) t = i;
     if (!fc.cycles.empty()) run.loops.push_back(fc.cycles[t]);
     run.faceLabel.assign(s.mesh.numTriangles(), 0);
     r.timings.cycles += msSince(t0);
@@ -197,6 +205,8 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   si.coords = &coords;
   si.realFaces = s.realFaces;
   si.genus = dc.genus;
+  si.copyOf = copyOf;
+  si.copyTaken = copyTaken;
   si.initialOwner = carried.owner;
   si.initialSource = carried.source;
   if (carried.owner.empty()) {
@@ -221,7 +231,8 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
     r.trace.push_back(name + "seeds: " + std::to_string(seeds.count()) + " of " + std::to_string(dc.genus) + " (" +
                       std::to_string(dc.seedsFromTerminals) + " round terminals, " +
                       std::to_string(seeds.rejected) + " candidates rejected, " + std::to_string(seeds.tookMore) +
-                      " of them clean but costing the rest more than one handle)" + (st.ok() ? "" : ": " + st.message));
+                      " of them clean but costing the rest more than one handle; " + std::to_string(seeds.rippedUp) +
+                      " placed after a rip-up)" + (st.ok() ? "" : ": " + st.message));
   if (!st.ok()) {
     if (!lastLevel) {
       run.carryOwner = std::move(seeds.owner);
@@ -288,6 +299,9 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
   for (const ComponentInfo& c : prep.components) r.genus += std::max(0, c.genus);
   r.timings.pre += msSince(tStart);
 
+  std::vector<int32_t> copies(mesh.numVertices(), 0);  // per welded vertex: its prepared vertices
+  for (int32_t w : prep.vertexOrigin) ++copies[w];
+  std::vector<uint8_t> onLoop(mesh.numVertices(), 0);  // per welded vertex: a terminal passes it
   int32_t nextLabel = 0;
   const int32_t numComp = static_cast<int32_t>(prep.components.size());
   rounds.resize(numComp, 0);  // components keep their numbers across refinement (smallest input triangle)
@@ -308,6 +322,16 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     }
     Surface s;
     if (!(st = buildSurface(prep, ci, s)).ok()) return st;
+    // Per vertex of s: the welded vertex of which it is one of several copies
+    // (-1: the only one), and whether an earlier loop passes a copy (seeds/seeds.h).
+    std::vector<int32_t> copyOf(s.mesh.numVertices(), -1);
+    std::vector<uint8_t> copyTaken(s.mesh.numVertices(), 0);
+    for (size_t v = 0; v < copyOf.size(); ++v) {
+      const int32_t w = s.vertexOrigin[v] >= 0 ? prep.vertexOrigin[s.vertexOrigin[v]] : -1;
+      if (w < 0 || copies[w] < 2) continue;
+      copyOf[v] = w;
+      copyTaken[v] = onLoop[w];
+    }
     auto toWelded = [&](const Cycle& c) {
       std::vector<int32_t> out;
       for (int32_t v : c) out.push_back(prep.vertexOrigin[s.vertexOrigin[v]]);
@@ -326,7 +350,7 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     dc.firstLabel = nextLabel;
     ComponentRun run;
     const bool lastLevel = rounds[ci] >= options.maxRefinements;
-    st = decomposeComponent(s, ci, options, given, lastLevel, dc, r, run, report, toWelded);
+    st = decomposeComponent(s, ci, options, given, copyOf, copyTaken, lastLevel, dc, r, run, report, toWelded);
     if (!st.ok()) {
       if (st.code != Code::SplitFailed || lastLevel) return st;
       if (!outcome.needRefine) outcome.refineReason = st.message;
@@ -341,7 +365,10 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
       for (int32_t f = 0; f < s.realFaces; ++f) next.owner[prep.inputTriangle[s.faceOrigin[f]]] = given.owner[f];
       next.source[ci] = given.source;
     }
-    for (const Cycle& loop : run.loops) r.terminals.push_back(toWelded(loop));
+    for (const Cycle& loop : run.loops) {
+      r.terminals.push_back(toWelded(loop));
+      for (int32_t w : r.terminals.back()) onLoop[w] = 1;
+    }
     for (int32_t f = 0; f < s.realFaces; ++f) r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + run.faceLabel[f];
     nextLabel += info.genus;
     r.components.push_back(dc);

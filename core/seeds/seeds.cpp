@@ -46,6 +46,10 @@ class SeedBuilder {
   void closeGaps(std::vector<int32_t>& seed);
   int32_t restGenus(const std::vector<int32_t>& seed);
   void place(int32_t k, const std::vector<int32_t>& seed);
+  void takeLoop(const Cycle& loop);
+  void block(const std::vector<int32_t>& seed);
+  std::vector<int32_t> seedsTouching(const std::vector<int32_t>& seed) const;
+  bool ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& loop);
   void placeTerminalSeeds();
   // No vertex of the seed is on another seed or on an input boundary: the rest
   // then stays a surface without pinches, the seed meets it along its one
@@ -80,8 +84,12 @@ class SeedBuilder {
   std::unique_ptr<FaceSetAnalyzer> analyzer_;
 
   std::vector<int32_t> owner_;   // per face: seed index, -1 in the rest
-  std::vector<uint8_t> forbidden_;  // per vertex: a cone's apex (no loop passes it)
+  std::vector<uint8_t> forbidden_;  // per vertex: a cone's apex, or a copy of an input vertex on a loop (no loop passes it)
+  std::vector<uint8_t> baseForbidden_, baseForbiddenNear_;  // the same before any loop was taken
+  std::vector<std::pair<int32_t, int32_t>> copies_;  // (input vertex, vertex) of the vertices with copies, sorted
   std::vector<uint8_t> blocked_;  // per vertex: on a seed
+  std::vector<int32_t> blockedAt_;  // per vertex: the number of seeds placed when it was blocked (0: free)
+  int32_t placed_ = 0;              // seeds placed so far
   std::vector<uint8_t> onBoundary_;  // per vertex: on an input boundary (a vertex of a cone)
   std::vector<uint8_t> allowed_;  // per vertex: not forbidden, and no face of its star is in a seed
   std::vector<uint8_t> apart_;    // per vertex: it and its ring unblocked (its star keeps off every seed)
@@ -153,7 +161,7 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
         },
         [&](int32_t h) {
           const int32_t f = faceOf(he_.twin[h]);
-          return crossing(h) * (touches(blocked_, f) || nearReservedElsewhere(f) ? kOnSeed : 1.0);
+          return crossing(h) * (touches(blocked_, f) || touches(onBoundary_, f) || nearReservedElsewhere(f) ? kOnSeed : 1.0);
         },
         nextToRight);
     for (int32_t f = end; f >= 0 && side_[f] == 0; f = dijkstra_.pred(f)) strip.push_back(f);
@@ -241,13 +249,109 @@ int32_t SeedBuilder::restGenus(const std::vector<int32_t>& seed) {
 
 void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
   for (int32_t f : seed) owner_[f] = k;
+  block(seed);
+}
+
+// A seed's loop passes these vertices: no later loop passes them (a rip-up
+// frees faces round them) nor another copy of the same input vertex.
+void SeedBuilder::takeLoop(const Cycle& loop) {
+  for (int32_t v : loop) {
+    forbidden_[v] = forbiddenNear_[v] = 1;
+    allowed_[v] = apart_[v] = 0;
+    if (in_.copyOf.empty() || in_.copyOf[v] < 0) continue;
+    auto it = std::lower_bound(copies_.begin(), copies_.end(), std::make_pair(in_.copyOf[v], int32_t{-1}));
+    for (; it != copies_.end() && it->first == in_.copyOf[v]; ++it)
+      if (it->second != v) {
+        forbidden_[it->second] = forbiddenNear_[it->second] = 1;
+        allowed_[it->second] = apart_[it->second] = 0;
+      }
+  }
+}
+
+// The vertices of the seed's faces are on a seed now, and their rings no longer apart.
+void SeedBuilder::block(const std::vector<int32_t>& seed) {
+  ++placed_;
   for (int32_t f : seed)
     for (int c = 0; c < 3; ++c) {
       const int32_t v = mesh_.corner(f, c);
+      if (!blocked_[v]) blockedAt_[v] = placed_;
       blocked_[v] = 1;
       allowed_[v] = apart_[v] = 0;
       forEachOutgoing(he_, v, [&](int32_t h) { apart_[headVertex(mesh_, h)] = 0; });
     }
+}
+
+// The seeds holding a face at one of the seed's vertices, in increasing order.
+std::vector<int32_t> SeedBuilder::seedsTouching(const std::vector<int32_t>& seed) const {
+  std::vector<int32_t> k;
+  for (int32_t f : seed)
+    for (int c = 0; c < 3; ++c) {
+      const int32_t v = mesh_.corner(f, c);
+      if (!blocked_[v]) continue;
+      forEachOutgoing(he_, v, [&](int32_t h) {
+        if (owner_[faceOf(h)] >= 0) k.push_back(owner_[faceOf(h)]);
+      });
+    }
+  std::sort(k.begin(), k.end());
+  k.erase(std::unique(k.begin(), k.end()), k.end());
+  return k;
+}
+
+// Rip-up and re-place (as in VLSI routing): a clean seed that costs the rest
+// more than one handle is squeezed between the seeds it touches. They are
+// taken out, the seed is built again round its loop and goes in (apart from
+// every seed now, it costs one handle), and the caller places the seeds taken
+// out again, after it. False, and nothing changed, when the seed touches no
+// seed, or is no longer clean, or still costs more.
+bool SeedBuilder::ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& loop) {
+  const std::vector<int32_t> out = seedsTouching(squeezed);
+  if (out.empty()) return false;
+  const std::vector<int32_t> ownerBefore = owner_;
+  std::vector<int32_t> index(out_.count(), 0);  // old seed -> new index, -1 taken out
+  for (int32_t k : out) index[k] = -1;
+  int32_t kept = 0;
+  for (int32_t k = 0; k < out_.count(); ++k)
+    if (index[k] == 0) index[k] = kept++;
+  for (int32_t f = 0; f < numFaces_; ++f)
+    if (owner_[f] >= 0) owner_[f] = index[owner_[f]];
+  // Every vertex flag again, from the seeds' faces and the loops kept.
+  auto reblock = [&](bool all) {
+    forbidden_ = baseForbidden_;
+    forbiddenNear_ = baseForbiddenNear_;
+    for (int32_t k = 0; k < out_.count(); ++k)
+      if (all || index[k] >= 0) takeLoop(out_.loops[k]);
+    const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
+    for (int32_t v = 0; v < nv; ++v) {
+      blocked_[v] = 0;
+      allowed_[v] = apart_[v] = !forbidden_[v] && he_.vertexHalfedge[v] >= 0;
+    }
+    std::vector<int32_t> held;
+    for (int32_t f = 0; f < numFaces_; ++f)
+      if (owner_[f] >= 0) held.push_back(f);
+    block(held);
+  };
+  reblock(false);
+  std::vector<int32_t> seed;
+  if (!cleanSeedOf(loop, seed) || (!apartFromSeeds(seed) && restGenus(seed) != in_.genus - kept - 1)) {
+    owner_ = ownerBefore;
+    reblock(true);
+    return false;
+  }
+  std::vector<std::vector<int32_t>> loops;
+  std::vector<SeedSource> source;
+  for (int32_t k = 0; k < out_.count(); ++k)
+    if (index[k] >= 0) {
+      loops.push_back(std::move(out_.loops[k]));
+      source.push_back(out_.source[k]);
+    }
+  out_.loops = std::move(loops);
+  out_.source = std::move(source);
+  place(kept, seed);
+  takeLoop(loop);
+  out_.loops.push_back(loop);
+  out_.source.push_back(SeedSource::Loop);
+  ++out_.rippedUp;
+  return true;
 }
 
 // Terminals first (docs/algorithm.md §6.1; the paper's tori around each tunnel,
@@ -282,6 +386,7 @@ void SeedBuilder::placeTerminalSeeds() {
     if (cleanSeedOf(in_.terminals[k], seed) &&
         (apartFromSeeds(seed) || restGenus(seed) == g - out_.count() - 1)) {
       place(out_.count(), seed);
+      takeLoop(in_.terminals[k]);
       out_.loops.push_back(in_.terminals[k]);
       out_.source.push_back(SeedSource::Terminal);
     } else {
@@ -307,6 +412,7 @@ Status SeedBuilder::run() {
     centroid_[f] = (1.0 / 3) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
                                 mesh_.position(mesh_.corner(f, 2)));
   blocked_.assign(nv, 0);
+  blockedAt_.assign(nv, 0);
   forbidden_.assign(nv, 0);
   // Forbidden: the cone apexes (every face at them virtual). Loops may pass a
   // boundary's vertices; the band then holds only their real faces.
@@ -319,6 +425,14 @@ Status SeedBuilder::run() {
   onBoundary_.assign(nv, 0);
   for (int32_t f = std::max<int32_t>(0, in_.realFaces); in_.realFaces >= 0 && f < numFaces_; ++f)
     for (int c = 0; c < 3; ++c) onBoundary_[mesh_.corner(f, c)] = !forbidden_[mesh_.corner(f, c)];
+  if ((!in_.copyOf.empty() && static_cast<int32_t>(in_.copyOf.size()) != nv) ||
+      (!in_.copyTaken.empty() && static_cast<int32_t>(in_.copyTaken.size()) != nv))
+    return fail(Code::InvalidArgument, "placeSeeds: copyOf or copyTaken has the wrong size");
+  for (int32_t v = 0; v < nv && !in_.copyTaken.empty(); ++v)
+    if (in_.copyTaken[v]) forbidden_[v] = 1;
+  for (int32_t v = 0; v < nv && !in_.copyOf.empty(); ++v)
+    if (in_.copyOf[v] >= 0) copies_.emplace_back(in_.copyOf[v], v);
+  std::sort(copies_.begin(), copies_.end());
   allowed_.assign(nv, 0);
   apart_.assign(nv, 0);
   forbiddenNear_.assign(nv, 0);
@@ -330,6 +444,8 @@ Status SeedBuilder::run() {
     forEachOutgoing(he_, v, [&](int32_t h) { near = near || forbidden_[headVertex(mesh_, h)]; });
     forbiddenNear_[v] = near;
   }
+  baseForbidden_ = forbidden_;
+  baseForbiddenNear_ = forbiddenNear_;
   Gf2Span everything;  // every class counts: any non-trivial loop is a candidate
   for (int32_t b = 0; b < in_.coords->rank(); ++b) {
     Bits unit(in_.coords->words(), 0);
@@ -380,6 +496,7 @@ Status SeedBuilder::run() {
       for (int32_t f : given[k]) within[f] = 0;
       if (used.empty()) shrunk = given[k];
       place(static_cast<int32_t>(k), shrunk);
+      takeLoop(used);
       out_.loops.push_back(used);  // empty: found inside the seed at the end
       out_.source.push_back(k < in_.initialSource.size() ? in_.initialSource[k] : SeedSource::Loop);
     }
@@ -424,9 +541,30 @@ Status SeedBuilder::run() {
     return true;
   };
   std::vector<Cycle> loop;
+  // Per root: the seed last built round its loop, and how many seeds were
+  // placed then (-1: none). Seeds only take faces and block vertices, so the
+  // band, its gaps and the strip's price stay as they were, and the strip
+  // stays a shortest one, while no vertex of the built seed is blocked since:
+  // the seed is then reused, not built again.
+  std::vector<std::vector<int32_t>> built;
+  std::vector<int32_t> builtAt;
+  auto seedOf = [&](int32_t s, std::vector<int32_t>& seed) {
+    const bool fresh = builtAt[s] >= 0 && std::all_of(built[s].begin(), built[s].end(), [&](int32_t f) {
+      for (int c = 0; c < 3; ++c)
+        if (blockedAt_[mesh_.corner(f, c)] > builtAt[s]) return false;
+      return true;
+    });
+    if (!fresh) {
+      if (!cleanSeedOf(loop[s], built[s])) built[s].clear();
+      builtAt[s] = placed_;
+    }
+    seed = built[s];
+    return !seed.empty();
+  };
   using Item = std::pair<double, int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   auto refresh = [&](int32_t s) {
+    builtAt[s] = -1;
     loop[s] = loops_.through(roots[s], allowed, everything, zero, std::numeric_limits<double>::infinity(),
                              mode == 2 ? &restEdge : nullptr);
     if (!loop[s].empty()) queue.emplace(cycleLength(mesh_, loop[s]), s);
@@ -462,10 +600,33 @@ Status SeedBuilder::run() {
       }
     }
     loop.assign(roots.size(), Cycle{});
+    built.assign(roots.size(), {});
+    builtAt.assign(roots.size(), -1);
     for (size_t s = 0; s < roots.size(); ++s) refresh(static_cast<int32_t>(s));
   };
   std::vector<int32_t> seed;
   int32_t seedsAtSampling = -1;
+  // The most promising clean seed rejected since the last placement for
+  // costing the rest more than one handle (fewest seeds touched, then
+  // smallest), for a rip-up when placement stalls; and the best state reached,
+  // which a failure returns (the first of the best, so rip-ups that gain
+  // nothing change nothing). Rip-ups end after g of them or when four stalls
+  // in a row reach no more seeds than the best.
+  struct Squeezed {
+    std::vector<int32_t> seed;
+    Cycle loop;
+    size_t touching = 0;
+  } squeezed;
+  struct State {
+    std::vector<int32_t> owner;
+    std::vector<std::vector<int32_t>> loops;
+    std::vector<SeedSource> source;
+    int32_t rippedUp = 0;
+  } bestState;
+  int32_t ripUps = 0, idleStalls = 0;
+  auto fits = [&]() {
+    return static_cast<int32_t>(bestState.loops.size()) < out_.count() || bestState.owner.empty();
+  };
   while (out_.count() < g) {
     if (queue.empty() && seedsAtSampling < out_.count()) {
       seedsAtSampling = out_.count();
@@ -482,7 +643,29 @@ Status SeedBuilder::run() {
       ++mode;
       sample();
     }
+    if (queue.empty() && !squeezed.seed.empty() && ripUps < g && idleStalls < 4) {
+      if (fits()) {
+        bestState = {owner_, out_.loops, out_.source, out_.rippedUp};
+        idleStalls = 0;
+      } else {
+        ++idleStalls;
+      }
+      ++ripUps;
+      const bool ripped = ripUpFor(squeezed.seed, squeezed.loop);
+      squeezed = Squeezed{};
+      if (ripped) {
+        mode = 0;
+        seedsAtSampling = -1;
+        continue;
+      }
+    }
     if (queue.empty()) {
+      if (!bestState.owner.empty() && static_cast<int32_t>(bestState.loops.size()) >= out_.count()) {
+        owner_ = std::move(bestState.owner);
+        out_.loops = std::move(bestState.loops);
+        out_.source = std::move(bestState.source);
+        out_.rippedUp = bestState.rippedUp;
+      }
       out_.owner = owner_;
       return fail(Code::SplitFailed, "seeds: " + std::to_string(out_.count()) + " of " + std::to_string(g) +
                                          " disjoint one-holed tori placed; the rest has no free non-trivial loop (" +
@@ -502,7 +685,7 @@ Status SeedBuilder::run() {
     int32_t best = -1;
     std::vector<int32_t> bestSeed;
     for (int32_t s : picks) {
-      if (!cleanSeedOf(loop[s], seed)) {
+      if (!seedOf(s, seed)) {
         ++out_.rejected;  // no clean seed round this root's loop: the root is dropped
         continue;
       }
@@ -517,11 +700,17 @@ Status SeedBuilder::run() {
     if (best < 0) continue;
     if (apartFromSeeds(bestSeed) || restGenus(bestSeed) == g - out_.count() - 1) {
       place(out_.count(), bestSeed);
+      takeLoop(loop[best]);
       out_.loops.push_back(loop[best]);
       out_.source.push_back(SeedSource::Loop);
+      squeezed = Squeezed{};
     } else {
       ++out_.rejected;  // the seed would pinch the rest (costing it a handle): dropped
       ++out_.tookMore;
+      const size_t touching = seedsTouching(bestSeed).size();
+      if (squeezed.seed.empty() || touching < squeezed.touching ||
+          (touching == squeezed.touching && bestSeed.size() < squeezed.seed.size()))
+        squeezed = Squeezed{bestSeed, loop[best], touching};
     }
   }
   // Seeds given at the start: a loop of each, through a vertex inside it.
@@ -540,6 +729,7 @@ Status SeedBuilder::run() {
     }
     if (out_.loops[k].empty())
       return fail(Code::SplitFailed, "seeds: no loop found inside given seed " + std::to_string(k));
+    takeLoop(out_.loops[k]);
   }
   out_.owner = owner_;
   return Status::success();

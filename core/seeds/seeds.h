@@ -44,6 +44,14 @@ struct SeedInput {
   // faces, where the partition runs (docs/algorithm.md §6.0, §6.3).
   int32_t realFaces = -1;
   int32_t genus = 0;
+  // Per vertex (empty: each vertex is its own): the input vertex of which it is
+  // one of several copies (a non-manifold vertex split apart), -1 where it is
+  // the only one; and per vertex, whether a loop placed before (in another
+  // component) passes a copy of its input vertex. Seed loops pass at most one
+  // copy of an input vertex, so they are disjoint in the input too, not only on
+  // this surface (docs/algorithm.md §7.7 e).
+  std::vector<int32_t> copyOf;
+  std::vector<uint8_t> copyTaken;
   // Pairwise disjoint, Z2-independent tunnel loops, tried first (may be fewer than genus, or none).
   std::vector<std::vector<int32_t>> terminals;
   int32_t samplesPerGenus = 16;   // sample roots for the shortest loops
@@ -65,6 +73,7 @@ struct SeedSet {
   std::vector<SeedSource> source;            // per seed: how it was made
   int32_t rejected = 0;      // candidates whose seed failed a check
   int32_t tookMore = 0;      // of those: clean seeds that would have cost the rest more than one handle
+  int32_t rippedUp = 0;      // such seeds placed after all, the seeds they touched taken out and placed again
   bool stalled = false;  // strict mode ran out of room
   int32_t count() const { return static_cast<int32_t>(loops.size()); }
   int32_t fromTerminals() const {
