@@ -15,9 +15,9 @@ build=${TORICUT_BUILD_DIR:-build}
 export TORICUT_BUILD_DIR=$build
 jobs=${TORICUT_JOBS:-$(nproc)}
 # ctest -E regex of tests left out of the sanitizer run (TORICUT_ASAN_EXCLUDE overrides, "" runs all).
-# The 70-hole field (tens of seconds natively) runs in the native ctest step; under ASan
-# it would take minutes and test nothing the smaller pipeline cases do not.
-asanExclude="AFieldOfSeventyHoles"
+# The 70-hole field and the engine GLB (tens of seconds natively) run in the native ctest
+# step; under ASan they would take minutes and test nothing the smaller cases do not.
+asanExclude="AFieldOfSeventyHoles|RealMeshAssembly.*engine_glb"
 runSetup=1
 for arg in "$@"; do
   case "$arg" in

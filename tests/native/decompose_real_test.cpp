@@ -1,4 +1,4 @@
-// Real meshes shipped by Debian's libcgal-demo: every one of genus g >= 1 is
+// Real meshes shipped by Debian packages (libcgal-demo, assimp-testmodels): every one of genus g >= 1 is
 // decomposed into g certified parts of genus 1.
 #include <gtest/gtest.h>
 
@@ -88,14 +88,23 @@ INSTANTIATE_TEST_SUITE_P(CgalBoundaries, RealMeshBoundaries,
                          ::testing::Values(RealCase{"polygon_mesh.off", 4}, RealCase{"elephant-with-holes.off", 3}),
                          caseName);
 
-// A CAD assembly (Debian's assimp-testmodels): the Khronos 2CylinderEngine,
-// Draco-compressed, 96 components of which many have genus >= 1 (161 in all),
-// 706 boundary loops, faces that repeat a vertex and bow-tie vertices. Every
-// component of genus >= 1 is decomposed into certified tori, the genus-0 ones
-// stay whole (-1). (The uncompressed GLB, a different mesh of genus 157, is not
-// decomposed yet: docs/robustness.md.)
-TEST(RealMeshAssembly, EveryComponentOfACadAssemblyIsDecomposed) {
-  const std::string path = "/usr/share/assimp/models/glTF2/draco/2CylinderEngine.gltf";
+// CAD assemblies (Debian's assimp-testmodels): the Khronos 2CylinderEngine as
+// a GLB (genus 157, 962 boundary loops, two-sided sheets, 678 non-manifold
+// vertices) and its Draco-compressed twin (a different mesh: quantised
+// positions, genus 161, 706 boundary loops), 96 components each. Every
+// component of genus >= 1 is decomposed into certified tori (the certificate
+// also checks that no two terminals share a vertex of the input), the genus-0
+// ones stay whole (-1).
+struct AssemblyCase {
+  const char* file;  // under /usr/share/assimp/models/glTF2/
+  const char* name;
+  int genus;
+};
+
+class RealMeshAssembly : public ::testing::TestWithParam<AssemblyCase> {};
+
+TEST_P(RealMeshAssembly, EveryComponentOfACadAssemblyIsDecomposed) {
+  const std::string path = std::string("/usr/share/assimp/models/glTF2/") + GetParam().file;
   TORICUT_REQUIRE_ASSIMP(path);
   Mesh mesh;
   ReadInfo info;
@@ -104,8 +113,9 @@ TEST(RealMeshAssembly, EveryComponentOfACadAssemblyIsDecomposed) {
   const Status s = decompose(mesh, {}, r);
   ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
   ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
-  EXPECT_EQ(r.genus, 161);
-  EXPECT_EQ(r.numParts, 161);
+  EXPECT_TRUE(r.certificate.terminalsOk);
+  EXPECT_EQ(r.genus, GetParam().genus);
+  EXPECT_EQ(r.numParts, GetParam().genus);
   int32_t whole = 0;
   for (const DecomposedComponent& c : r.components) whole += c.genus == 0;
   EXPECT_GT(whole, 0) << "genus-0 components";
@@ -114,6 +124,12 @@ TEST(RealMeshAssembly, EveryComponentOfACadAssemblyIsDecomposed) {
     EXPECT_TRUE(p.connected) << "part " << p.label;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Assimp, RealMeshAssembly,
+                         ::testing::Values(AssemblyCase{"draco/2CylinderEngine.gltf", "engine_draco", 161},
+                                           AssemblyCase{"2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+                                                        "engine_glb", 157}),
+                         [](const ::testing::TestParamInfo<AssemblyCase>& i) { return std::string(i.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(
     Cgal, RealMesh,
