@@ -2,7 +2,9 @@
 // container) through tinygltf. Collects every TRIANGLES / TRIANGLE_STRIP /
 // TRIANGLE_FAN primitive of every mesh reachable from the default scene
 // (scene 0 if none is marked), in depth-first node order, with each node's
-// world transform (matrix or T*R*S, composed down the hierarchy) applied.
+// world transform (matrix or T*R*S, composed down the hierarchy) applied; when
+// the caller asks, each vertex's NORMAL and TEXCOORD_0 too (Collector::addAttributes;
+// not for Draco primitives, whose attributes stay compressed).
 // Reference: Khronos glTF 2.0 specification, §3.5 (Meshes: topology, winding
 // under a mirroring transform), §3.6 (Accessors: strides, sparse, normalized
 // integers), §4.4 (GLB container).
@@ -326,7 +328,7 @@ Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expecte
   const std::string name = what + " (accessor " + std::to_string(accessorIndex) + ")";
   if (accessor.type != expectedType)
     return fail(Code::BadHeader, name + " has the wrong element type");
-  const size_t components = expectedType == TINYGLTF_TYPE_VEC3 ? 3 : 1;
+  const size_t components = expectedType == TINYGLTF_TYPE_VEC3 ? 3 : expectedType == TINYGLTF_TYPE_VEC2 ? 2 : 1;
   const size_t csize = componentSize(accessor.componentType);
   if (csize == 0) return fail(Code::BadHeader, name + " has an unsupported component type " + std::to_string(accessor.componentType));
   const size_t elementSize = csize * components;
@@ -552,9 +554,55 @@ struct Collector {
   const ReadOptions& options;
   Mesh& soup;
   ReadInfo& info;
+  SoupAttributes* attributes;  // null: positions only
   int64_t skippedPrimitives = 0;
   int64_t primitivesWithoutPositions = 0;
   int64_t dracoPrimitives = 0;
+  // Every primitive so far had NORMAL (TEXCOORD_0): a primitive without it, or
+  // with an unreadable one, drops that attribute for the whole file.
+  bool allNormals = true, allUvs = true;
+
+  // NORMAL and TEXCOORD_0 of a primitive's `count` vertices, appended to
+  // attributes->vertexNormals / vertexUvs: normals by the inverse transpose of the
+  // node's transform, renormalised; UVs with v turned up (1 - v, read.h
+  // MeshAttributes). A missing or unreadable accessor never fails the read.
+  void addAttributes(const tinygltf::Primitive& primitive, bool draco, const Eigen::Matrix4d& world, size_t count,
+                     const std::string& what) {
+    if (!attributes) return;
+    const size_t maxZeroFilled = count;
+    if (allNormals) {
+      auto normal = primitive.attributes.find("NORMAL");
+      std::vector<double> values;
+      size_t n = 0;
+      allNormals = !draco && normal != primitive.attributes.end() &&
+                   readAccessor(model, normal->second, TINYGLTF_TYPE_VEC3, what + " NORMAL", maxZeroFilled, values, n).ok() &&
+                   n == count;
+      const Eigen::Matrix3d normalMatrix = world.topLeftCorner<3, 3>().inverse().transpose();
+      for (size_t v = 0; v < count && allNormals; ++v) {
+        const Eigen::Vector3d m = normalMatrix * Eigen::Vector3d(values[3 * v], values[3 * v + 1], values[3 * v + 2]);
+        const double length = m.norm();
+        float f[3];
+        allNormals = length > 0 && toFiniteFloat(m[0] / length, f[0]) && toFiniteFloat(m[1] / length, f[1]) &&
+                     toFiniteFloat(m[2] / length, f[2]);
+        attributes->vertexNormals.insert(attributes->vertexNormals.end(), f, f + 3);
+      }
+      if (!allNormals) attributes->vertexNormals.clear();
+    }
+    if (allUvs) {
+      auto uv = primitive.attributes.find("TEXCOORD_0");
+      std::vector<double> values;
+      size_t n = 0;
+      allUvs = !draco && uv != primitive.attributes.end() &&
+               readAccessor(model, uv->second, TINYGLTF_TYPE_VEC2, what + " TEXCOORD_0", maxZeroFilled, values, n).ok() &&
+               n == count;
+      for (size_t v = 0; v < count && allUvs; ++v) {
+        float f[2];
+        allUvs = toFiniteFloat(values[2 * v], f[0]) && toFiniteFloat(1.0 - values[2 * v + 1], f[1]);
+        attributes->vertexUvs.insert(attributes->vertexUvs.end(), f, f + 2);
+      }
+      if (!allUvs) attributes->vertexUvs.clear();
+    }
+  }
 
   Status addMesh(int meshIndex, const Eigen::Matrix4d& world) {
     if (meshIndex < 0 || size_t(meshIndex) >= model.meshes.size())
@@ -621,6 +669,7 @@ struct Collector {
       if (mode == TINYGLTF_MODE_TRIANGLES && numIndices % 3 != 0)
         info.warnings.push_back(what + ": " + std::to_string(numIndices % 3) + " trailing indices ignored");
 
+      addAttributes(primitive, draco != primitive.extensions.end(), world, numPositions, what);
       const size_t base = soup.numVertices();
       for (size_t v = 0; v < numPositions; ++v) {
         const Eigen::Vector4d p4 = world * Eigen::Vector4d(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2], 1.0);
@@ -686,7 +735,7 @@ struct Collector {
 }  // namespace
 
 Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::string& baseDir, const ReadOptions& options,
-                 Mesh& soup, ReadInfo& info) {
+                 Mesh& soup, ReadInfo& info, SoupAttributes* attributes) {
   size_t length = size, jsonOffset = 0, jsonLength = size;
   if (binary)
     if (Status s = checkGlb(data, size, length, jsonOffset, jsonLength); !s.ok()) return s;
@@ -759,7 +808,7 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   if (meshoptViews > 0)
     info.warnings.push_back("decoded " + std::to_string(meshoptViews) + " EXT_meshopt_compression bufferViews");
 #endif
-  Collector collector{model, options, soup, info};
+  Collector collector{model, options, soup, info, attributes};
   Status s;
   if (!model.scenes.empty()) {
     const size_t scene = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
@@ -778,6 +827,11 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
     for (size_t m = 0; m < model.meshes.size() && s.ok(); ++m) s = collector.addMesh(int(m), Eigen::Matrix4d::Identity());
   }
   if (!s.ok()) return s;
+  if (attributes) {
+    // Only primitives that reached the soup were asked; one without an attribute cleared it.
+    if (!collector.allNormals) attributes->vertexNormals.clear();
+    if (!collector.allUvs) attributes->vertexUvs.clear();
+  }
   if (collector.skippedPrimitives > 0)
     info.warnings.push_back("skipped " + std::to_string(collector.skippedPrimitives) + " point / line primitives");
   if (collector.dracoPrimitives > 0)

@@ -56,7 +56,10 @@ bool looksLikeOff(const uint8_t* data, size_t size) {
   return tokens.next(keyword) && parseOffKeyword(keyword, header);
 }
 
-Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info) {
+// OFF's optional per-vertex normals (NOFF) and texture coordinates (STOFF) are
+// not read: `attributes` stays empty.
+Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                SoupAttributes* /*attributes*/) {
   LineScanner lines(reinterpret_cast<const char*>(data), size);
   std::string_view content, token;
   OffHeader header;

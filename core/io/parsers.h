@@ -4,25 +4,49 @@
 // indices and coordinates itself (it knows the line / offset to name) and checks
 // element counts against the remaining bytes and options.maxTriangles before
 // allocating. Welding happens afterwards in readMesh.
+// `attributes` (may be null: then nothing is collected) receives the file's
+// normals and UVs, per soup vertex or per soup triangle corner (SoupAttributes);
+// readMesh turns them into MeshAttributes (per corner of the triangles).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "io/read.h"
 
 namespace toricut::io {
 
-Status parseObj(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info);
-Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info);
-Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info);
+// A parser fills at most one of each pair: `vertex*` (3 / 2 floats per soup
+// vertex) where the file's attributes belong to its vertices, `corner*` (3 / 2
+// per soup triangle corner, in soup.triangles order) where they belong to face
+// corners. A list is left empty unless every vertex (corner) has a value.
+struct SoupAttributes {
+  std::vector<float> vertexNormals, vertexUvs;
+  std::vector<float> cornerNormals, cornerUvs;
+};
+
+// `v` as a float when it is finite and within float's range (a cast of a
+// larger double would be undefined behaviour); false otherwise.
+inline bool toFiniteFloat(double v, float& out) {
+  if (!(v >= -3.4028234663852886e38 && v <= 3.4028234663852886e38)) return false;
+  out = float(v);
+  return true;
+}
+
+Status parseObj(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                SoupAttributes* attributes);
+Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                SoupAttributes* attributes);
+Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                SoupAttributes* attributes);
 Status parseStl(const uint8_t* data, size_t size, bool binary, const ReadOptions& options, Mesh& soup,
-                ReadInfo& info);
+                ReadInfo& info, SoupAttributes* attributes);
 // binary = .glb container; baseDir is where side-car files are looked up (only
 // when options.allowExternalFiles).
 Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::string& baseDir,
-                 const ReadOptions& options, Mesh& soup, ReadInfo& info);
+                 const ReadOptions& options, Mesh& soup, ReadInfo& info, SoupAttributes* attributes);
 
 // True if `data` is an ascii STL ("solid" then facet / endsolid keywords) rather
 // than a binary STL whose 80-byte header happens to start with "solid".

@@ -2,8 +2,10 @@
 // binary_big_endian; scalar properties of any type (char/uchar/short/ushort/
 // int/uint/float/double and the int8..float64 names), the "vertex" element's
 // x, y, z, the "face" element's vertex_indices (or vertex_index) list with any
-// count / index types, fan-triangulated. Every other property and element is
-// skipped. Reference: http://paulbourke.net/dataformats/ply/
+// count / index types, fan-triangulated. When the caller asks for attributes,
+// the vertex element's nx, ny, nz (normals) and u, v / s, t / texture_u,
+// texture_v / texture_s, texture_t (UVs) are read too. Every other property and
+// element is skipped. Reference: http://paulbourke.net/dataformats/ply/
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -238,13 +240,16 @@ struct ElementReader {
 
 }  // namespace
 
-Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info) {
+Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                SoupAttributes* attributes) {
   Header header;
   if (Status s = parseHeader(data, size, header, info.warnings); !s.ok()) return s;
 
   // Locate what we need and check the counts before allocating anything.
   int vertexElement = -1, faceElement = -1;
   int xyz[3] = {-1, -1, -1};
+  int normal[3] = {-1, -1, -1};  // nx, ny, nz
+  int uv[2] = {-1, -1};          // u, v (or s, t / texture_u, texture_v / texture_s, texture_t)
   int faceList = -1;
   for (size_t e = 0; e < header.elements.size(); ++e) {
     const Element& element = header.elements[e];
@@ -252,8 +257,15 @@ Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Me
       vertexElement = int(e);
       for (size_t p = 0; p < element.properties.size(); ++p) {
         const Property& property = element.properties[p];
-        for (int axis = 0; axis < 3; ++axis)
-          if (!property.isList && property.name == std::string(1, char('x' + axis))) xyz[axis] = int(p);
+        if (property.isList) continue;
+        for (int axis = 0; axis < 3; ++axis) {
+          if (property.name == std::string(1, char('x' + axis))) xyz[axis] = int(p);
+          if (property.name == "n" + std::string(1, char('x' + axis))) normal[axis] = int(p);
+        }
+        static const char* const kUvNames[][2] = {{"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
+        for (const auto& names : kUvNames)
+          for (int k = 0; k < 2; ++k)
+            if (property.name == names[k] && uv[k] < 0) uv[k] = int(p);
       }
     } else if (element.name == "face" && faceElement < 0) {
       faceElement = int(e);
@@ -307,6 +319,11 @@ Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Me
                        AsciiCursor{reinterpret_cast<const char*>(data) + header.dataOffset,
                                    reinterpret_cast<const char*>(data) + size, header.dataLine + 1}};
   soup.positions.assign(size_t(numVertices) * 3, 0.0);
+  const bool readNormals = attributes && normal[0] >= 0 && normal[1] >= 0 && normal[2] >= 0;
+  const bool readUvs = attributes && uv[0] >= 0 && uv[1] >= 0;
+  bool normalsFinite = true, uvsFinite = true;
+  if (readNormals) attributes->vertexNormals.assign(size_t(numVertices) * 3, 0.0f);
+  if (readUvs) attributes->vertexUvs.assign(size_t(numVertices) * 2, 0.0f);
   soup.triangles.reserve(size_t(numFaces) * 3);
   std::vector<int32_t> polygon;
   std::string error;
@@ -330,6 +347,15 @@ Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Me
                                                  describeNumber(value) + ") at " + reader.where());
               soup.positions[size_t(item) * 3 + size_t(axis)] = value;
             }
+            for (int axis = 0; axis < 3 && readNormals; ++axis)
+              if (int(p) == normal[axis]) {
+                normalsFinite = toFiniteFloat(value, attributes->vertexNormals[size_t(item) * 3 + size_t(axis)]) &&
+                                normalsFinite;
+              }
+            for (int k = 0; k < 2 && readUvs; ++k)
+              if (int(p) == uv[k]) {
+                uvsFinite = toFiniteFloat(value, attributes->vertexUvs[size_t(item) * 2 + size_t(k)]) && uvsFinite;
+              }
           }
           continue;
         }
@@ -368,6 +394,8 @@ Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Me
   }
   info.fileVertices = numVertices;
   info.fileFaces = numFaces;
+  if (readNormals && !normalsFinite) attributes->vertexNormals.clear();
+  if (readUvs && !uvsFinite) attributes->vertexUvs.clear();
   return Status::success();
 }
 

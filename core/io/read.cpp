@@ -83,10 +83,31 @@ Format detectByContent(const uint8_t* data, size_t size) {
   return Format::Unknown;
 }
 
+// The parser's attributes per corner of soup.triangles (the welded mesh keeps
+// the soup's triangle order, so these are per corner of the result too).
+void cornerAttributes(const Mesh& soup, io::SoupAttributes& soupAttributes, MeshAttributes& out) {
+  const size_t corners = soup.triangles.size();
+  const size_t vertices = soup.numVertices();
+  auto perCorner = [&](std::vector<float>& perVertex, std::vector<float>& perCornerList, size_t width,
+                       std::vector<float>& result) {
+    if (perCornerList.size() == corners * width && corners > 0) {
+      result = std::move(perCornerList);
+    } else if (perVertex.size() == vertices * width && vertices > 0) {
+      result.resize(corners * width);
+      for (size_t c = 0; c < corners; ++c)
+        std::copy_n(perVertex.begin() + ptrdiff_t(size_t(soup.triangles[c]) * width), width,
+                    result.begin() + ptrdiff_t(c * width));
+    }
+  };
+  perCorner(soupAttributes.vertexNormals, soupAttributes.cornerNormals, 3, out.normals);
+  perCorner(soupAttributes.vertexUvs, soupAttributes.cornerUvs, 2, out.uvs);
+}
+
 Status readMeshImpl(const uint8_t* data, size_t size, const std::string& fileName, const std::string& baseDir,
-                    const ReadOptions& options, Mesh& mesh, ReadInfo& info) {
+                    const ReadOptions& options, Mesh& mesh, ReadInfo& info, MeshAttributes* attributes) {
   info = ReadInfo{};
   mesh = Mesh{};
+  if (attributes) *attributes = MeshAttributes{};
   if (size == 0 || data == nullptr) return fail(Code::EmptyInput, "the input is empty (0 bytes)");
   if (size > options.maxBytes)
     return fail(Code::TooLarge, "the input has " + std::to_string(size) + " bytes, over maxBytes " +
@@ -114,14 +135,16 @@ Status readMeshImpl(const uint8_t* data, size_t size, const std::string& fileNam
 
   Mesh soup;
   Status status;
+  io::SoupAttributes soupAttributes;
+  io::SoupAttributes* wanted = attributes ? &soupAttributes : nullptr;
   switch (format) {
-    case Format::Obj: status = io::parseObj(data, size, options, soup, info); break;
-    case Format::Off: status = io::parseOff(data, size, options, soup, info); break;
-    case Format::Ply: status = io::parsePly(data, size, options, soup, info); break;
-    case Format::StlAscii: status = io::parseStl(data, size, false, options, soup, info); break;
-    case Format::StlBinary: status = io::parseStl(data, size, true, options, soup, info); break;
-    case Format::Gltf: status = io::parseGltf(data, size, false, baseDir, options, soup, info); break;
-    case Format::Glb: status = io::parseGltf(data, size, true, baseDir, options, soup, info); break;
+    case Format::Obj: status = io::parseObj(data, size, options, soup, info, wanted); break;
+    case Format::Off: status = io::parseOff(data, size, options, soup, info, wanted); break;
+    case Format::Ply: status = io::parsePly(data, size, options, soup, info, wanted); break;
+    case Format::StlAscii: status = io::parseStl(data, size, false, options, soup, info, wanted); break;
+    case Format::StlBinary: status = io::parseStl(data, size, true, options, soup, info, wanted); break;
+    case Format::Gltf: status = io::parseGltf(data, size, false, baseDir, options, soup, info, wanted); break;
+    case Format::Glb: status = io::parseGltf(data, size, true, baseDir, options, soup, info, wanted); break;
     default: break;
   }
   if (!status.ok()) return status;
@@ -131,6 +154,7 @@ Status readMeshImpl(const uint8_t* data, size_t size, const std::string& fileNam
     return fail(Code::NoTriangles, "the " + info.format + " file has " + std::to_string(soup.numVertices()) +
                                        " vertices but no faces");
   info.triangles = int64_t(soup.numTriangles());
+  if (attributes) cornerAttributes(soup, soupAttributes, *attributes);
   info.mergedVertices = weldVertices(soup, options.weldTolerance, mesh);
   if (options.weldTolerance > 0)
     info.warnings.push_back("welded with tolerance " + io::describeNumber(options.weldTolerance) +
@@ -141,19 +165,22 @@ Status readMeshImpl(const uint8_t* data, size_t size, const std::string& fileNam
 }  // namespace
 
 Status readMesh(const uint8_t* data, size_t size, const std::string& fileName, const ReadOptions& options, Mesh& mesh,
-                ReadInfo& info) {
+                ReadInfo& info, MeshAttributes* attributes) {
   try {
-    return readMeshImpl(data, size, fileName, std::string(), options, mesh, info);
+    return readMeshImpl(data, size, fileName, std::string(), options, mesh, info, attributes);
   } catch (const std::bad_alloc&) {
     mesh = Mesh{};
+    if (attributes) *attributes = MeshAttributes{};
     return fail(Code::OutOfMemory, "out of memory while reading '" + fileName + "'");
   } catch (const std::exception& e) {
     mesh = Mesh{};
+    if (attributes) *attributes = MeshAttributes{};
     return fail(Code::ParseError, "reading '" + fileName + "' failed: " + e.what());
   }
 }
 
-Status readMeshFile(const std::string& path, const ReadOptions& options, Mesh& mesh, ReadInfo& info) {
+Status readMeshFile(const std::string& path, const ReadOptions& options, Mesh& mesh, ReadInfo& info,
+                    MeshAttributes* attributes) {
   try {
     std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) return fail(Code::IoError, "cannot open '" + path + "'");
@@ -170,12 +197,14 @@ Status readMeshFile(const std::string& path, const ReadOptions& options, Mesh& m
     const std::string baseDir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
     ReadOptions fileOptions = options;
     fileOptions.allowExternalFiles = true;
-    return readMeshImpl(data.data(), data.size(), path, baseDir, fileOptions, mesh, info);
+    return readMeshImpl(data.data(), data.size(), path, baseDir, fileOptions, mesh, info, attributes);
   } catch (const std::bad_alloc&) {
     mesh = Mesh{};
+    if (attributes) *attributes = MeshAttributes{};
     return fail(Code::OutOfMemory, "out of memory while reading '" + path + "'");
   } catch (const std::exception& e) {
     mesh = Mesh{};
+    if (attributes) *attributes = MeshAttributes{};
     return fail(Code::IoError, "reading '" + path + "' failed: " + e.what());
   }
 }

@@ -34,12 +34,30 @@ struct ReadInfo {
   std::vector<std::string> warnings;
 };
 
+// The file's own shading attributes, where it has them, per triangle corner:
+// corner i of triangle t is entry 3t+i, in the order of `Mesh::triangles`
+// (the welded topology does not depend on them). Per-vertex attributes of the
+// file (PLY, glTF) are copied to the corners of each vertex; OBJ's vn / vt
+// indices and STL's facet normals are per corner already. A list is empty
+// unless every corner of every triangle has a value (an OBJ with `vt` on some
+// faces only, a glTF with NORMAL on some primitives only, ... gives none).
+struct MeshAttributes {
+  std::vector<float> normals;  // 9 per triangle (x, y, z per corner) or empty; as in the file (not renormalised, but
+                               // glTF normals are transformed by the node's normal matrix and renormalised)
+  std::vector<float> uvs;      // 6 per triangle (u, v per corner) or empty; v up as in OBJ and PLY (origin at the
+                               // image's bottom left): glTF's v (origin top left) is returned as 1 - v
+  bool empty() const { return normals.empty() && uvs.empty(); }
+};
+
 // Reads and welds. `mesh` receives the welded mesh: triangles in the documented
 // order, vertex ids compacted in order of first appearance in the file's vertex list.
 // Unreferenced file vertices are kept (the diagnosis reports them).
+// `attributes` (optional) receives the file's normals and UVs (MeshAttributes);
+// `mesh` and `info` are the same with or without it.
 Status readMesh(const uint8_t* data, size_t size, const std::string& fileName, const ReadOptions& options,
-                Mesh& mesh, ReadInfo& info);
-Status readMeshFile(const std::string& path, const ReadOptions& options, Mesh& mesh, ReadInfo& info);
+                Mesh& mesh, ReadInfo& info, MeshAttributes* attributes = nullptr);
+Status readMeshFile(const std::string& path, const ReadOptions& options, Mesh& mesh, ReadInfo& info,
+                    MeshAttributes* attributes = nullptr);
 
 // Welding alone (used by readMesh). tolerance 0 = bit-identical positions (-0 == +0).
 // `remap[v]` = welded id of input vertex v.

@@ -4,8 +4,10 @@
 // vertex x y z / endloop / endfacet / endsolid (several solids allowed; a loop
 // with more than 3 vertices is fan-triangulated). STL stores each triangle's
 // corners separately, so the soup has 3 vertices per triangle and readMesh's
-// weld restores the connectivity. The facet normals are ignored: the winding
-// defines the orientation. Reference: 3D Systems, "StereoLithography Interface
+// weld restores the connectivity. The winding defines the orientation; the
+// facet normals are only returned as attributes (each facet's normal on its
+// corners) when the caller asks and every facet has a finite, non-zero one
+// (many exporters write 0 0 0). Reference: 3D Systems, "StereoLithography Interface
 // Specification" (1989).
 #include <cmath>
 #include <cstring>
@@ -29,7 +31,19 @@ float readFloatLe(const uint8_t* p) {
   return v;
 }
 
-Status parseBinaryStl(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info) {
+// The facet normals as per-vertex attributes of the soup (each facet's corners
+// are its own soup vertices), or nothing when one is zero or not finite.
+void keepFacetNormals(std::vector<float>& perVertex, SoupAttributes* attributes) {
+  if (!attributes) return;
+  for (size_t i = 0; i < perVertex.size(); i += 3) {
+    const float x = perVertex[i], y = perVertex[i + 1], z = perVertex[i + 2];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || (x == 0 && y == 0 && z == 0)) return;
+  }
+  attributes->vertexNormals = std::move(perVertex);
+}
+
+Status parseBinaryStl(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                      SoupAttributes* attributes) {
   if (size < kHeaderBytes)
     return fail(Code::Truncated, "binary STL needs an 84-byte header but the file has " + std::to_string(size) +
                                      " bytes");
@@ -50,8 +64,11 @@ Status parseBinaryStl(const uint8_t* data, size_t size, const ReadOptions& optio
                             " bytes after its last triangle (ignored)");
   soup.positions.resize(size_t(count) * 9);
   soup.triangles.resize(size_t(count) * 3);
+  std::vector<float> normals(attributes ? size_t(count) * 9 : 0);
   for (size_t t = 0; t < count; ++t) {
-    const uint8_t* record = data + kHeaderBytes + t * kTriangleBytes + 12;  // skip the normal
+    if (attributes)
+      for (int k = 0; k < 9; ++k) normals[t * 9 + size_t(k)] = readFloatLe(data + kHeaderBytes + t * kTriangleBytes + 4 * (k % 3));
+    const uint8_t* record = data + kHeaderBytes + t * kTriangleBytes + 12;  // after the normal
     for (int k = 0; k < 9; ++k) {
       const double c = readFloatLe(record + 4 * k);
       if (!std::isfinite(c))
@@ -64,15 +81,21 @@ Status parseBinaryStl(const uint8_t* data, size_t size, const ReadOptions& optio
   }
   info.fileVertices = int64_t(count) * 3;
   info.fileFaces = count;
+  keepFacetNormals(normals, attributes);
   return Status::success();
 }
 
-Status parseAsciiStl(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info) {
+Status parseAsciiStl(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                     SoupAttributes* attributes) {
   LineScanner lines(reinterpret_cast<const char*>(data), size);
   std::string_view line, token;
   std::vector<int32_t> loop;
   bool inLoop = false;
   int64_t facets = 0;
+  // The current facet's normal (`facet normal nx ny nz`; a facet without one, or
+  // with one that does not parse, gets 0 0 0, which drops the normals).
+  float facetNormal[3] = {0, 0, 0};
+  std::vector<float> normals;
   auto at = [&] { return " (line " + std::to_string(lines.lineNumber()) + ")"; };
   while (lines.next(line)) {
     TokenScanner tokens(line);
@@ -91,6 +114,7 @@ Status parseAsciiStl(const uint8_t* data, size_t size, const ReadOptions& option
         return fail(Code::TooLarge, "ascii STL has more than 2^31-1 vertices");
       loop.push_back(int32_t(soup.positions.size() / 3));
       soup.positions.insert(soup.positions.end(), c, c + 3);
+      if (attributes) normals.insert(normals.end(), facetNormal, facetNormal + 3);
     } else if (token == "outer") {
       inLoop = true;
       loop.clear();
@@ -104,7 +128,16 @@ Status parseAsciiStl(const uint8_t* data, size_t size, const ReadOptions& option
       appendFan(loop.data(), loop.size(), soup.triangles);
       inLoop = false;
       ++facets;
-    } else if (token == "solid" || token == "facet" || token == "endfacet" || token == "endsolid") {
+    } else if (token == "facet") {
+      facetNormal[0] = facetNormal[1] = facetNormal[2] = 0;
+      std::string_view word;
+      double n[3];
+      float f[3];
+      if (attributes && tokens.next(word) && word == "normal" && tokens.next(token) && parseDouble(token, n[0]) &&
+          tokens.next(token) && parseDouble(token, n[1]) && tokens.next(token) && parseDouble(token, n[2]) &&
+          toFiniteFloat(n[0], f[0]) && toFiniteFloat(n[1], f[1]) && toFiniteFloat(n[2], f[2]))
+        for (int k = 0; k < 3; ++k) facetNormal[k] = f[k];
+    } else if (token == "solid" || token == "endfacet" || token == "endsolid") {
       continue;
     } else {
       return fail(Code::ParseError, "unexpected '" + std::string(token) + "' in ascii STL" + at());
@@ -113,6 +146,7 @@ Status parseAsciiStl(const uint8_t* data, size_t size, const ReadOptions& option
   if (inLoop) return fail(Code::Truncated, "ascii STL ends inside a facet" + at());
   info.fileVertices = int64_t(soup.numVertices());
   info.fileFaces = facets;
+  keepFacetNormals(normals, attributes);
   return Status::success();
 }
 
@@ -132,8 +166,9 @@ bool looksLikeAsciiStl(const uint8_t* data, size_t size) {
 }
 
 Status parseStl(const uint8_t* data, size_t size, bool binary, const ReadOptions& options, Mesh& soup,
-                ReadInfo& info) {
-  return binary ? parseBinaryStl(data, size, options, soup, info) : parseAsciiStl(data, size, options, soup, info);
+                ReadInfo& info, SoupAttributes* attributes) {
+  return binary ? parseBinaryStl(data, size, options, soup, info, attributes)
+                : parseAsciiStl(data, size, options, soup, info, attributes);
 }
 
 }  // namespace toricut::io
