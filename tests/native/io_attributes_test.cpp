@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -255,6 +256,62 @@ TEST(IoAttributes, OffAndObjWithoutAttributesHaveNone) {
   const Read obj = readText("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj");
   ASSERT_TRUE(obj.status.ok());
   EXPECT_TRUE(obj.attributes.empty());
+}
+
+}  // namespace
+}  // namespace toricut
+
+namespace toricut {
+namespace {
+
+// Real files (Debian's assimp-testmodels, when installed): every OBJ, PLY, STL and
+// glTF 2.0 file that reads gives the same mesh and report with attributes as without,
+// and the attributes have one value per corner; files known to carry vn / vt / NORMAL /
+// TEXCOORD_0 on every corner return them.
+TEST(IoAttributes, RealFilesReadTheSameMeshWithAttributesAndOneValuePerCorner) {
+  namespace fs = std::filesystem;
+  const fs::path root = "/usr/share/assimp/models";
+  if (!fs::exists(root)) GTEST_SKIP() << "assimp-testmodels not installed";
+  int read = 0, withNormals = 0, withUvs = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    const std::string ext = entry.path().extension().string();
+    if (!entry.is_regular_file() || (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".glb" && ext != ".gltf")) continue;
+    if (entry.file_size() > (size_t(8) << 20)) continue;  // keep the test quick
+    Mesh a, b;
+    ReadInfo ia, ib;
+    MeshAttributes attributes;
+    const Status sa = readMeshFile(entry.path().string(), {}, a, ia, &attributes);
+    const Status sb = readMeshFile(entry.path().string(), {}, b, ib);
+    const std::string name = entry.path().string();
+    ASSERT_EQ(sa.ok(), sb.ok()) << name;
+    EXPECT_EQ(sa.code, sb.code) << name;
+    if (!sa.ok()) {
+      EXPECT_TRUE(attributes.empty()) << name;
+      continue;
+    }
+    ++read;
+    EXPECT_EQ(a.positions, b.positions) << name;
+    EXPECT_EQ(a.triangles, b.triangles) << name;
+    EXPECT_EQ(ia.warnings, ib.warnings) << name;
+    if (!attributes.normals.empty()) {
+      ++withNormals;
+      EXPECT_EQ(attributes.normals.size(), 9 * a.numTriangles()) << name;
+    }
+    if (!attributes.uvs.empty()) {
+      ++withUvs;
+      EXPECT_EQ(attributes.uvs.size(), 6 * a.numTriangles()) << name;
+    }
+  }
+  EXPECT_GT(read, 20);
+  EXPECT_GT(withNormals, 5);
+  EXPECT_GT(withUvs, 3);
+  for (const char* file : {"OBJ/spider.obj", "PLY/cube_uv.ply", "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"}) {
+    Mesh m;
+    ReadInfo info;
+    MeshAttributes attributes;
+    ASSERT_TRUE(readMeshFile((root / file).string(), {}, m, info, &attributes).ok()) << file;
+    EXPECT_EQ(attributes.uvs.size(), 6 * m.numTriangles()) << file;
+  }
 }
 
 }  // namespace
