@@ -9,9 +9,16 @@
 //                                                             (toricut::decomposeJson)
 //   generate(kind, paramsJson) -> {ok, positions: Float64Array, triangles: Int32Array}
 //                                 | {ok:false, code, message}
-//   read(bytes, fileName, optionsJson) -> {ok, format, positions: Float64Array, triangles: Int32Array}
+//   read(bytes, fileName, optionsJson) -> {ok, format, positions: Float64Array, triangles: Int32Array,
+//                                          normals?: Float32Array, uvs?: Float32Array}
 //                                 | {ok:false, code, message}   (toricut::readMesh: the welded mesh
-//                                   whose triangles decompose's labels refer to; options {"weldTolerance"})
+//                                   whose triangles decompose's labels refer to; options {"weldTolerance"}).
+//                                   normals / uvs: the file's own (core/io/read.h MeshAttributes), per
+//                                   triangle corner in the order of `triangles` (corner i of triangle t
+//                                   at 3t+i: normals 9 floats per triangle, uvs 6, v up as in OBJ);
+//                                   absent when the file does not give one for every corner. Sources:
+//                                   OBJ vn / vt (f v/vt/vn), PLY nx ny nz and u v (s t, texture_u
+//                                   texture_v), glTF NORMAL / TEXCOORD_0, STL facet normals; OFF none.
 //   version() -> string
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
@@ -162,10 +169,18 @@ val read(const val& bytes, const std::string& fileName, const std::string& optio
     }
     toricut::Mesh mesh;
     toricut::ReadInfo info;
-    toricut::Status status = toricut::readMesh(data.data(), data.size(), fileName, options, mesh, info);
+    toricut::MeshAttributes attributes;
+    toricut::Status status = toricut::readMesh(data.data(), data.size(), fileName, options, mesh, info, &attributes);
     if (!status.ok()) return errorObject(status.code, status.message);
     val result = meshObject(mesh);
     result.set("format", info.format);
+    if (!attributes.normals.empty()) {
+      result.set("normals", val(emscripten::typed_memory_view(attributes.normals.size(), attributes.normals.data()))
+                                .call<val>("slice"));
+    }
+    if (!attributes.uvs.empty()) {
+      result.set("uvs", val(emscripten::typed_memory_view(attributes.uvs.size(), attributes.uvs.data())).call<val>("slice"));
+    }
     return result;
   } catch (const std::bad_alloc&) {
     return errorObject(toricut::Code::OutOfMemory, "read: out of memory");

@@ -7,26 +7,41 @@ import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 
 /**
  * A three.js scene with one mesh per part, each with its own compact vertices.
- * mesh: {positions: Float32Array, triangles: Uint32Array}; labels: per triangle;
- * parts: [{label, colour}] (label -1 = triangles in no torus).
+ * mesh: {positions: Float32Array, triangles: Uint32Array, normals?, uvs?}; labels: per triangle;
+ * parts: [{label, colour}] (label -1 = triangles in no torus). The file's normals and UVs
+ * (per triangle corner, as the core's `read` gives them) become the parts' NORMAL and
+ * TEXCOORD_0 (v turned down again, as glTF wants), a vertex split where its corners differ;
+ * without them the normals are computed and there are no UVs.
  */
 export function buildPartsScene(mesh, labels, parts) {
   const scene = new THREE.Scene();
   scene.name = 'toricut';
+  const nt = mesh.triangles.length / 3;
+  const fileNormals = mesh.normals && mesh.normals.length === 9 * nt ? mesh.normals : null;
+  const fileUvs = mesh.uvs && mesh.uvs.length === 6 * nt ? mesh.uvs : null;
   for (const part of parts) {
     const remap = new Map();
     const positions = [];
+    const normals = [];
+    const uvs = [];
     const index = [];
     for (let t = 0; t < labels.length; t++) {
       const l = labels[t] >= 0 ? labels[t] : -1;
       if (l !== part.label) continue;
       for (let i = 0; i < 3; i++) {
         const v = mesh.triangles[3 * t + i];
-        let id = remap.get(v);
+        const c = 3 * t + i;
+        // One glTF vertex per distinct (position, normal, uv).
+        const key = fileNormals || fileUvs
+          ? `${v}|${fileNormals ? Array.from(fileNormals.subarray(3 * c, 3 * c + 3)).join(',') : ''}|${fileUvs ? fileUvs[2 * c] + ',' + fileUvs[2 * c + 1] : ''}`
+          : v;
+        let id = remap.get(key);
         if (id === undefined) {
           id = remap.size;
-          remap.set(v, id);
+          remap.set(key, id);
           positions.push(mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]);
+          if (fileNormals) normals.push(fileNormals[3 * c], fileNormals[3 * c + 1], fileNormals[3 * c + 2]);
+          if (fileUvs) uvs.push(fileUvs[2 * c], 1 - fileUvs[2 * c + 1]);
         }
         index.push(id);
       }
@@ -37,7 +52,9 @@ export function buildPartsScene(mesh, labels, parts) {
     // glTF custom attributes start with "_"; the exporter writes this as _TORUS_ID.
     geometry.setAttribute('_torus_id', new THREE.Float32BufferAttribute(new Float32Array(remap.size).fill(part.label), 1));
     geometry.setIndex(index);
-    geometry.computeVertexNormals();
+    if (fileNormals) geometry.setAttribute('normal', new THREE.Float32BufferAttribute(normals, 3));
+    else geometry.computeVertexNormals();
+    if (fileUvs) geometry.setAttribute('uv', new THREE.Float32BufferAttribute(uvs, 2));
     const material = new THREE.MeshStandardMaterial({ color: part.colour, roughness: 0.6, metalness: 0 });
     material.name = part.label >= 0 ? `torus ${part.label}` : 'no torus';
     const node = new THREE.Mesh(geometry, material);
@@ -106,10 +123,15 @@ export function download(data, fileName, type) {
 }
 
 /**
- * Each part as its own compact mesh: [{label, positions: Float32Array, triangles: Uint32Array}]
- * in ascending label order (label -1, triangles in no torus, last when present).
+ * Each part as its own compact mesh: [{label, positions: Float32Array, triangles: Uint32Array,
+ * normals, uvs}] in ascending label order (label -1, triangles in no torus, last when present).
+ * normals (9 per triangle) and uvs (6 per triangle) are the mesh's per-corner ones for the
+ * part's triangles in order, or null when the mesh has none.
  */
 export function splitParts(mesh, labels) {
+  const nt = mesh.triangles.length / 3;
+  const fileNormals = mesh.normals && mesh.normals.length === 9 * nt ? mesh.normals : null;
+  const fileUvs = mesh.uvs && mesh.uvs.length === 6 * nt ? mesh.uvs : null;
   const byLabel = new Map();
   for (let t = 0; t < labels.length; t++) {
     const l = labels[t] >= 0 ? labels[t] : -1;
@@ -130,17 +152,73 @@ export function splitParts(mesh, labels) {
     });
     const positions = new Float32Array(3 * remap.size);
     for (const [v, id] of remap) positions.set(mesh.positions.subarray(3 * v, 3 * v + 3), 3 * id);
-    return { label, positions, triangles };
+    let normals = null, uvs = null;
+    if (fileNormals) {
+      normals = new Float32Array(9 * tris.length);
+      tris.forEach((t, k) => normals.set(fileNormals.subarray(9 * t, 9 * t + 9), 9 * k));
+    }
+    if (fileUvs) {
+      uvs = new Float32Array(6 * tris.length);
+      tris.forEach((t, k) => uvs.set(fileUvs.subarray(6 * t, 6 * t + 6), 6 * k));
+    }
+    return { label, positions, triangles, normals, uvs };
   });
 }
 
-/** Wavefront OBJ text of one part (shared vertices, 1-based indices as the format wants). */
+/**
+ * Wavefront OBJ text of one part (shared vertices, 1-based indices as the format wants).
+ * With the part's per-corner uvs / normals: `vt` / `vn` lines (each distinct value once)
+ * and `f v/vt/vn` corners. Triangles past the attributes (the caps of a watertight part)
+ * have no `vt` and, when the part has normals, their own flat `vn`.
+ */
 export function partToObj(part, name) {
   const lines = [`# toricut: ${name}`, `o ${name.replace(/\s+/g, '_')}`];
   const p = part.positions, t = part.triangles;
   for (let i = 0; i < p.length; i += 3) lines.push(`v ${p[i]} ${p[i + 1]} ${p[i + 2]}`);
-  for (let i = 0; i < t.length; i += 3) lines.push(`f ${t[i] + 1} ${t[i + 1] + 1} ${t[i + 2] + 1}`);
-  return lines.join('\n') + '\n';
+  const withAttributes = part.normals ? part.normals.length / 9 : part.uvs ? part.uvs.length / 6 : 0;
+  if (!withAttributes) {
+    for (let i = 0; i < t.length; i += 3) lines.push(`f ${t[i] + 1} ${t[i + 1] + 1} ${t[i + 2] + 1}`);
+    return lines.join('\n') + '\n';
+  }
+  // Distinct values, numbered from 1 in order of first use.
+  const table = (keyword) => {
+    const ids = new Map();
+    return (values) => {
+      const key = values.join(' ');
+      let id = ids.get(key);
+      if (id === undefined) {
+        id = ids.size + 1;
+        ids.set(key, id);
+        lines.push(`${keyword} ${key}`);
+      }
+      return id;
+    };
+  };
+  const vt = table('vt'), vn = table('vn');
+  const faces = [];
+  for (let k = 0; k < t.length / 3; k++) {
+    const corners = [];
+    let capNormal = 0;
+    if (k >= withAttributes && part.normals) {
+      const [a, b, c] = [3 * t[3 * k], 3 * t[3 * k + 1], 3 * t[3 * k + 2]];
+      const u = [p[b] - p[a], p[b + 1] - p[a + 1], p[b + 2] - p[a + 2]];
+      const w = [p[c] - p[a], p[c + 1] - p[a + 1], p[c + 2] - p[a + 2]];
+      const n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+      const len = Math.hypot(...n) || 1;
+      capNormal = vn(n.map((x) => x / len));
+    }
+    for (let i = 0; i < 3; i++) {
+      const c = 3 * k + i;
+      const v = t[c] + 1;
+      if (k >= withAttributes) corners.push(capNormal ? `${v}//${capNormal}` : `${v}`);
+      else if (part.uvs && part.normals) {
+        corners.push(`${v}/${vt([part.uvs[2 * c], part.uvs[2 * c + 1]])}/${vn([part.normals[3 * c], part.normals[3 * c + 1], part.normals[3 * c + 2]])}`);
+      } else if (part.uvs) corners.push(`${v}/${vt([part.uvs[2 * c], part.uvs[2 * c + 1]])}`);
+      else corners.push(`${v}//${vn([part.normals[3 * c], part.normals[3 * c + 1], part.normals[3 * c + 2]])}`);
+    }
+    faces.push(`f ${corners.join(' ')}`);
+  }
+  return lines.concat(faces).join('\n') + '\n';
 }
 
 /** Binary STL of one part: an 80-byte header, the triangle count, 50 bytes per triangle. */
@@ -275,7 +353,9 @@ export function capBoundaries(part) {
     positions.push(...centroid);
     for (let i = 0; i < loop.length; i++) triangles.push(loop[(i + 1) % loop.length], loop[i], c);
   }
-  return { label: part.label, positions: Float32Array.from(positions), triangles: Uint32Array.from(triangles) };
+  // The attributes stay those of the part's own triangles (the first ones); the caps have none.
+  return { label: part.label, positions: Float32Array.from(positions), triangles: Uint32Array.from(triangles),
+    normals: part.normals || null, uvs: part.uvs || null };
 }
 
 /**

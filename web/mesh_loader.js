@@ -4,8 +4,9 @@
 // compressed glTF (Draco, meshopt): the core has no decoders, so the page decodes it
 // with the decoders that ship in the `three` package and hands the core the decoded
 // triangles as an OFF file, in the core's glTF order (depth-first nodes,
-// core/io/read.h).
-import { Vector3 } from 'three';
+// core/io/read.h) -- or as an OBJ file with `vn` / `vt` per corner when every
+// primitive has normals (UVs), so the core's `read` returns them as for any file.
+import { Matrix3, Matrix4, Vector3 } from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
 import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
@@ -19,7 +20,9 @@ export function extensionOf(name, bytes) {
 }
 
 // ---------------------------------------------------------------- soup collection
-// A soup is {positions: number[] (xyz per corner-vertex), triangles: number[]} before welding.
+// A soup is {positions: number[] (xyz per corner-vertex), triangles: number[]} before welding,
+// with normals (xyz) and uvs (uv, v up as in OBJ) per soup vertex while every geometry has them
+// (null once one has not).
 function appendGeometry(soup, geometry, matrix) {
   const pos = geometry.getAttribute('position');
   if (!pos) return;
@@ -29,6 +32,23 @@ function appendGeometry(soup, geometry, matrix) {
     v.fromBufferAttribute(pos, i);
     if (matrix) v.applyMatrix4(matrix);
     soup.positions.push(v.x, v.y, v.z);
+  }
+  const normal = geometry.getAttribute('normal');
+  if (soup.normals && normal && normal.count === pos.count) {
+    const normalMatrix = new Matrix3().getNormalMatrix(matrix || new Matrix4());
+    for (let i = 0; i < normal.count; i++) {
+      v.fromBufferAttribute(normal, i).applyMatrix3(normalMatrix).normalize();
+      soup.normals.push(v.x, v.y, v.z);
+    }
+  } else {
+    soup.normals = null;
+  }
+  const uv = geometry.getAttribute('uv');
+  if (soup.uvs && uv && uv.count === pos.count) {
+    // three.js keeps glTF's UVs as stored (v down); OBJ's v points up.
+    for (let i = 0; i < uv.count; i++) soup.uvs.push(uv.getX(i), 1 - uv.getY(i));
+  } else {
+    soup.uvs = null;
   }
   const index = geometry.getIndex();
   const groups = geometry.groups && geometry.groups.length ? geometry.groups : null;
@@ -43,7 +63,7 @@ function appendGeometry(soup, geometry, matrix) {
 }
 
 function collectObject(root) {
-  const soup = { positions: [], triangles: [] };
+  const soup = { positions: [], triangles: [], normals: [], uvs: [] };
   root.updateMatrixWorld(true);
   root.traverse((object) => {
     // Depth-first, children in file order: the core's glTF node order.
@@ -116,6 +136,23 @@ function soupToOff(soup) {
   return new TextEncoder().encode(parts.join('\n') + '\n');
 }
 
+/** An OBJ file of a soup with per-vertex normals and / or uvs: `f v/vt/vn`, vt / vn numbered as v. */
+function soupToObj(soup) {
+  const parts = ['# decoded in the page (three.js) for the toricut core'];
+  for (let i = 0; i < soup.positions.length; i += 3) {
+    parts.push(`v ${soup.positions[i]} ${soup.positions[i + 1]} ${soup.positions[i + 2]}`);
+  }
+  if (soup.uvs) for (let i = 0; i < soup.uvs.length; i += 2) parts.push(`vt ${soup.uvs[i]} ${soup.uvs[i + 1]}`);
+  if (soup.normals) {
+    for (let i = 0; i < soup.normals.length; i += 3) parts.push(`vn ${soup.normals[i]} ${soup.normals[i + 1]} ${soup.normals[i + 2]}`);
+  }
+  const corner = (v) => (soup.uvs && soup.normals ? `${v}/${v}/${v}` : soup.uvs ? `${v}/${v}` : `${v}//${v}`);
+  for (let i = 0; i < soup.triangles.length; i += 3) {
+    parts.push(`f ${corner(soup.triangles[i] + 1)} ${corner(soup.triangles[i + 1] + 1)} ${corner(soup.triangles[i + 2] + 1)}`);
+  }
+  return new TextEncoder().encode(parts.join('\n') + '\n');
+}
+
 /**
  * What the core must read for `bytes` (a file named `name`): {coreBytes, coreName, note},
  * the file itself unless it is compressed glTF, which is decoded here (note says so).
@@ -126,9 +163,11 @@ export async function coreInput(bytes, name) {
   const compressed = compressedGltfExtensions(bytes, ext);
   if (!compressed.length) return { coreBytes: bytes, coreName: name, note: '' };
   const gltf = await parseGltf(bytes, ext);
+  const soup = collectObject(gltf.scene || gltf.scenes[0]);
+  const withAttributes = !!(soup.normals || soup.uvs) && soup.positions.length > 0;
   return {
-    coreBytes: soupToOff(collectObject(gltf.scene || gltf.scenes[0])),
-    coreName: name.replace(/\.[^.]*$/, '') + '.decoded.off',
+    coreBytes: withAttributes ? soupToObj(soup) : soupToOff(soup),
+    coreName: name.replace(/\.[^.]*$/, '') + (withAttributes ? '.decoded.obj' : '.decoded.off'),
     note: `Decompressed (${compressed.join(', ')}) in the page before analysis.`,
   };
 }

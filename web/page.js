@@ -190,7 +190,8 @@ async function track(promise) {
 // ---------------------------------------------------------------- loading
 async function loadBytes(bytes, name, { autoRun = true } = {}) {
   const job = beginJob();
-  // Timeline marks (docs/benchmark.md "Page overhead"): load → diagnosis → display mesh → result shown.
+  // Timeline marks (docs/benchmark.md "Page overhead"): load → diagnosis → display mesh → shown;
+  // decompose → reply (the core's answer parsed) → result (drawn).
   performance.clearMarks();
   performance.mark('toricut:load');
   hideMessage();
@@ -226,7 +227,10 @@ async function loadBytes(bytes, name, { autoRun = true } = {}) {
     if (info.ok) renderDiagnosis(info, input);
     return;
   }
-  input.mesh = { positions: Float32Array.from(read.positions), triangles: Uint32Array.from(read.triangles) };
+  // The file's own normals and UVs (per triangle corner) when it has them: the view shades with
+  // them and the per-torus exports carry them.
+  input.mesh = { positions: Float32Array.from(read.positions), triangles: Uint32Array.from(read.triangles),
+    normals: read.normals || null, uvs: read.uvs || null };
   // The decomposition is sent to the worker first, so drawing the mesh and the
   // diagnosis here overlaps with the core's work instead of delaying it.
   const verdict = decomposability(info);
@@ -434,6 +438,7 @@ async function runDecompose() {
     $('stage-name').dataset.level = String(Math.max(0, level));
   }));
   if (job !== state.job) return;
+  performance.mark('toricut:reply');
   setBusy(false);
   if (result && !result.ok && result.code === 'verify_failed' && Array.isArray(result.labels)) {
     // The core computed a result its own certificate rejects: show it, marked as not verified.
@@ -449,6 +454,50 @@ async function runDecompose() {
   }
   showResult(result, performance.now() - t0);
   performance.mark('toricut:result');
+}
+
+/**
+ * The file's normals and UVs on the core's refined mesh: each refined triangle lies in
+ * its input triangle (inputTriangle), so each corner's values are the input triangle's
+ * interpolated at the corner's barycentric coordinates (normals renormalised).
+ * {normals, uvs}, each null when the input has none or the map does not fit.
+ */
+function refinedAttributes(input, refined, inputTriangle) {
+  const none = { normals: null, uvs: null };
+  if (!input || !(input.normals || input.uvs) || !Array.isArray(inputTriangle) ||
+      inputTriangle.length * 3 !== refined.triangles.length) return none;
+  const nt = refined.triangles.length / 3;
+  const normals = input.normals ? new Float32Array(9 * nt) : null;
+  const uvs = input.uvs ? new Float32Array(6 * nt) : null;
+  const P = input.positions, Q = refined.positions;
+  for (let t = 0; t < nt; t++) {
+    const s = inputTriangle[t];
+    if (!(s >= 0 && 3 * s < input.triangles.length)) return none;
+    const [a, b, c] = [3 * input.triangles[3 * s], 3 * input.triangles[3 * s + 1], 3 * input.triangles[3 * s + 2]];
+    const e1 = [P[b] - P[a], P[b + 1] - P[a + 1], P[b + 2] - P[a + 2]];
+    const e2 = [P[c] - P[a], P[c + 1] - P[a + 1], P[c + 2] - P[a + 2]];
+    const d11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2], d12 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+    const d22 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+    const det = d11 * d22 - d12 * d12;
+    for (let i = 0; i < 3; i++) {
+      const q = 3 * refined.triangles[3 * t + i];
+      const r = [Q[q] - P[a], Q[q + 1] - P[a + 1], Q[q + 2] - P[a + 2]];
+      const r1 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2], r2 = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
+      const wb = det > 0 ? (d22 * r1 - d12 * r2) / det : 1 / 3, wc = det > 0 ? (d11 * r2 - d12 * r1) / det : 1 / 3;
+      const w = [1 - wb - wc, wb, wc];
+      const c = 3 * t + i;
+      if (normals) {
+        const n = [0, 0, 0];
+        for (let k = 0; k < 3; k++) for (let j = 0; j < 3; j++) n[j] += w[k] * input.normals[9 * s + 3 * k + j];
+        const len = Math.hypot(...n) || 1;
+        for (let j = 0; j < 3; j++) normals[3 * c + j] = n[j] / len;
+      }
+      if (uvs) {
+        for (let j = 0; j < 2; j++) uvs[2 * c + j] = w.reduce((sum, wk, k) => sum + wk * input.uvs[6 * s + 2 * k + j], 0);
+      }
+    }
+  }
+  return { normals, uvs };
 }
 
 function clearResult() {
@@ -471,6 +520,7 @@ function showResult(result, elapsedMs) {
     // The core refined the mesh (very coarse input): show its mesh, which the labels refer to.
     mesh = { positions: Float32Array.from(result.mesh.positions.flat ? result.mesh.positions.flat() : result.mesh.positions),
       triangles: Uint32Array.from(result.mesh.triangles.flat ? result.mesh.triangles.flat() : result.mesh.triangles) };
+    Object.assign(mesh, refinedAttributes(state.input && state.input.mesh, mesh, result.mesh.inputTriangle));
     showMesh(mesh);
     highlightDefects(mesh, state.info);
   }

@@ -112,7 +112,8 @@ class ToricutViewer extends HTMLElement {
     const read = await tc.read(input.coreBytes, input.coreName);
     if (stale()) return;
     if (!read.ok) { this.viewer.clearMesh(); this.fail(read.code, `${name}: ${read.message}`); return; }
-    this.viewer.setMesh({ positions: Float32Array.from(read.positions), triangles: Uint32Array.from(read.triangles) });
+    this.viewer.setMesh({ positions: Float32Array.from(read.positions), triangles: Uint32Array.from(read.triangles),
+      normals: read.normals || null, uvs: read.uvs || null });
     this.say(`Cutting ${name} into tori…`);
     const result = await tc.decompose(input.coreBytes, input.coreName, options);
     if (stale()) return;

@@ -192,9 +192,21 @@ export interface GeneratedMesh {
   triangles: Int32Array;
 }
 
-/** The mesh as the core reads and welds it: `labels` of a decomposition index its triangles. */
+/**
+ * The mesh as the core reads and welds it: `labels` of a decomposition index its triangles.
+ * `normals` and `uvs` are the file's own, per triangle corner in the order of `triangles`
+ * (corner i of triangle t at 3t + i), present only when the file gives one for every corner:
+ * OBJ `vn` / `vt` (through `f v/vt/vn`), PLY `nx ny nz` and `u v` (`s t`, `texture_u texture_v`),
+ * glTF NORMAL / TEXCOORD_0 (normals by each node's normal matrix), STL facet normals (none when
+ * a facet's is 0 0 0); OFF none. UVs have v up, as in OBJ (glTF's v is returned as 1 − v).
+ * The welded topology (`positions`, `triangles`) is the same with or without them.
+ */
 export interface ReadMesh extends GeneratedMesh {
   format: InputInfo['format'];
+  /** 9 per triangle (x, y, z per corner), as in the file (glTF's renormalised). */
+  normals?: Float32Array;
+  /** 6 per triangle (u, v per corner). */
+  uvs?: Float32Array;
 }
 
 export type GeneratorKind = 'torus' | 'plate' | 'grid' | 'chain' | 'trefoil' | 'rings' | 'dumbbell';

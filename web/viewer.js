@@ -199,11 +199,13 @@ export function createViewer(container) {
     state.vertexNormals = null;
   }
 
-  // A part's triangles (ids into the displayed mesh) as unindexed geometry with creased normals.
+  // A part's triangles (ids into the displayed mesh) as unindexed geometry with the
+  // corner normals (the file's, or creased ones) and the file's UVs when it has them.
   function makePartMesh(tris, colour) {
     const mesh = state.mesh;
     const pos = new Float32Array(9 * tris.length);
     const nor = new Float32Array(9 * tris.length);
+    const uv = mesh.uvs ? new Float32Array(6 * tris.length) : null;
     for (let k = 0; k < tris.length; k++) {
       const t = tris[k];
       for (let i = 0; i < 3; i++) {
@@ -213,10 +215,13 @@ export function createViewer(container) {
         pos[9 * k + 3 * i + 2] = mesh.positions[3 * v + 2];
       }
       nor.set(state.cornerNormals.subarray(9 * t, 9 * t + 9), 9 * k);
+      if (uv) uv.set(mesh.uvs.subarray(6 * t, 6 * t + 6), 6 * k);
     }
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(pos, 3));
     geometry.setAttribute('normal', new THREE.BufferAttribute(nor, 3));
+    if (uv) geometry.setAttribute('uv', new THREE.BufferAttribute(uv, 2));
+    geometry.userData.normalsFromFile = state.normalsFromFile;
     geometry.computeBoundingSphere();
     const material = new THREE.MeshStandardMaterial({
       color: colour, roughness: 0.62, metalness: 0, side: THREE.DoubleSide,
@@ -232,14 +237,23 @@ export function createViewer(container) {
     return object;
   }
 
-  /** Shows a plain mesh ({positions: Float32Array, triangles: Uint32Array}), replacing everything. */
+  /**
+   * Shows a plain mesh ({positions: Float32Array, triangles: Uint32Array, normals?, uvs?}),
+   * replacing everything. normals (9 per triangle) and uvs (6 per triangle), per triangle
+   * corner as the core's `read` returns them, are the file's own: the view shades with
+   * those normals (creased ones are computed when there are none) and keeps the UVs.
+   */
   function setMesh(mesh) {
     clear();
-    state.mesh = mesh;
+    const nt = mesh.triangles.length / 3;
+    const normals = mesh.normals && mesh.normals.length === 9 * nt ? Float32Array.from(mesh.normals) : null;
+    const uvs = mesh.uvs && mesh.uvs.length === 6 * nt ? Float32Array.from(mesh.uvs) : null;
+    state.mesh = { ...mesh, normals, uvs };
     state.labels = null;
     state.hovered = null;
     state.selected = null;
-    state.cornerNormals = creasedCornerNormals(mesh.positions, mesh.triangles);
+    state.normalsFromFile = !!normals;
+    state.cornerNormals = normals || creasedCornerNormals(mesh.positions, mesh.triangles);
     const sphere = new THREE.Sphere();
     sphere.setFromPoints(boundingPoints(mesh.positions));
     state.radius = sphere.radius || 1;

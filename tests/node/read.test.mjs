@@ -61,3 +61,61 @@ test('ReadReportsBadInputAsAValue', async () => {
   assert.ok(bad.message.length > 10, bad.message);
   assert.equal(core.read(enc(obj), 'square.obj', '{"alpha":1}').code, 'invalid_argument', 'only weldTolerance');
 });
+
+// The file's own normals and UVs (core/io/read.h MeshAttributes): per triangle corner,
+// in the order of `triangles`, as Float32Arrays; absent when the file has none.
+const seamObj = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n' +
+  'vt 0 0\nvt 0.5 0\nvt 0 0.5\nvt 0.75 0.25\nvt 1 1\nvt 0.25 0.75\nvn 0 0 1\nvn 0 0.6 0.8\n' +
+  'f 1/1/1 2/2/1 3/3/2\nf 4/4/2 5/5/2 6/6/1\n';
+
+test('ReadReturnsTheObjFilesNormalsAndUvsPerTriangleCorner', () => {
+  const r = core.read(enc(seamObj), 'seam.obj', '{}');
+  assert.equal(r.ok, true, r.message);
+  assert.equal(r.positions.length / 3, 4, 'the seam copies are welded');
+  assert.ok(r.normals instanceof Float32Array && r.uvs instanceof Float32Array);
+  assert.equal(r.normals.length, 3 * r.triangles.length);
+  assert.equal(r.uvs.length, 2 * r.triangles.length);
+  assert.deepEqual(Array.from(r.uvs), [0, 0, 0.5, 0, 0, 0.5, 0.75, 0.25, 1, 1, 0.25, 0.75]);
+  assert.deepEqual(Array.from(r.normals, (x) => Math.round(x * 100) / 100),
+    [0, 0, 1, 0, 0, 1, 0, 0.6, 0.8, 0, 0.6, 0.8, 0, 0.6, 0.8, 0, 0, 1]);
+});
+
+test('ReadAttributesLeaveTheWeldedMeshTheSameAsWithoutThem', () => {
+  const withAttributes = core.read(enc(seamObj), 'seam.obj', '{}');
+  const plain = core.read(enc(seamObj.replace(/^v[tn] .*\n/gm, '').replace(/\/\d+\/\d+/g, '')), 'seam.obj', '{}');
+  assert.equal(plain.ok, true, plain.message);
+  assert.equal(plain.normals, undefined);
+  assert.equal(plain.uvs, undefined);
+  assert.deepEqual(Array.from(withAttributes.positions), Array.from(plain.positions));
+  assert.deepEqual(Array.from(withAttributes.triangles), Array.from(plain.triangles));
+  const info = JSON.parse(core.info(enc(seamObj), 'seam.obj', '{}'));
+  assert.equal(info.faces, withAttributes.triangles.length / 3);
+});
+
+test('ReadReturnsPlyVertexAttributesAndStlFacetNormalsAndNothingForOff', () => {
+  const ply = 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n' +
+    'property float nx\nproperty float ny\nproperty float nz\nproperty float s\nproperty float t\n' +
+    'element face 1\nproperty list uchar int vertex_indices\nend_header\n' +
+    '0 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n3 0 1 2\n';
+  const p = core.read(enc(ply), 't.ply', '{}');
+  assert.equal(p.ok, true, p.message);
+  assert.deepEqual(Array.from(p.normals), [0, 0, 1, 0, 0, 1, 0, 0, 1]);
+  assert.deepEqual(Array.from(p.uvs), [0, 0, 1, 0, 0, 1]);
+  const stl = 'solid s\nfacet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid s\n';
+  const s = core.read(enc(stl), 't.stl', '{}');
+  assert.equal(s.ok, true, s.message);
+  assert.deepEqual(Array.from(s.normals), [0, 0, -1, 0, 0, -1, 0, 0, -1]);
+  assert.equal(s.uvs, undefined);
+  const o = core.read(enc('OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n'), 't.off', '{}');
+  assert.equal(o.ok, true, o.message);
+  assert.equal(o.normals, undefined);
+  assert.equal(o.uvs, undefined);
+});
+
+test('ReadThroughTheApiTransfersTheAttributes', async () => {
+  const tc = await createToricut();
+  const r = await tc.read(enc(seamObj), 'seam.obj');
+  assert.equal(r.ok, true, r.message);
+  assert.ok(r.normals instanceof Float32Array && r.normals.length === 18);
+  assert.ok(r.uvs instanceof Float32Array && r.uvs.length === 12);
+});
