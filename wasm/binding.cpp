@@ -19,6 +19,8 @@
 //                                   absent when the file does not give one for every corner. Sources:
 //                                   OBJ vn / vt (f v/vt/vn), PLY nx ny nz and u v (s t, texture_u
 //                                   texture_v), glTF NORMAL / TEXCOORD_0, STL facet normals; OFF none.
+//                                   options {"diagnose": true} add `info`: the JSON string info()
+//                                   returns for the same bytes, from this one reading of the file.
 //   version() -> string
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
@@ -161,9 +163,15 @@ val read(const val& bytes, const std::string& fileName, const std::string& optio
     if (json.is_discarded() || !json.is_object()) {
       return errorObject(toricut::Code::InvalidArgument, "read: optionsJson must be a JSON object");
     }
+    bool diagnose = false;
     for (const auto& [name, value] : json.items()) {
+      if (name == "diagnose" && value.is_boolean()) {
+        diagnose = value.get<bool>();
+        continue;
+      }
       if (name != "weldTolerance" || !value.is_number() || !(value.get<double>() >= 0)) {
-        return errorObject(toricut::Code::InvalidArgument, "read: the only option is \"weldTolerance\", a number >= 0");
+        return errorObject(toricut::Code::InvalidArgument,
+                           "read: the options are \"weldTolerance\", a number >= 0, and \"diagnose\", a boolean");
       }
       options.weldTolerance = value.get<double>();
     }
@@ -174,6 +182,7 @@ val read(const val& bytes, const std::string& fileName, const std::string& optio
     if (!status.ok()) return errorObject(status.code, status.message);
     val result = meshObject(mesh);
     result.set("format", info.format);
+    if (diagnose) result.set("info", toricut::infoJsonOfMesh(mesh, info));
     if (!attributes.normals.empty()) {
       result.set("normals", val(emscripten::typed_memory_view(attributes.normals.size(), attributes.normals.data()))
                                 .call<val>("slice"));

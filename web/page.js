@@ -211,20 +211,19 @@ async function loadBytes(bytes, name, { autoRun = true } = {}) {
   }
   if (job !== state.job) return;
   setProgress('Diagnosing…', 0.05);
-  const info = await track(state.tc.info(input.coreBytes, input.coreName, currentOptions()));
+  // One reading of the file by the core gives both the diagnosis and the view's mesh (its triangles
+  // are the ones the labels number).
+  const read = await track(state.tc.read(input.coreBytes, input.coreName, { ...currentOptions(), diagnose: true }));
   if (job !== state.job) return;
+  const info = read.ok ? read.info : read;
   performance.mark('toricut:info');
-  // The view shows the core's own reading of the file: its triangles are the ones the labels number.
-  const read = info.ok ? await track(state.tc.read(input.coreBytes, input.coreName, currentOptions())) : info;
-  if (job !== state.job) return;
   performance.mark('toricut:display-mesh');
   setBusy(false);
   state.input = input;
   state.info = info;
-  if (!read.ok) {
-    showFailure(read);
+  if (!read.ok || !info || !info.ok) {
+    showFailure(read.ok && info ? info : read);
     clearView(`${name} could not be opened: nothing to show.`);
-    if (info.ok) renderDiagnosis(info, input);
     return;
   }
   // The file's own normals and UVs (per triangle corner) when it has them: the view shades with

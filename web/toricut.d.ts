@@ -207,6 +207,8 @@ export interface ReadMesh extends GeneratedMesh {
   normals?: Float32Array;
   /** 6 per triangle (u, v per corner). */
   uvs?: Float32Array;
+  /** With `diagnose: true`: what info() returns for the same bytes, from this one reading of the file. */
+  info?: InfoReport | Failure;
 }
 
 export type GeneratorKind = 'torus' | 'plate' | 'grid' | 'chain' | 'trefoil' | 'rings' | 'dumbbell';
@@ -226,8 +228,12 @@ export interface Toricut {
     Promise<DecomposeResult | VerifyFailure | Failure>;
   /** A procedural mesh; params by name (holes, rows, cols, k, resolution, noise, ...). */
   generate(kind: GeneratorKind | string, params?: Record<string, number>): Promise<GeneratedMesh | Failure>;
-  /** The core's reading of a file (welded, triangles in the order `labels` refer to). Only `weldTolerance` applies. */
-  read(bytes: Bytes, fileName: string, options?: Pick<ToricutOptions, 'weldTolerance'>): Promise<ReadMesh | Failure>;
+  /**
+   * The core's reading of a file (welded, triangles in the order `labels` refer to). Of the options only
+   * `weldTolerance` applies; `diagnose: true` adds `info` (the diagnosis), so the file is read once for both.
+   */
+  read(bytes: Bytes, fileName: string, options?: Pick<ToricutOptions, 'weldTolerance'> & { diagnose?: boolean }):
+    Promise<ReadMesh | Failure>;
   /** The core's version string. */
   version(): Promise<string | Failure>;
   /** Browser: ends the running call (it resolves {ok:false, code:'cancelled'}) and starts a fresh worker. Node: no-op. */

@@ -57,6 +57,20 @@ function infoOptionsJson(options) {
   return JSON.stringify({ weldTolerance: o.weldTolerance !== undefined ? o.weldTolerance : defaultOptions.weldTolerance });
 }
 
+// read: the reading options, and `diagnose` (the core then adds `info`, the diagnosis of the same reading).
+function readOptionsJson(options) {
+  const o = options || {};
+  const json = JSON.parse(infoOptionsJson(o));
+  if (o.diagnose) json.diagnose = true;
+  return JSON.stringify(json);
+}
+
+// The core gives `info` as its JSON text: parsed like info()'s reply.
+function withParsedInfo(value) {
+  if (value && typeof value.info === 'string') value.info = parseReply(value.info);
+  return value;
+}
+
 // ---------------------------------------------------------------- Node: in-process core
 async function createInProcess({ wasmUrl } = {}) {
   const fs = await import('node:fs/promises');
@@ -85,7 +99,8 @@ async function createInProcess({ wasmUrl } = {}) {
       guarded(async (c) => parseReply(c.decompose(toBytes(bytes), String(name || ''), optionsJson(options),
         (stage, fraction) => { if (onProgress) onProgress(stage, fraction); }))),
     generate: (kind, params) => guarded(async (c) => parseReply(c.generate(String(kind), JSON.stringify(params || {})))),
-    read: (bytes, name, options) => guarded(async (c) => c.read(toBytes(bytes), String(name || ''), infoOptionsJson(options))),
+    read: (bytes, name, options) =>
+      guarded(async (c) => withParsedInfo(c.read(toBytes(bytes), String(name || ''), readOptionsJson(options)))),
     version: () => guarded(async (c) => c.version()),
     cancel() { /* calls run synchronously in Node: nothing is ever pending */ },
     dispose() { core = null; },
@@ -170,7 +185,8 @@ function createWithWorker({ workerUrl, wasmUrl } = {}) {
     },
     read(bytes, name, options) {
       const b = copy(bytes);
-      return call('read', { bytes: b, name: String(name || ''), options: infoOptionsJson(options) }, [b.buffer]);
+      return call('read', { bytes: b, name: String(name || ''), options: readOptionsJson(options) }, [b.buffer])
+        .then(withParsedInfo);
     },
     version() {
       return call('version', {}, []);

@@ -10,6 +10,9 @@
 
 namespace toricut {
 
+struct Mesh;
+struct ReadInfo;
+
 // Progress: stage name ("read", "prepare", "curvature", "cycles", "classify",
 // "seeds", "geodesics", "cuts", "verify") and a fraction in [0,1] of the
 // whole job's components.
@@ -21,6 +24,10 @@ std::string infoJson(const uint8_t* data, size_t size, const std::string& fileNa
 // The same document for a file on disk, read with readMeshFile (glTF side-car
 // files allowed): what `toricut info --json` prints.
 std::string infoJsonFromFile(const std::string& path, const std::string& optionsJson);
+// The same document for a mesh readMesh has already read (`info` its report), so a
+// caller that needs both the mesh and the diagnosis reads the file once (the WASM
+// binding's read with "diagnose").
+std::string infoJsonOfMesh(const Mesh& welded, const ReadInfo& info);
 
 // Decomposition result (README "decompose JSON schema"). options:
 // {"alpha":1,"beta":0.5,"disjoint":false,"weldTolerance":0}.

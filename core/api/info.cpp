@@ -62,6 +62,16 @@ std::string infoJson(const uint8_t* data, size_t size, const std::string& fileNa
   });
 }
 
+std::string infoJsonOfMesh(const Mesh& welded, const ReadInfo& info) {
+  try {
+    const Report report = diagnose(welded, info);
+    if (report.reasonCode == Code::OutOfMemory) return infoError(Code::OutOfMemory, report.reason);
+    return reportToJson(report, info);
+  } catch (const std::bad_alloc&) {
+    return infoError(Code::OutOfMemory, "out of memory while diagnosing the mesh");
+  }
+}
+
 std::string infoJsonFromFile(const std::string& path, const std::string& optionsJson) {
   ReadOptions options;
   options.allowExternalFiles = true;

@@ -119,3 +119,23 @@ test('ReadThroughTheApiTransfersTheAttributes', async () => {
   assert.ok(r.normals instanceof Float32Array && r.normals.length === 18);
   assert.ok(r.uvs instanceof Float32Array && r.uvs.length === 12);
 });
+
+test('ReadWithDiagnoseGivesTheSameInfoAsInfoFromOneReading', async () => {
+  const tc = await createToricut();
+  const mesh = await tc.generate('chain', { k: 2 });
+  const lines = ['OFF', `${mesh.positions.length / 3} ${mesh.triangles.length / 3} 0`];
+  for (let i = 0; i < mesh.positions.length; i += 3) lines.push(`${mesh.positions[i]} ${mesh.positions[i + 1]} ${mesh.positions[i + 2]}`);
+  for (let i = 0; i < mesh.triangles.length; i += 3) lines.push(`3 ${mesh.triangles[i]} ${mesh.triangles[i + 1]} ${mesh.triangles[i + 2]}`);
+  for (const [name, bytes] of [['chain.off', enc(lines.join('\n'))], ['seam.obj', enc(seamObj)]]) {
+    const both = await tc.read(bytes, name, { diagnose: true });
+    assert.equal(both.ok, true, both.message);
+    assert.deepEqual(both.info, await tc.info(bytes, name), name);
+    const plain = await tc.read(bytes, name);
+    assert.equal(plain.info, undefined, 'no info unless asked');
+    assert.deepEqual(Array.from(both.triangles), Array.from(plain.triangles));
+  }
+  const raw = core.read(enc(obj), 'square.obj', '{"diagnose":true}');
+  assert.equal(typeof raw.info, 'string', 'the binding gives the JSON text');
+  assert.equal(JSON.parse(raw.info).faces, 3);
+  assert.equal(core.read(enc(obj), 'square.obj', '{"diagnose":1}').code, 'invalid_argument', 'diagnose is a boolean');
+});
