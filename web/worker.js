@@ -94,18 +94,27 @@ async function handle(msg) {
   }
 }
 
-// The browser compiles WebAssembly quickly first and optimises a function once it
-// has run a while, so the first real mesh would run the slow code (docs/benchmark.md
-// "Page overhead"). A small double torus read, diagnosed and decomposed right after
-// loading runs the hot paths once, while the user is still choosing a file.
+// The browser compiles WebAssembly quickly first (baseline code) and optimises a
+// function only once it has run a while; a long call keeps running the baseline
+// code it started in. So the first real mesh ran the slow code in every stage the
+// page waits for (reading, diagnosis, the result's JSON) and the first file's page
+// overhead was ~150 ms more than a later file's (docs/benchmark.md "Page overhead").
+// Right after loading, the worker therefore reads + diagnoses and decomposes a
+// genus-3 chain of 10.8k triangles (not the benchmark's mesh: another genus and
+// size), enough work for the hot functions to be optimised, while the user is still
+// choosing a file; the page says it is ready after that (about a second on a busy
+// 2-core machine). A smaller warm-up (a 1.2k-triangle double torus, as before)
+// left most of the gap.
+const warmUpShape = { kind: 'chain', params: { k: 3, resolution: 60 } };
+
 function warmUp(core) {
-  const mesh = core.generate('chain', JSON.stringify({ k: 2, resolution: 24 }));
+  const mesh = core.generate(warmUpShape.kind, JSON.stringify(warmUpShape.params));
   if (!mesh || !mesh.ok) return;
   const lines = [`OFF\n${mesh.positions.length / 3} ${mesh.triangles.length / 3} 0`];
   for (let i = 0; i < mesh.positions.length; i += 3) lines.push(`${mesh.positions[i]} ${mesh.positions[i + 1]} ${mesh.positions[i + 2]}`);
   for (let i = 0; i < mesh.triangles.length; i += 3) lines.push(`3 ${mesh.triangles[i]} ${mesh.triangles[i + 1]} ${mesh.triangles[i + 2]}`);
   const bytes = new TextEncoder().encode(lines.join('\n'));
-  core.info(bytes, 'warm-up.off', '{}');
+  core.read(bytes, 'warm-up.off', '{"diagnose":true}');
   core.decompose(bytes, 'warm-up.off', '{}', () => {});
 }
 
