@@ -6,7 +6,10 @@
 //
 //   info(bytes, fileName, optionsJson) -> JSON string        (toricut::infoJson)
 //   decompose(bytes, fileName, optionsJson, onProgress) -> JSON string
-//                                                             (toricut::decomposeJson)
+//                                                             (toricut::decomposeJson; when the bytes,
+//                                                             name and weld tolerance are those of the
+//                                                             last successful read(), its mesh is used
+//                                                             instead of reading them again)
 //   generate(kind, paramsJson) -> {ok, positions: Float64Array, triangles: Int32Array}
 //                                 | {ok:false, code, message}
 //   read(bytes, fileName, optionsJson) -> {ok, format, positions: Float64Array, triangles: Int32Array,
@@ -91,6 +94,21 @@ std::string info(const val& bytes, const std::string& fileName, const std::strin
   }
 }
 
+// The last successful read(): decompose() of the same bytes (the page's next call)
+// uses its mesh instead of reading the file again (core/api ReadCache).
+struct LastRead {
+  std::vector<uint8_t> bytes;
+  std::string fileName;
+  double weldTolerance = 0;
+  toricut::Mesh mesh;
+  toricut::ReadInfo info;
+  bool valid = false;
+};
+LastRead& lastRead() {
+  static LastRead last;
+  return last;
+}
+
 std::string decompose(const val& bytes, const std::string& fileName, const std::string& optionsJson,
                       const val& onProgress) {
   try {
@@ -102,7 +120,11 @@ std::string decompose(const val& bytes, const std::string& fileName, const std::
     if (onProgress.typeOf().as<std::string>() == "function") {
       progress = [&onProgress](const std::string& stage, double fraction) { onProgress(stage, fraction); };
     }
-    return toricut::decomposeJson(data.data(), data.size(), fileName, optionsJson, progress);
+    const LastRead& last = lastRead();
+    toricut::ReadCache cache;
+    if (last.valid) cache = {&last.bytes, &last.fileName, last.weldTolerance, &last.mesh, &last.info};
+    return toricut::decomposeJson(data.data(), data.size(), fileName, optionsJson, progress, false,
+                                  last.valid ? &cache : nullptr);
   } catch (const std::bad_alloc&) {
     return errorJson(toricut::Code::OutOfMemory, "decompose: out of memory");
   } catch (const std::exception& e) {
@@ -175,11 +197,19 @@ val read(const val& bytes, const std::string& fileName, const std::string& optio
       }
       options.weldTolerance = value.get<double>();
     }
+    LastRead& last = lastRead();
+    last = LastRead{};  // frees the previous file's copy before reading the next one
     toricut::Mesh mesh;
     toricut::ReadInfo info;
     toricut::MeshAttributes attributes;
     toricut::Status status = toricut::readMesh(data.data(), data.size(), fileName, options, mesh, info, &attributes);
     if (!status.ok()) return errorObject(status.code, status.message);
+    last.bytes = std::move(data);
+    last.fileName = fileName;
+    last.weldTolerance = options.weldTolerance;
+    last.mesh = mesh;
+    last.info = info;
+    last.valid = true;
     val result = meshObject(mesh);
     result.set("format", info.format);
     if (diagnose) result.set("info", toricut::infoJsonOfMesh(mesh, info));

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace toricut {
 
@@ -29,10 +30,23 @@ std::string infoJsonFromFile(const std::string& path, const std::string& options
 // binding's read with "diagnose").
 std::string infoJsonOfMesh(const Mesh& welded, const ReadInfo& info);
 
+// A reading of a file kept for a later call on the same file (the WASM binding
+// keeps the page's last `read`): `bytes`, `fileName` and `weldTolerance` say what
+// was read, `mesh` and `info` are readMesh's result. Owned by the caller.
+struct ReadCache {
+  const std::vector<uint8_t>* bytes = nullptr;
+  const std::string* fileName = nullptr;
+  double weldTolerance = 0;
+  const Mesh* mesh = nullptr;
+  const ReadInfo* info = nullptr;
+};
+
 // Decomposition result (README "decompose JSON schema"). options:
-// {"alpha":1,"beta":0.5,"disjoint":false,"weldTolerance":0}.
+// {"alpha":1,"beta":0.5,"disjoint":false,"weldTolerance":0}. With `cache`, when
+// it holds exactly these bytes, file name and weld tolerance, its mesh is used
+// instead of reading the bytes again (the same result: readMesh is deterministic).
 std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,
                           const std::string& optionsJson, const ProgressFn& progress = {},
-                          bool allowExternalFiles = false);
+                          bool allowExternalFiles = false, const ReadCache* cache = nullptr);
 
 }  // namespace toricut

@@ -159,7 +159,8 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
 }
 
 std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,
-                          const std::string& optionsJson, const ProgressFn& progress, bool allowExternalFiles) {
+                          const std::string& optionsJson, const ProgressFn& progress, bool allowExternalFiles,
+                          const ReadCache* cache) {
   try {
     DecomposeRequest request;
     Status st = parseDecomposeOptions(optionsJson, request);
@@ -170,8 +171,17 @@ std::string decomposeJson(const uint8_t* data, size_t size, const std::string& f
     ro.allowExternalFiles = allowExternalFiles;
     Mesh mesh;
     ReadInfo info;
-    st = readMesh(data, size, fileName, ro, mesh, info);
-    if (!st.ok()) return errorJson(st);
+    const bool cached = cache && cache->bytes && cache->fileName && cache->mesh && cache->info &&
+                        cache->bytes->size() == size && *cache->fileName == fileName &&
+                        cache->weldTolerance == ro.weldTolerance && !allowExternalFiles &&
+                        (size == 0 || std::equal(data, data + size, cache->bytes->begin()));
+    if (cached) {
+      mesh = *cache->mesh;
+      info = *cache->info;
+    } else {
+      st = readMesh(data, size, fileName, ro, mesh, info);
+      if (!st.ok()) return errorJson(st);
+    }
     if (progress) progress("read", 1);
     // The decision `info` gives (topology/prepare.h), before any work.
     PreparedMesh prepared;

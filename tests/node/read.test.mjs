@@ -139,3 +139,23 @@ test('ReadWithDiagnoseGivesTheSameInfoAsInfoFromOneReading', async () => {
   assert.equal(JSON.parse(raw.info).faces, 3);
   assert.equal(core.read(enc(obj), 'square.obj', '{"diagnose":1}').code, 'invalid_argument', 'diagnose is a boolean');
 });
+
+test('DecomposeAfterReadOfTheSameBytesGivesTheSameResultAsWithoutTheRead', async () => {
+  const mesh = JSON.parse(JSON.stringify({ ...core.generate('plate', '{"holes":3}') }, (k, v) => (ArrayBuffer.isView(v) ? Array.from(v) : v)));
+  const lines = ['OFF', `${mesh.positions.length / 3} ${mesh.triangles.length / 3} 0`];
+  for (let i = 0; i < mesh.positions.length; i += 3) lines.push(`${mesh.positions[i]} ${mesh.positions[i + 1]} ${mesh.positions[i + 2]}`);
+  for (let i = 0; i < mesh.triangles.length; i += 3) lines.push(`3 ${mesh.triangles[i]} ${mesh.triangles[i + 1]} ${mesh.triangles[i + 2]}`);
+  const bytes = enc(lines.join('\n'));
+  const strip = (text) => { const r = JSON.parse(text); delete r.timings; return r; };
+  core.read(enc(obj), 'square.obj', '{}'); // another file read last: decompose reads these bytes itself
+  const fresh = strip(core.decompose(bytes, 'plate.off', '{}', () => {}));
+  assert.equal(fresh.ok, true, fresh.message);
+  assert.equal(core.read(bytes, 'plate.off', '{}').ok, true);
+  assert.deepEqual(strip(core.decompose(bytes, 'plate.off', '{}', () => {})), fresh, 'the kept reading gives the same result');
+  const renamed = strip(core.decompose(bytes, 'plate2.off', '{}', () => {}));
+  assert.deepEqual(renamed.labels, fresh.labels);
+  const changed = bytes.slice();
+  changed[changed.length - 2] = changed[changed.length - 2] === 0x31 ? 0x32 : 0x31; // another last index: another file
+  const other = JSON.parse(core.decompose(changed, 'plate.off', '{}', () => {}));
+  assert.notDeepEqual(other, { ...fresh, timings: other.timings }, 'different bytes are read again');
+});
