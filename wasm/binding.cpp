@@ -6,12 +6,24 @@
 //
 //   info(bytes, fileName, optionsJson) -> JSON string        (toricut::infoJson)
 //   decompose(bytes, fileName, optionsJson, onProgress) -> JSON string
-//                                                             (toricut::decomposeJson)
+//                                                             (toricut::decomposeJson; when the bytes,
+//                                                             name and weld tolerance are those of the
+//                                                             last successful read(), its mesh is used
+//                                                             instead of reading them again)
 //   generate(kind, paramsJson) -> {ok, positions: Float64Array, triangles: Int32Array}
 //                                 | {ok:false, code, message}
-//   read(bytes, fileName, optionsJson) -> {ok, format, positions: Float64Array, triangles: Int32Array}
+//   read(bytes, fileName, optionsJson) -> {ok, format, positions: Float64Array, triangles: Int32Array,
+//                                          normals?: Float32Array, uvs?: Float32Array}
 //                                 | {ok:false, code, message}   (toricut::readMesh: the welded mesh
-//                                   whose triangles decompose's labels refer to; options {"weldTolerance"})
+//                                   whose triangles decompose's labels refer to; options {"weldTolerance"}).
+//                                   normals / uvs: the file's own (core/io/read.h MeshAttributes), per
+//                                   triangle corner in the order of `triangles` (corner i of triangle t
+//                                   at 3t+i: normals 9 floats per triangle, uvs 6, v up as in OBJ);
+//                                   absent when the file does not give one for every corner. Sources:
+//                                   OBJ vn / vt (f v/vt/vn), PLY nx ny nz and u v (s t, texture_u
+//                                   texture_v), glTF NORMAL / TEXCOORD_0, STL facet normals; OFF none.
+//                                   options {"diagnose": true} add `info`: the JSON string info()
+//                                   returns for the same bytes, from this one reading of the file.
 //   version() -> string
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
@@ -82,6 +94,21 @@ std::string info(const val& bytes, const std::string& fileName, const std::strin
   }
 }
 
+// The last successful read(): decompose() of the same bytes (the page's next call)
+// uses its mesh instead of reading the file again (core/api ReadCache).
+struct LastRead {
+  std::vector<uint8_t> bytes;
+  std::string fileName;
+  double weldTolerance = 0;
+  toricut::Mesh mesh;
+  toricut::ReadInfo info;
+  bool valid = false;
+};
+LastRead& lastRead() {
+  static LastRead last;
+  return last;
+}
+
 std::string decompose(const val& bytes, const std::string& fileName, const std::string& optionsJson,
                       const val& onProgress) {
   try {
@@ -93,7 +120,11 @@ std::string decompose(const val& bytes, const std::string& fileName, const std::
     if (onProgress.typeOf().as<std::string>() == "function") {
       progress = [&onProgress](const std::string& stage, double fraction) { onProgress(stage, fraction); };
     }
-    return toricut::decomposeJson(data.data(), data.size(), fileName, optionsJson, progress);
+    const LastRead& last = lastRead();
+    toricut::ReadCache cache;
+    if (last.valid) cache = {&last.bytes, &last.fileName, last.weldTolerance, &last.mesh, &last.info};
+    return toricut::decomposeJson(data.data(), data.size(), fileName, optionsJson, progress, false,
+                                  last.valid ? &cache : nullptr);
   } catch (const std::bad_alloc&) {
     return errorJson(toricut::Code::OutOfMemory, "decompose: out of memory");
   } catch (const std::exception& e) {
@@ -154,18 +185,41 @@ val read(const val& bytes, const std::string& fileName, const std::string& optio
     if (json.is_discarded() || !json.is_object()) {
       return errorObject(toricut::Code::InvalidArgument, "read: optionsJson must be a JSON object");
     }
+    bool diagnose = false;
     for (const auto& [name, value] : json.items()) {
+      if (name == "diagnose" && value.is_boolean()) {
+        diagnose = value.get<bool>();
+        continue;
+      }
       if (name != "weldTolerance" || !value.is_number() || !(value.get<double>() >= 0)) {
-        return errorObject(toricut::Code::InvalidArgument, "read: the only option is \"weldTolerance\", a number >= 0");
+        return errorObject(toricut::Code::InvalidArgument,
+                           "read: the options are \"weldTolerance\", a number >= 0, and \"diagnose\", a boolean");
       }
       options.weldTolerance = value.get<double>();
     }
+    LastRead& last = lastRead();
+    last = LastRead{};  // frees the previous file's copy before reading the next one
     toricut::Mesh mesh;
     toricut::ReadInfo info;
-    toricut::Status status = toricut::readMesh(data.data(), data.size(), fileName, options, mesh, info);
+    toricut::MeshAttributes attributes;
+    toricut::Status status = toricut::readMesh(data.data(), data.size(), fileName, options, mesh, info, &attributes);
     if (!status.ok()) return errorObject(status.code, status.message);
+    last.bytes = std::move(data);
+    last.fileName = fileName;
+    last.weldTolerance = options.weldTolerance;
+    last.mesh = mesh;
+    last.info = info;
+    last.valid = true;
     val result = meshObject(mesh);
     result.set("format", info.format);
+    if (diagnose) result.set("info", toricut::infoJsonOfMesh(mesh, info));
+    if (!attributes.normals.empty()) {
+      result.set("normals", val(emscripten::typed_memory_view(attributes.normals.size(), attributes.normals.data()))
+                                .call<val>("slice"));
+    }
+    if (!attributes.uvs.empty()) {
+      result.set("uvs", val(emscripten::typed_memory_view(attributes.uvs.size(), attributes.uvs.data())).call<val>("slice"));
+    }
     return result;
   } catch (const std::bad_alloc&) {
     return errorObject(toricut::Code::OutOfMemory, "read: out of memory");
