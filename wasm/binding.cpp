@@ -9,7 +9,8 @@
 //                                                             (toricut::decomposeJson; when the bytes,
 //                                                             name and weld tolerance are those of the
 //                                                             last successful read(), its mesh is used
-//                                                             instead of reading them again)
+//                                                             instead of reading them again; that
+//                                                             reading is freed by the call either way)
 //   generate(kind, paramsJson) -> {ok, positions: Float64Array, triangles: Int32Array}
 //                                 | {ok:false, code, message}
 //   read(bytes, fileName, optionsJson) -> {ok, format, positions: Float64Array, triangles: Int32Array,
@@ -94,8 +95,9 @@ std::string info(const val& bytes, const std::string& fileName, const std::strin
   }
 }
 
-// The last successful read(): decompose() of the same bytes (the page's next call)
-// uses its mesh instead of reading the file again (core/api ReadCache).
+// The last successful read(): the next decompose() uses its mesh instead of
+// reading the file again when it is given the same bytes (the page's next call;
+// core/api ReadCache), and frees it either way.
 struct LastRead {
   std::vector<uint8_t> bytes;
   std::string fileName;
@@ -120,7 +122,10 @@ std::string decompose(const val& bytes, const std::string& fileName, const std::
     if (onProgress.typeOf().as<std::string>() == "function") {
       progress = [&onProgress](const std::string& stage, double fraction) { onProgress(stage, fraction); };
     }
-    const LastRead& last = lastRead();
+    // The last read is used once and then freed: a large file's copy and mesh
+    // do not stay in the heap while the result is made and after.
+    LastRead last = std::move(lastRead());
+    lastRead() = LastRead{};
     toricut::ReadCache cache;
     if (last.valid) cache = {&last.bytes, &last.fileName, last.weldTolerance, &last.mesh, &last.info};
     return toricut::decomposeJson(data.data(), data.size(), fileName, optionsJson, progress, false,
