@@ -133,8 +133,10 @@ export interface DecomposeComponent {
   goodCycles: number;
   terminalsFromBasis: number;
   terminalsExtracted: number;
-  /** How the seeds (one per part) were made: round a terminal tunnel, or round a shortest loop. */
-  seedSource: { terminals: number; loops: number };
+  /** How the seeds (one per part) were made: round a terminal tunnel, or round a shortest loop
+   * (docs/algorithm.md §6.1–6.2); afterRipUp: of them, seeds squeezed between seeds, placed after
+   * those were taken out and placed again. */
+  seedSource: { terminals: number; loops: number; afterRipUp: number };
   /** Min-cuts between the seeds. */
   maxFlows: number;
   repaired?: Record<string, number>;

@@ -100,7 +100,8 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
                      {"firstLabel", c.firstLabel}, {"pureTunnels", c.pureTunnels}, {"pureHandles", c.pureHandles},
                      {"neither", c.neither}, {"iterations", c.iterations}, {"goodCycles", c.goodCycles},
                      {"terminalsFromBasis", c.terminalsFromBasis}, {"terminalsExtracted", c.terminalsExtracted},
-                     {"seedSource", {{"terminals", c.seedsFromTerminals}, {"loops", c.seedsFromLoops}}},
+                     {"seedSource",
+                      {{"terminals", c.seedsFromTerminals}, {"loops", c.seedsFromLoops}, {"afterRipUp", c.seedsAfterRipUp}}},
                      {"maxFlows", c.maxFlows}});
   // decompose() numbers components as prepare() does on the input (by smallest
   // input triangle; refinement keeps that order), so entry i is component i.

@@ -226,6 +226,7 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   Status st = placeSeeds(si, seeds);
   dc.seedsFromTerminals = seeds.fromTerminals();
   dc.seedsFromLoops = seeds.count() - seeds.fromTerminals();
+  dc.seedsAfterRipUp = seeds.rippedUp;
   r.timings.cycles += msSince(t0);
   if (options.trace)
     r.trace.push_back(name + "seeds: " + std::to_string(seeds.count()) + " of " + std::to_string(dc.genus) + " (" +

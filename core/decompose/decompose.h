@@ -48,6 +48,7 @@ struct DecomposedComponent {
   int32_t terminalsFromBasis = 0, terminalsExtracted = 0;
   int32_t seedsFromTerminals = 0;  // seeds built round a terminal tunnel (core/seeds/seeds.h)
   int32_t seedsFromLoops = 0;      // seeds built round a shortest non-trivial loop, where no terminal fitted
+  int32_t seedsAfterRipUp = 0;     // of all seeds: squeezed ones placed after the seeds they touched were taken out
   int32_t maxFlows = 0;            // min-cuts between seeds (core/partition/partition.h)
 };
 

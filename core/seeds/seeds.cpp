@@ -299,10 +299,11 @@ std::vector<int32_t> SeedBuilder::seedsTouching(const std::vector<int32_t>& seed
 
 // Rip-up and re-place (as in VLSI routing): a clean seed that costs the rest
 // more than one handle is squeezed between the seeds it touches. They are
-// taken out, the seed is built again round its loop and goes in (apart from
-// every seed now, it costs one handle), and the caller places the seeds taken
-// out again, after it. False, and nothing changed, when the seed touches no
-// seed, or is no longer clean, or still costs more.
+// taken out, the seed goes in (apart from every seed now, it costs one
+// handle; else it is built again round its loop, with the faces set free),
+// and the caller places the seeds taken out again, after it. No later loop
+// passes its loop's vertices (takeLoop), whose faces may now be free. False,
+// and nothing changed, when the seed touches no seed or still costs more.
 bool SeedBuilder::ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& loop) {
   const std::vector<int32_t> out = seedsTouching(squeezed);
   if (out.empty()) return false;
@@ -331,8 +332,13 @@ bool SeedBuilder::ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& lo
     block(held);
   };
   reblock(false);
+  // The seed as it was built (clean; its loop's edges inside it), else built
+  // again round its loop with the faces set free.
+  auto costsOne = [&](const std::vector<int32_t>& s) {
+    return apartFromSeeds(s) || restGenus(s) == in_.genus - kept - 1;
+  };
   std::vector<int32_t> seed;
-  if (!cleanSeedOf(loop, seed) || (!apartFromSeeds(seed) && restGenus(seed) != in_.genus - kept - 1)) {
+  if (!(cleanSeedOf(loop, seed) && costsOne(seed)) && !costsOne(seed = squeezed)) {
     owner_ = ownerBefore;
     reblock(true);
     return false;
@@ -606,9 +612,10 @@ Status SeedBuilder::run() {
   };
   std::vector<int32_t> seed;
   int32_t seedsAtSampling = -1;
-  // The most promising clean seed rejected since the last placement for
+  // The most promising clean seeds rejected since the last placement for
   // costing the rest more than one handle (fewest seeds touched, then
-  // smallest), for a rip-up when placement stalls; and the best state reached,
+  // smallest; a few, tried in turn), for a rip-up when placement stalls; and
+  // the best state reached,
   // which a failure returns (the first of the best, so rip-ups that gain
   // nothing change nothing). Rip-ups end after g of them or when four stalls
   // in a row reach no more seeds than the best.
@@ -616,7 +623,12 @@ Status SeedBuilder::run() {
     std::vector<int32_t> seed;
     Cycle loop;
     size_t touching = 0;
-  } squeezed;
+    bool operator<(const Squeezed& o) const {
+      return touching != o.touching ? touching < o.touching : seed.size() < o.seed.size();
+    }
+  };
+  constexpr size_t kSqueezedKept = 8;
+  std::vector<Squeezed> squeezed;  // sorted, best first
   struct State {
     std::vector<int32_t> owner;
     std::vector<std::vector<int32_t>> loops;
@@ -643,7 +655,7 @@ Status SeedBuilder::run() {
       ++mode;
       sample();
     }
-    if (queue.empty() && !squeezed.seed.empty() && ripUps < g && idleStalls < 4) {
+    if (queue.empty() && !squeezed.empty() && ripUps < g && idleStalls < 4) {
       if (fits()) {
         bestState = {owner_, out_.loops, out_.source, out_.rippedUp};
         idleStalls = 0;
@@ -651,8 +663,9 @@ Status SeedBuilder::run() {
         ++idleStalls;
       }
       ++ripUps;
-      const bool ripped = ripUpFor(squeezed.seed, squeezed.loop);
-      squeezed = Squeezed{};
+      bool ripped = false;
+      for (size_t i = 0; i < squeezed.size() && !ripped; ++i) ripped = ripUpFor(squeezed[i].seed, squeezed[i].loop);
+      squeezed.clear();
       if (ripped) {
         mode = 0;
         seedsAtSampling = -1;
@@ -703,14 +716,17 @@ Status SeedBuilder::run() {
       takeLoop(loop[best]);
       out_.loops.push_back(loop[best]);
       out_.source.push_back(SeedSource::Loop);
-      squeezed = Squeezed{};
+      squeezed.clear();
     } else {
       ++out_.rejected;  // the seed would pinch the rest (costing it a handle): dropped
       ++out_.tookMore;
       const size_t touching = seedsTouching(bestSeed).size();
-      if (squeezed.seed.empty() || touching < squeezed.touching ||
-          (touching == squeezed.touching && bestSeed.size() < squeezed.seed.size()))
-        squeezed = Squeezed{bestSeed, loop[best], touching};
+      Squeezed candidate{bestSeed, loop[best], touching};
+      const bool known = std::any_of(squeezed.begin(), squeezed.end(), [&](const Squeezed& q) { return q.seed == bestSeed; });
+      if (!known && (squeezed.size() < kSqueezedKept || candidate < squeezed.back())) {
+        squeezed.insert(std::upper_bound(squeezed.begin(), squeezed.end(), candidate), std::move(candidate));
+        if (squeezed.size() > kSqueezedKept) squeezed.pop_back();
+      }
     }
   }
   // Seeds given at the start: a loop of each, through a vertex inside it.

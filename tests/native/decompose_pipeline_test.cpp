@@ -54,6 +54,24 @@ TEST(DecomposePipeline, CoarseEightByEightGridIsRefinedAndGivesSixtyFourTori) {
   expectTori(makeGridPlate(8, 8, 3, 1), 64);
 }
 
+// A coarse 4 x 4 grid plate (one cell between neighbouring holes): greedy
+// placement stalls on seeds squeezed between seeds, and the rip-up places them
+// (docs/algorithm.md §6.2), so the tori are made of the input's own triangles.
+TEST(DecomposePipeline, CoarseFourByFourGridIsCutOnItsOwnTriangles) {
+  DecomposeResult r;
+  const Mesh grid = makeGridPlate(4, 4, 1, 1);
+  const Status s = decompose(grid, {}, r);
+  ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+  EXPECT_EQ(r.refinementLevels, 0);
+  ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
+  ASSERT_EQ(r.numParts, 16);
+  for (int32_t l = 0; l < 16; ++l) {
+    const PartCount c = countPart(r.mesh, r.labels, l);
+    EXPECT_EQ(c.components, 1) << "part " << l;
+    EXPECT_EQ(c.genus, 1) << "part " << l;
+  }
+}
+
 // A field of 70 holes close together, coarse (3 cells per unit, one wall layer):
 // the seeds collide, the mesh is refined where they do, and every part is a torus.
 TEST(DecomposePipeline, AFieldOfSeventyHolesCloseTogetherGivesSeventyTori) {

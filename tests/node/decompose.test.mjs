@@ -185,10 +185,10 @@ test('TraceIsGivenOnRequestAlsoWithAFailure', async (t) => {
   assert.ok(traced.trace.some((l) => /seeds: 2 of 2/.test(l)), traced.trace.join('\n'));
   assert.deepEqual(withoutTimings({ ...traced, trace: undefined, options: undefined }),
     withoutTimings({ ...plain, trace: undefined, options: undefined }), 'tracing changes nothing else');
-  // A coarse 4 x 4 grid plate with no refinement allowed: the seeds do not fit.
-  const grid = generated('trace-grid.off', ['grid', '--rows', '4', '--cols', '4', '--s', '1'])();
+  // A coarse 6 x 6 grid plate with no refinement allowed: the seeds do not fit.
+  const grid = generated('trace-grid.off', ['grid', '--rows', '6', '--cols', '6', '--s', '1'])();
   const failed = JSON.parse(core.decompose(new Uint8Array(readFileSync(grid)), grid, '{"trace":true,"maxRefinements":0}', null));
   assert.equal(failed.ok, false);
   assert.equal(failed.code, 'split_failed');
-  assert.ok(failed.trace.some((l) => /seeds: \d+ of 16/.test(l)), failed.trace.join('\n'));
+  assert.ok(failed.trace.some((l) => /seeds: \d+ of 36/.test(l)), failed.trace.join('\n'));
 });
