@@ -12,6 +12,7 @@
 #include "decompose/decompose.h"
 #include "decompose/loop_distance.h"
 #include "generate/generate.h"
+#include "mesh/halfedges.h"
 #include "verify/border_measures.h"
 
 using namespace toricut;
@@ -139,3 +140,53 @@ INSTANTIATE_TEST_SUITE_P(
 // balance 0.897, interior part areas 16.3 and 18.7 (+14 %) at alpha = 4.
 // Run with --gtest_also_run_disabled_tests.
 INSTANTIATE_TEST_SUITE_P(DISABLED_KnownShortfall, RowOfHoles, ::testing::Values(RowCase{4, 0.1}), caseName);
+
+namespace {
+
+// Length-weighted mean x of the border edges (edges between two parts).
+double borderMeanX(const DecomposeResult& r) {
+  Halfedges he;
+  if (!buildHalfedges(r.mesh, he).ok()) return NAN;
+  double sum = 0, length = 0;
+  for (size_t h = 0; h < he.twin.size(); ++h) {
+    const int32_t t = he.twin[h];
+    if (t < 0 || t < static_cast<int32_t>(h)) continue;
+    const int32_t a = r.labels[h / 3], b = r.labels[t / 3];
+    if (a < 0 || b < 0 || a == b) continue;
+    const Vec3 p = r.mesh.position(r.mesh.corner(static_cast<int32_t>(h / 3), static_cast<int>(h % 3)));
+    const Vec3 q = r.mesh.position(r.mesh.corner(static_cast<int32_t>(h / 3), static_cast<int>((h + 1) % 3)));
+    const double l = norm(q - p);
+    sum += l * 0.5 * (p[0] + q[0]);
+    length += l;
+  }
+  return length > 0 ? sum / length : NAN;
+}
+
+}  // namespace
+
+// Eq. (1)'s curvature term (paper §5.4; docs/algorithm.md §6.4): a V-groove
+// round the bar between the two holes of a plate, off the midpoint, is a
+// concave crease. Without beta the border crosses the bar midway between the
+// holes (x = 0); with a large beta it lies in the groove.
+TEST(BorderPlacement, BetaPullsTheBorderOntoAConcaveCrease) {
+  Mesh m = makeHolePlate(2, 12, 4);
+  const double groove = 0.3, width = 0.12, depth = 0.06;  // the bar between the holes is x in [-0.5, 0.5]
+  for (size_t v = 0; v < m.numVertices(); ++v) {
+    const double t = 1 - std::abs(m.positions[3 * v] - groove) / width;
+    if (t <= 0) continue;
+    m.positions[3 * v + 1] *= 1 - depth * t;  // the cross-section shrinks towards the groove's bottom
+    m.positions[3 * v + 2] *= 1 - depth * t;
+  }
+  DecomposeOptions flat, creased;
+  flat.beta = 0;
+  creased.beta = 8;
+  DecomposeResult a, b;
+  ASSERT_TRUE(decompose(m, flat, a).ok());
+  ASSERT_TRUE(decompose(m, creased, b).ok());
+  ASSERT_TRUE(a.certificate.ok && b.certificate.ok);
+  ASSERT_EQ(a.numParts, 2);
+  ASSERT_EQ(b.numParts, 2);
+  const double xa = borderMeanX(a), xb = borderMeanX(b);
+  EXPECT_LT(std::abs(xa), 0.1) << "beta = 0: the border midway, x = " << xa;
+  EXPECT_LT(std::abs(xb - groove), 0.05) << "beta = 8: the border in the groove, x = " << xb;
+}
