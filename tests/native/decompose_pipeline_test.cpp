@@ -17,8 +17,8 @@ using toricut::testing::PartCount;
 
 namespace {
 
-void expectTori(const Mesh& input, int genus, const DecomposeOptions& options = {}) {
-  DecomposeResult r;
+// Decomposes `input` into `r` and checks every part from its own faces.
+void expectTori(const Mesh& input, int genus, DecomposeResult& r, const DecomposeOptions& options = {}) {
   const Status s = decompose(input, options, r);
   ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
   EXPECT_TRUE(r.certificate.ok);
@@ -31,6 +31,11 @@ void expectTori(const Mesh& input, int genus, const DecomposeOptions& options = 
     EXPECT_EQ(c.genus, 1) << "part " << l;
   }
   for (int32_t l : r.labels) EXPECT_TRUE(l >= 0 && l < genus);
+}
+
+void expectTori(const Mesh& input, int genus, const DecomposeOptions& options = {}) {
+  DecomposeResult r;
+  expectTori(input, genus, r, options);
 }
 
 }  // namespace
@@ -59,17 +64,8 @@ TEST(DecomposePipeline, CoarseEightByEightGridIsRefinedAndGivesSixtyFourTori) {
 // (docs/algorithm.md §6.2), so the tori are made of the input's own triangles.
 TEST(DecomposePipeline, CoarseFourByFourGridIsCutOnItsOwnTriangles) {
   DecomposeResult r;
-  const Mesh grid = makeGridPlate(4, 4, 1, 1);
-  const Status s = decompose(grid, {}, r);
-  ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+  expectTori(makeGridPlate(4, 4, 1, 1), 16, r);
   EXPECT_EQ(r.refinementLevels, 0);
-  ASSERT_TRUE(r.certificate.ok) << (r.certificate.failures.empty() ? "" : r.certificate.failures[0]);
-  ASSERT_EQ(r.numParts, 16);
-  for (int32_t l = 0; l < 16; ++l) {
-    const PartCount c = countPart(r.mesh, r.labels, l);
-    EXPECT_EQ(c.components, 1) << "part " << l;
-    EXPECT_EQ(c.genus, 1) << "part " << l;
-  }
 }
 
 // A field of 70 holes close together, coarse (3 cells per unit, one wall layer):
@@ -77,17 +73,10 @@ TEST(DecomposePipeline, CoarseFourByFourGridIsCutOnItsOwnTriangles) {
 TEST(DecomposePipeline, AFieldOfSeventyHolesCloseTogetherGivesSeventyTori) {
   DecomposeResult r;
   const Mesh field = makeGridPlate(7, 10, 3, 1);
-  const Status s = decompose(field, {}, r);
-  ASSERT_TRUE(s.ok()) << codeName(s.code) << ": " << s.message;
+  expectTori(field, 70, r);
   EXPECT_GT(r.refinementLevels, 0);
   ASSERT_EQ(r.inputTriangle.size(), r.mesh.numTriangles());
   for (int32_t t : r.inputTriangle) ASSERT_TRUE(t >= 0 && t < static_cast<int32_t>(field.numTriangles()));
-  ASSERT_EQ(r.numParts, 70);
-  for (int32_t l = 0; l < 70; ++l) {
-    const PartCount c = countPart(r.mesh, r.labels, l);
-    EXPECT_EQ(c.components, 1) << "part " << l;
-    EXPECT_EQ(c.genus, 1) << "part " << l;
-  }
 }
 
 // A crack on a hole's rim (as in CAD exports): the faces at one vertex of the

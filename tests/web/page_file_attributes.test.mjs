@@ -7,6 +7,7 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { createToricut } from '../../web/toricut.js';
 import { openPage, pickFile, waitIdle } from './support/harness.mjs';
+import { unzip } from './support/zip.mjs';
 
 let session;
 let tc;
@@ -51,25 +52,6 @@ before(async () => {
   await waitIdle(session.page);
 });
 after(async () => { if (session) await session.close(); });
-
-/** Entries of a zip (stored): [{name, bytes}], from the central directory. */
-function unzip(buf) {
-  let end = buf.length - 22;
-  while (end >= 0 && buf.readUInt32LE(end) !== 0x06054b50) end--;
-  assert.ok(end >= 0, 'end of central directory');
-  const count = buf.readUInt16LE(end + 10);
-  let at = buf.readUInt32LE(end + 16);
-  const out = [];
-  for (let i = 0; i < count; i++) {
-    const size = buf.readUInt32LE(at + 20), nameLength = buf.readUInt16LE(at + 28);
-    const extra = buf.readUInt16LE(at + 30), comment = buf.readUInt16LE(at + 32), local = buf.readUInt32LE(at + 42);
-    const name = buf.subarray(at + 46, at + 46 + nameLength).toString('utf8');
-    const start = local + 30 + buf.readUInt16LE(local + 26) + buf.readUInt16LE(local + 28);
-    out.push({ name, bytes: buf.subarray(start, start + size) });
-    at += 46 + nameLength + extra + comment;
-  }
-  return out;
-}
 
 async function download(selector) {
   const [file] = await Promise.all([session.page.waitForEvent('download'), session.page.click(selector)]);
