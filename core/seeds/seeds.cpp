@@ -7,12 +7,14 @@
 #include <memory>
 #include <new>
 #include <queue>
+#include <unordered_map>
 #include <utility>
 
 #include "cut/dual_dijkstra.h"
 #include "topology/face_topology.h"
 #include "cycles/fundamental_cycles.h"
 #include "cycles/shortest_loop.h"
+#include "seeds/rest_genus.h"
 
 namespace toricut {
 
@@ -20,6 +22,14 @@ namespace {
 
 // Cost factor of a strip face that shares a vertex with another seed.
 constexpr double kOnSeed = 1000.0;
+
+struct LoopHash {
+  size_t operator()(const std::vector<int32_t>& loop) const {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the vertex ids
+    for (int32_t v : loop) h = (h ^ static_cast<uint32_t>(v)) * 1099511628211ull;
+    return static_cast<size_t>(h);
+  }
+};
 
 class SeedBuilder {
  public:
@@ -44,7 +54,8 @@ class SeedBuilder {
   bool cleanSeedOf(const Cycle& a, std::vector<int32_t>& seed) { return buildSeed(a, seed) && cleanSeed(seed); }
   bool cleanSeed(const std::vector<int32_t>& seed);
   void closeGaps(std::vector<int32_t>& seed);
-  int32_t restGenus(const std::vector<int32_t>& seed);
+  int32_t restGenus();
+  bool restGenusAfterIs(const std::vector<int32_t>& seed, int32_t target);
   void place(int32_t k, const std::vector<int32_t>& seed);
   void takeLoop(const Cycle& loop);
   void block(const std::vector<int32_t>& seed);
@@ -82,6 +93,13 @@ class SeedBuilder {
   DualDijkstra dijkstra_;
   FaceTopologyContext topoCtx_;
   std::unique_ptr<FaceSetAnalyzer> analyzer_;
+  RestGenusScratch restScratch_;
+  int32_t restGenus_ = -1;  // the rest's genus, -1 until counted since the rest last changed
+  uint64_t restVersion_ = 0;
+  void restChanged() {
+    restGenus_ = -1;
+    ++restVersion_;
+  }
 
   std::vector<int32_t> owner_;   // per face: seed index, -1 in the rest
   std::vector<uint8_t> forbidden_;  // per vertex: a cone's apex, or a copy of an input vertex on a loop (no loop passes it)
@@ -232,23 +250,29 @@ bool SeedBuilder::cleanSeed(const std::vector<int32_t>& seed) {
   return isEmbeddedOneHoledTorus(*analyzer_, mesh_, seed, inSet_);
 }
 
-// Genus of the rest's real faces once `seed` is taken too (summed over its
-// components): the partition runs on the real faces (docs/algorithm.md §6.0).
-int32_t SeedBuilder::restGenus(const std::vector<int32_t>& seed) {
-  for (int32_t f : seed) inSet_[f] = 1;
+// Genus of the rest's real faces (summed over its components): the partition
+// runs on the real faces (docs/algorithm.md §6.0). Counted over the whole rest
+// once per change of it; a candidate seed's effect is counted near the seed.
+int32_t SeedBuilder::restGenus() {
+  if (restGenus_ >= 0) return restGenus_;
   std::vector<int32_t> rest;
   for (int32_t f = 0; f < numFaces_; ++f)
-    if (owner_[f] < 0 && !inSet_[f] && !isVirtual(f)) rest.push_back(f);
-  const FaceSetComponents comps =
-      analyzer_->analyze(rest, [&](int32_t f) { return owner_[f] < 0 && !inSet_[f] && !isVirtual(f); });
-  for (int32_t f : seed) inSet_[f] = 0;
-  int32_t genus = 0;
-  for (const PartTopology& p : comps.components) genus += p.genus();
-  return genus;
+    if (owner_[f] < 0 && !isVirtual(f)) rest.push_back(f);
+  const FaceSetComponents comps = analyzer_->analyze(rest, [&](int32_t f) { return owner_[f] < 0 && !isVirtual(f); });
+  restGenus_ = 0;
+  for (const PartTopology& p : comps.components) restGenus_ += p.genus();
+  return restGenus_;
+}
+
+// Whether the rest has genus `target` once the (clean) seed is taken too.
+bool SeedBuilder::restGenusAfterIs(const std::vector<int32_t>& seed, int32_t target) {
+  const RestFaces rest{&mesh_, &he_, &owner_, in_.realFaces, restVersion_};
+  return toricut::restGenusAfterIs(rest, seed, restGenus(), target, restScratch_);
 }
 
 void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
   for (int32_t f : seed) owner_[f] = k;
+  restChanged();
   block(seed);
 }
 
@@ -315,6 +339,7 @@ bool SeedBuilder::ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& lo
     if (index[k] == 0) index[k] = kept++;
   for (int32_t f = 0; f < numFaces_; ++f)
     if (owner_[f] >= 0) owner_[f] = index[owner_[f]];
+  restChanged();
   // Every vertex flag again, from the seeds' faces and the loops kept.
   auto reblock = [&](bool all) {
     forbidden_ = baseForbidden_;
@@ -335,11 +360,12 @@ bool SeedBuilder::ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& lo
   // The seed as it was built (clean; its loop's edges inside it), else built
   // again round its loop with the faces set free.
   auto costsOne = [&](const std::vector<int32_t>& s) {
-    return apartFromSeeds(s) || restGenus(s) == in_.genus - kept - 1;
+    return apartFromSeeds(s) || restGenusAfterIs(s, in_.genus - kept - 1);
   };
   std::vector<int32_t> seed;
   if (!(cleanSeedOf(loop, seed) && costsOne(seed)) && !costsOne(seed = squeezed)) {
     owner_ = ownerBefore;
+    restChanged();
     reblock(true);
     return false;
   }
@@ -390,7 +416,7 @@ void SeedBuilder::placeTerminalSeeds() {
     if (!usable[k]) continue;
     current_ = k;
     if (cleanSeedOf(in_.terminals[k], seed) &&
-        (apartFromSeeds(seed) || restGenus(seed) == g - out_.count() - 1)) {
+        (apartFromSeeds(seed) || restGenusAfterIs(seed, g - out_.count() - 1))) {
       place(out_.count(), seed);
       takeLoop(in_.terminals[k]);
       out_.loops.push_back(in_.terminals[k]);
@@ -551,18 +577,32 @@ Status SeedBuilder::run() {
   // placed then (-1: none). Seeds only take faces and block vertices, so the
   // band, its gaps and the strip's price stay as they were, and the strip
   // stays a shortest one, while no vertex of the built seed is blocked since:
-  // the seed is then reused, not built again.
+  // the seed is then reused, not built again. Clean seeds are also kept by
+  // their loop (from its least vertex on) across samplings, where most loops
+  // are found again, until a rip-up frees faces.
   std::vector<std::vector<int32_t>> built;
   std::vector<int32_t> builtAt;
-  auto seedOf = [&](int32_t s, std::vector<int32_t>& seed) {
-    const bool fresh = builtAt[s] >= 0 && std::all_of(built[s].begin(), built[s].end(), [&](int32_t f) {
+  std::unordered_map<std::vector<int32_t>, std::pair<int32_t, std::vector<int32_t>>, LoopHash> builtByLoop;
+  auto unchangedSince = [&](const std::vector<int32_t>& seed, int32_t at) {
+    return std::all_of(seed.begin(), seed.end(), [&](int32_t f) {
       for (int c = 0; c < 3; ++c)
-        if (blockedAt_[mesh_.corner(f, c)] > builtAt[s]) return false;
+        if (blockedAt_[mesh_.corner(f, c)] > at) return false;
       return true;
     });
-    if (!fresh) {
-      if (!cleanSeedOf(loop[s], built[s])) built[s].clear();
-      builtAt[s] = placed_;
+  };
+  auto seedOf = [&](int32_t s, std::vector<int32_t>& seed) {
+    if (builtAt[s] < 0 || !unchangedSince(built[s], builtAt[s])) {
+      std::vector<int32_t> key = loop[s];
+      std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+      auto it = builtByLoop.find(key);
+      if (it != builtByLoop.end() && unchangedSince(it->second.second, it->second.first)) {
+        builtAt[s] = it->second.first;
+        built[s] = it->second.second;
+      } else {
+        builtAt[s] = placed_;
+        if (!cleanSeedOf(loop[s], built[s])) built[s].clear();
+        if (!built[s].empty()) builtByLoop[std::move(key)] = {placed_, built[s]};
+      }
     }
     seed = built[s];
     return !seed.empty();
@@ -666,6 +706,7 @@ Status SeedBuilder::run() {
       bool ripped = false;
       for (size_t i = 0; i < squeezed.size() && !ripped; ++i) ripped = ripUpFor(squeezed[i].seed, squeezed[i].loop);
       squeezed.clear();
+      builtByLoop.clear();
       if (ripped) {
         mode = 0;
         seedsAtSampling = -1;
@@ -675,6 +716,7 @@ Status SeedBuilder::run() {
     if (queue.empty()) {
       if (!bestState.owner.empty() && static_cast<int32_t>(bestState.loops.size()) >= out_.count()) {
         owner_ = std::move(bestState.owner);
+        restChanged();
         out_.loops = std::move(bestState.loops);
         out_.source = std::move(bestState.source);
         out_.rippedUp = bestState.rippedUp;
@@ -711,7 +753,7 @@ Status SeedBuilder::run() {
       }
     }
     if (best < 0) continue;
-    if (apartFromSeeds(bestSeed) || restGenus(bestSeed) == g - out_.count() - 1) {
+    if (apartFromSeeds(bestSeed) || restGenusAfterIs(bestSeed, g - out_.count() - 1)) {
       place(out_.count(), bestSeed);
       takeLoop(loop[best]);
       out_.loops.push_back(loop[best]);
