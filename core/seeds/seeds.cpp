@@ -67,7 +67,7 @@ class SeedBuilder {
   // boundary loop, and the rest loses exactly one handle (docs/algorithm.md §6.3).
   bool apartFromSeeds(const std::vector<int32_t>& seed) const {
     for (int32_t f : seed)
-      if (touches(blocked_, f) || touches(onBoundary_, f)) return false;
+      if (crowded_[f]) return false;
     return true;
   }
   // A face a strip of terminal current_ may not enter: another terminal's band.
@@ -82,7 +82,6 @@ class SeedBuilder {
     }
     return false;
   }
-  double crossing(int32_t h) const { return norm(centroid_[faceOf(he_.twin[h])] - centroid_[faceOf(h)]); }
 
   const SeedInput& in_;
   const Mesh& mesh_;
@@ -109,12 +108,13 @@ class SeedBuilder {
   std::vector<int32_t> blockedAt_;  // per vertex: the number of seeds placed when it was blocked (0: free)
   int32_t placed_ = 0;              // seeds placed so far
   std::vector<uint8_t> onBoundary_;  // per vertex: on an input boundary (a vertex of a cone)
+  std::vector<uint8_t> crowded_, baseCrowded_;  // per face: at a vertex on a seed or on an input boundary; the latter only
+  std::vector<double> crossing_;  // per halfedge: distance between the centroids of its two faces
   std::vector<uint8_t> allowed_;  // per vertex: not forbidden, and no face of its star is in a seed
   std::vector<uint8_t> apart_;    // per vertex: it and its ring unblocked (its star keeps off every seed)
   std::vector<uint8_t> forbiddenNear_;  // per vertex: forbidden or next to a forbidden vertex
   std::vector<uint8_t> side_;     // per face, scratch: 1 left of the loop, 2 right, 3 both
   std::vector<uint8_t> inSet_;    // per face, scratch
-  std::vector<Vec3> centroid_;
   // While the terminal seeds are placed: per face / vertex, the terminal whose
   // band holds it (-1 none, -2 several vertices' owners), and the terminal routed now.
   std::vector<int32_t> reservedBy_, reservedV_;
@@ -179,7 +179,7 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
         },
         [&](int32_t h) {
           const int32_t f = faceOf(he_.twin[h]);
-          return crossing(h) * (touches(blocked_, f) || touches(onBoundary_, f) || nearReservedElsewhere(f) ? kOnSeed : 1.0);
+          return crossing_[h] * (crowded_[f] || nearReservedElsewhere(f) ? kOnSeed : 1.0);
         },
         nextToRight);
     for (int32_t f = end; f >= 0 && side_[f] == 0; f = dijkstra_.pred(f)) strip.push_back(f);
@@ -298,7 +298,10 @@ void SeedBuilder::block(const std::vector<int32_t>& seed) {
   for (int32_t f : seed)
     for (int c = 0; c < 3; ++c) {
       const int32_t v = mesh_.corner(f, c);
-      if (!blocked_[v]) blockedAt_[v] = placed_;
+      if (!blocked_[v]) {
+        blockedAt_[v] = placed_;
+        forEachOutgoing(he_, v, [&](int32_t h) { crowded_[faceOf(h)] = 1; });
+      }
       blocked_[v] = 1;
       allowed_[v] = apart_[v] = 0;
       forEachOutgoing(he_, v, [&](int32_t h) { apart_[headVertex(mesh_, h)] = 0; });
@@ -351,6 +354,7 @@ bool SeedBuilder::ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& lo
       blocked_[v] = 0;
       allowed_[v] = apart_[v] = !forbidden_[v] && he_.vertexHalfedge[v] >= 0;
     }
+    crowded_ = baseCrowded_;
     std::vector<int32_t> held;
     for (int32_t f = 0; f < numFaces_; ++f)
       if (owner_[f] >= 0) held.push_back(f);
@@ -439,10 +443,13 @@ Status SeedBuilder::run() {
   owner_.assign(numFaces_, -1);
   side_.assign(numFaces_, 0);
   inSet_.assign(numFaces_, 0);
-  centroid_.resize(numFaces_);
+  std::vector<Vec3> centroid(numFaces_);
   for (int32_t f = 0; f < numFaces_; ++f)
-    centroid_[f] = (1.0 / 3) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
-                                mesh_.position(mesh_.corner(f, 2)));
+    centroid[f] = (1.0 / 3) * (mesh_.position(mesh_.corner(f, 0)) + mesh_.position(mesh_.corner(f, 1)) +
+                               mesh_.position(mesh_.corner(f, 2)));
+  crossing_.assign(3 * static_cast<size_t>(numFaces_), 0.0);
+  for (int32_t h = 0; h < 3 * numFaces_; ++h)
+    if (he_.twin[h] >= 0) crossing_[h] = norm(centroid[faceOf(he_.twin[h])] - centroid[faceOf(h)]);
   blocked_.assign(nv, 0);
   blockedAt_.assign(nv, 0);
   forbidden_.assign(nv, 0);
@@ -457,6 +464,9 @@ Status SeedBuilder::run() {
   onBoundary_.assign(nv, 0);
   for (int32_t f = std::max<int32_t>(0, in_.realFaces); in_.realFaces >= 0 && f < numFaces_; ++f)
     for (int c = 0; c < 3; ++c) onBoundary_[mesh_.corner(f, c)] = !forbidden_[mesh_.corner(f, c)];
+  baseCrowded_.assign(numFaces_, 0);
+  for (int32_t f = 0; f < numFaces_; ++f) baseCrowded_[f] = touches(onBoundary_, f);
+  crowded_ = baseCrowded_;
   if ((!in_.copyOf.empty() && static_cast<int32_t>(in_.copyOf.size()) != nv) ||
       (!in_.copyTaken.empty() && static_cast<int32_t>(in_.copyTaken.size()) != nv))
     return fail(Code::InvalidArgument, "placeSeeds: copyOf or copyTaken has the wrong size");
