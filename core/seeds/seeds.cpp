@@ -45,6 +45,10 @@ class SeedBuilder {
   Status run();
 
  private:
+  Status setUp();
+  Status placeGivenSeeds();
+  Status placeLoopSeeds();
+  Status findGivenSeedLoops();
   bool isVirtual(int32_t f) const { return in_.realFaces >= 0 && f >= in_.realFaces; }
   bool touches(const std::vector<uint8_t>& flag, int32_t f) const {
     return flag[mesh_.corner(f, 0)] || flag[mesh_.corner(f, 1)] || flag[mesh_.corner(f, 2)];
@@ -92,6 +96,8 @@ class SeedBuilder {
   DualDijkstra dijkstra_;
   FaceTopologyContext topoCtx_;
   std::unique_ptr<FaceSetAnalyzer> analyzer_;
+  Gf2Span everything_;  // every class counts: any non-trivial loop is a candidate
+  Bits zero_;
   RestGenusScratch restScratch_;
   int32_t restGenus_ = -1;  // the rest's genus, -1 until counted since the rest last changed
   uint64_t restVersion_ = 0;
@@ -434,7 +440,23 @@ void SeedBuilder::placeTerminalSeeds() {
   reservedV_.clear();
 }
 
+// The seeds in the order of docs/algorithm.md §6.1-6.2: given ones (carried
+// across a refinement) or the terminals', then shortest loops.
 Status SeedBuilder::run() {
+  Status st = setUp();
+  if (st.ok() && in_.initialOwner.empty())
+    placeTerminalSeeds();
+  else if (st.ok())
+    st = placeGivenSeeds();
+  if (st.ok()) st = placeLoopSeeds();
+  if (st.ok()) st = findGivenSeedLoops();
+  out_.owner = owner_;
+  return st;
+}
+
+// Scratch and per-vertex flags: cone apexes and other copies of taken input
+// vertices forbidden, boundary vertices marked.
+Status SeedBuilder::setUp() {
   const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
   const int32_t g = in_.genus;
   if (g < 1) return fail(Code::InvalidArgument, "placeSeeds: genus missing");
@@ -478,7 +500,6 @@ Status SeedBuilder::run() {
   allowed_.assign(nv, 0);
   apart_.assign(nv, 0);
   forbiddenNear_.assign(nv, 0);
-  std::vector<int32_t> free;
   for (int32_t v = 0; v < nv; ++v) {
     const bool ok = !forbidden_[v] && he_.vertexHalfedge[v] >= 0;
     allowed_[v] = apart_[v] = ok;
@@ -488,62 +509,71 @@ Status SeedBuilder::run() {
   }
   baseForbidden_ = forbidden_;
   baseForbiddenNear_ = forbiddenNear_;
-  Gf2Span everything;  // every class counts: any non-trivial loop is a candidate
   for (int32_t b = 0; b < in_.coords->rank(); ++b) {
     Bits unit(in_.coords->words(), 0);
     unit[b / 64] |= uint64_t{1} << (b % 64);
-    everything.add(unit);
+    everything_.add(unit);
   }
-  const Bits zero(in_.coords->words(), 0);
-  if (!in_.initialOwner.empty()) {
-    if (static_cast<int32_t>(in_.initialOwner.size()) != numFaces_)
-      return fail(Code::InvalidArgument, "placeSeeds: initialOwner has the wrong size");
-    std::vector<std::vector<int32_t>> given;
-    for (int32_t f = 0; f < numFaces_; ++f) {
-      const int32_t k = in_.initialOwner[f];
-      if (k < 0) continue;
-      if (k >= g) return fail(Code::InvalidArgument, "placeSeeds: initialOwner names seed " + std::to_string(k));
-      if (static_cast<int32_t>(given.size()) <= k) given.resize(k + 1);
-      given[k].push_back(f);
+  zero_.assign(in_.coords->words(), 0);
+  return Status::success();
+}
+
+// Seeds given at the start (per face: initialOwner): each built again inside
+// itself, from its shortest loop; on a refined seed it is then about half as
+// wide, and the rest gains the room.
+Status SeedBuilder::placeGivenSeeds() {
+  const int32_t g = in_.genus;
+  if (static_cast<int32_t>(in_.initialOwner.size()) != numFaces_)
+    return fail(Code::InvalidArgument, "placeSeeds: initialOwner has the wrong size");
+  std::vector<std::vector<int32_t>> given;
+  for (int32_t f = 0; f < numFaces_; ++f) {
+    const int32_t k = in_.initialOwner[f];
+    if (k < 0) continue;
+    if (k >= g) return fail(Code::InvalidArgument, "placeSeeds: initialOwner names seed " + std::to_string(k));
+    if (static_cast<int32_t>(given.size()) <= k) given.resize(k + 1);
+    given[k].push_back(f);
+  }
+  std::vector<uint8_t> within(numFaces_, 0);
+  std::vector<int32_t> shrunk;
+  for (size_t k = 0; k < given.size(); ++k) {
+    if (given[k].empty() || !cleanSeed(given[k]))
+      return fail(Code::InvalidArgument, "placeSeeds: given seed " + std::to_string(k) + " is not a one-holed torus");
+    for (int32_t f : given[k]) within[f] = 1;
+    const std::function<bool(int32_t)> inside = [&](int32_t v) {
+      bool ok = he_.vertexHalfedge[v] >= 0 && !blocked_[v] && !forbidden_[v];
+      forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && within[faceOf(h)]; });
+      return ok;
+    };
+    std::vector<Cycle> tried;
+    for (size_t i = 0; i < given[k].size() && tried.size() < 24; i += 1 + given[k].size() / 24) {
+      Cycle c = loops_.through(mesh_.corner(given[k][i], 0), inside, everything_, zero_,
+                               std::numeric_limits<double>::infinity());
+      if (!c.empty()) tried.push_back(std::move(c));
     }
-    // Each given seed is built again inside itself, from its shortest loop: on a
-    // refined seed it is then about half as wide, and the rest gains the room.
-    std::vector<uint8_t> within(numFaces_, 0);
-    std::vector<int32_t> shrunk;
-    for (size_t k = 0; k < given.size(); ++k) {
-      if (given[k].empty() || !cleanSeed(given[k]))
-        return fail(Code::InvalidArgument, "placeSeeds: given seed " + std::to_string(k) + " is not a one-holed torus");
-      for (int32_t f : given[k]) within[f] = 1;
-      const std::function<bool(int32_t)> inside = [&](int32_t v) {
-        bool ok = he_.vertexHalfedge[v] >= 0 && !blocked_[v] && !forbidden_[v];
-        forEachOutgoing(he_, v, [&](int32_t h) { ok = ok && within[faceOf(h)]; });
-        return ok;
-      };
-      std::vector<Cycle> tried;
-      for (size_t i = 0; i < given[k].size() && tried.size() < 24; i += 1 + given[k].size() / 24) {
-        Cycle c = loops_.through(mesh_.corner(given[k][i], 0), inside, everything, zero,
-                                 std::numeric_limits<double>::infinity());
-        if (!c.empty()) tried.push_back(std::move(c));
+    std::stable_sort(tried.begin(), tried.end(),
+                     [&](const Cycle& x, const Cycle& y) { return cycleLength(mesh_, x) < cycleLength(mesh_, y); });
+    Cycle used;
+    for (const Cycle& c : tried)
+      if (buildSeed(c, shrunk, &within) && shrunk.size() < given[k].size() &&
+          std::all_of(shrunk.begin(), shrunk.end(), [&](int32_t f) { return within[f] != 0; }) &&
+          cleanSeed(shrunk)) {
+        used = c;
+        break;
       }
-      std::stable_sort(tried.begin(), tried.end(),
-                       [&](const Cycle& x, const Cycle& y) { return cycleLength(mesh_, x) < cycleLength(mesh_, y); });
-      Cycle used;
-      for (const Cycle& c : tried)
-        if (buildSeed(c, shrunk, &within) && shrunk.size() < given[k].size() &&
-            std::all_of(shrunk.begin(), shrunk.end(), [&](int32_t f) { return within[f] != 0; }) &&
-            cleanSeed(shrunk)) {
-          used = c;
-          break;
-        }
-      for (int32_t f : given[k]) within[f] = 0;
-      if (used.empty()) shrunk = given[k];
-      place(static_cast<int32_t>(k), shrunk);
-      takeLoop(used);
-      out_.loops.push_back(used);  // empty: found inside the seed at the end
-      out_.source.push_back(k < in_.initialSource.size() ? in_.initialSource[k] : SeedSource::Loop);
-    }
+    for (int32_t f : given[k]) within[f] = 0;
+    if (used.empty()) shrunk = given[k];
+    place(static_cast<int32_t>(k), shrunk);
+    takeLoop(used);
+    out_.loops.push_back(used);  // empty: found inside the seed at the end
+    out_.source.push_back(k < in_.initialSource.size() ? in_.initialSource[k] : SeedSource::Loop);
   }
-  if (in_.initialOwner.empty()) placeTerminalSeeds();
+  return Status::success();
+}
+
+// Seeds round shortest loops, greedily, with rip-ups (docs/algorithm.md §6.2).
+Status SeedBuilder::placeLoopSeeds() {
+  const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
+  const int32_t g = in_.genus;
   // Sample roots, spread evenly over the vertex order; each keeps its shortest
   // non-trivial loop. Loops only grow as seeds are placed (the allowed region
   // shrinks), so a cached loop that is still free is still the shortest through
@@ -621,7 +651,7 @@ Status SeedBuilder::run() {
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   auto refresh = [&](int32_t s) {
     builtAt[s] = -1;
-    loop[s] = loops_.through(roots[s], allowed, everything, zero, std::numeric_limits<double>::infinity(),
+    loop[s] = loops_.through(roots[s], allowed, everything_, zero_, std::numeric_limits<double>::infinity(),
                              mode == 2 ? &restEdge : nullptr);
     if (!loop[s].empty()) queue.emplace(cycleLength(mesh_, loop[s]), s);
   };
@@ -781,8 +811,13 @@ Status SeedBuilder::run() {
       }
     }
   }
-  // Seeds given at the start: a loop of each, through a vertex inside it.
-  for (int32_t k = 0; k < g; ++k) {
+  return Status::success();
+}
+
+// Seeds given at the start whose rebuilding found no loop: a loop of each,
+// through a vertex inside it.
+Status SeedBuilder::findGivenSeedLoops() {
+  for (int32_t k = 0; k < out_.count(); ++k) {
     if (!out_.loops[k].empty()) continue;
     const std::function<bool(int32_t)> inside = [&](int32_t v) {
       bool ok = he_.vertexHalfedge[v] >= 0 && !forbidden_[v];
@@ -793,13 +828,12 @@ Status SeedBuilder::run() {
       if (owner_[f] != k || !inside(mesh_.corner(f, 0))) continue;
       ++tries;
       out_.loops[k] =
-          loops_.through(mesh_.corner(f, 0), inside, everything, zero, std::numeric_limits<double>::infinity());
+          loops_.through(mesh_.corner(f, 0), inside, everything_, zero_, std::numeric_limits<double>::infinity());
     }
     if (out_.loops[k].empty())
       return fail(Code::SplitFailed, "seeds: no loop found inside given seed " + std::to_string(k));
     takeLoop(out_.loops[k]);
   }
-  out_.owner = owner_;
   return Status::success();
 }
 
