@@ -86,7 +86,7 @@ endfunction()
 # The pipeline, in order (see README "Architecture").
 toricut_stage(mesh)
 toricut_stage(io mesh)
-# Compressed glTF in the native reader (core/io/gltf.cpp, docs/robustness.md):
+# Compressed glTF in the native reader (core/io/gltf_compression.cpp, docs/robustness.md):
 # KHR_draco_mesh_compression with Debian's libdraco-dev, EXT_meshopt_compression
 # with libmeshoptimizer-dev (0.18: not KHR_meshopt_compression). The emscripten build
 # leaves it to the page's three.js decoders and compiles without it.

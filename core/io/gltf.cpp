@@ -4,7 +4,8 @@
 // (scene 0 if none is marked), in depth-first node order, with each node's
 // world transform (matrix or T*R*S, composed down the hierarchy) applied; when
 // the caller asks, each vertex's NORMAL and TEXCOORD_0 too (Collector::addAttributes;
-// not for Draco primitives, whose attributes stay compressed).
+// not for Draco primitives, whose attributes stay compressed). Draco primitives
+// and meshopt buffer views are decoded by gltf_compression.cpp.
 // Reference: Khronos glTF 2.0 specification, §3.5 (Meshes: topology, winding
 // under a mirroring transform), §3.6 (Accessors: strides, sparse, normalized
 // integers), §4.4 (GLB container).
@@ -25,14 +26,9 @@
 #include <string>
 #include <vector>
 
+#include "io/gltf_compression.h"
 #include "io/parsers.h"
 
-#ifdef TORICUT_HAVE_DRACO
-#include <draco/compression/decode.h>
-#endif
-#ifdef TORICUT_HAVE_MESHOPT
-#include <meshoptimizer.h>
-#endif
 
 namespace toricut::io {
 namespace {
@@ -298,8 +294,10 @@ double readComponent(const uint8_t* p, int componentType, bool normalized) {
   }
 }
 
-// Byte range [begin, begin + length) of a buffer view, validated.
-Status viewRange(const tinygltf::Model& model, int viewIndex, const std::string& what, const uint8_t*& begin,
+}  // namespace
+
+// Byte range [begin, begin + length) of a buffer view, validated (gltf_compression.h).
+Status bufferViewRange(const tinygltf::Model& model, int viewIndex, const std::string& what, const uint8_t*& begin,
                  size_t& length, size_t& stride) {
   if (viewIndex < 0 || size_t(viewIndex) >= model.bufferViews.size())
     return fail(Code::BadHeader, what + " refers to bufferView " + std::to_string(viewIndex) + ", which does not exist");
@@ -316,6 +314,8 @@ Status viewRange(const tinygltf::Model& model, int viewIndex, const std::string&
   stride = view.byteStride;
   return Status::success();
 }
+
+namespace {
 
 // Reads an accessor as doubles, `components` per element, dense then sparse.
 // maxZeroFilled bounds an accessor without a bufferView, the only one whose
@@ -344,7 +344,7 @@ Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expecte
   } else {
     const uint8_t* begin;
     size_t length, stride;
-    if (Status s = viewRange(model, accessor.bufferView, name, begin, length, stride); !s.ok()) return s;
+    if (Status s = bufferViewRange(model, accessor.bufferView, name, begin, length, stride); !s.ok()) return s;
     if (stride == 0) stride = elementSize;
     if (stride < elementSize) return fail(Code::BadHeader, name + " has a byteStride smaller than its element");
     if (count > 0) {
@@ -366,8 +366,8 @@ Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expecte
     const size_t sparseCount = size_t(std::max(0, accessor.sparse.count));
     const uint8_t *indexBegin, *valueBegin;
     size_t indexLength, valueLength, unusedStride;
-    if (Status s = viewRange(model, accessor.sparse.indices.bufferView, name + " sparse indices", indexBegin, indexLength, unusedStride); !s.ok()) return s;
-    if (Status s = viewRange(model, accessor.sparse.values.bufferView, name + " sparse values", valueBegin, valueLength, unusedStride); !s.ok()) return s;
+    if (Status s = bufferViewRange(model, accessor.sparse.indices.bufferView, name + " sparse indices", indexBegin, indexLength, unusedStride); !s.ok()) return s;
+    if (Status s = bufferViewRange(model, accessor.sparse.values.bufferView, name + " sparse values", valueBegin, valueLength, unusedStride); !s.ok()) return s;
     const size_t isize = componentSize(accessor.sparse.indices.componentType);
     if (isize == 0 || accessor.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
       return fail(Code::BadHeader, name + " has sparse indices of an unsupported type");
@@ -406,149 +406,6 @@ Eigen::Matrix4d localTransform(const tinygltf::Node& node) {
   return t.matrix();
 }
 
-#ifdef TORICUT_HAVE_DRACO
-// KHR_draco_mesh_compression (Khronos extension spec): the primitive's
-// extension names a bufferView holding a Draco mesh and the Draco attribute id
-// of POSITION. Decoded with Debian's libdraco (the decoder the page's
-// draco3d is built from): positions per Draco point (dequantised), and the
-// faces in Draco's order as indices into the points -- the same vertex and
-// triangle order the page's DRACOLoader and glTF-Transform give.
-Status decodeDraco(const tinygltf::Model& model, const tinygltf::Value& ext, const std::string& what,
-                   size_t maxTriangles, std::vector<double>& xyz, size_t& numPositions,
-                   std::vector<double>& indices) {
-  const std::string name = what + " KHR_draco_mesh_compression";
-  if (!ext.IsObject() || !ext.Get("bufferView").IsInt() || !ext.Get("attributes").IsObject())
-    return fail(Code::BadHeader, name + " needs an integer \"bufferView\" and an \"attributes\" object");
-  const tinygltf::Value& position = ext.Get("attributes").Get("POSITION");
-  if (!position.IsInt() || position.Get<int>() < 0)
-    return fail(Code::BadHeader, name + " has no POSITION attribute id");
-  const uint8_t* begin;
-  size_t length, stride;
-  if (Status s = viewRange(model, ext.Get("bufferView").Get<int>(), name, begin, length, stride); !s.ok()) return s;
-  draco::DecoderBuffer buffer;
-  buffer.Init(reinterpret_cast<const char*>(begin), length);
-  draco::Decoder decoder;
-  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-  if (!decoded.ok())
-    return fail(Code::ParseError, name + ": the Draco data (bufferView " + std::to_string(ext.Get("bufferView").Get<int>()) +
-                                      ", " + std::to_string(length) + " bytes) does not decode: " +
-                                      decoded.status().error_msg_string());
-  const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
-  const draco::PointAttribute* attribute = mesh->GetAttributeByUniqueId(uint32_t(position.Get<int>()));
-  if (!attribute)
-    return fail(Code::BadHeader, name + ": the Draco mesh has no attribute with id " + std::to_string(position.Get<int>()) +
-                                     " (named as POSITION)");
-  if (attribute->num_components() != 3)
-    return fail(Code::BadHeader, name + ": the Draco POSITION attribute has " +
-                                     std::to_string(int(attribute->num_components())) + " components, not 3");
-  if (size_t(mesh->num_faces()) > maxTriangles)
-    return fail(Code::TooLarge, name + " decodes to " + std::to_string(mesh->num_faces()) + " triangles, over maxTriangles = " +
-                                    std::to_string(maxTriangles));
-  numPositions = mesh->num_points();
-  xyz.resize(3 * numPositions);
-  for (draco::PointIndex p(0); p < mesh->num_points(); ++p) {
-    float v[3];
-    if (!attribute->ConvertValue<float>(attribute->mapped_index(p), 3, v))
-      return fail(Code::ParseError, name + ": Draco point " + std::to_string(p.value()) + " has no position");
-    for (int k = 0; k < 3; ++k) xyz[3 * size_t(p.value()) + k] = v[k];
-  }
-  indices.resize(3 * size_t(mesh->num_faces()));
-  for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) indices[3 * size_t(f.value()) + k] = double(mesh->face(f)[k].value());
-  return Status::success();
-}
-#endif
-
-#ifdef TORICUT_HAVE_MESHOPT
-// EXT_meshopt_compression (Khronos extension spec, the EXT version): each
-// compressed bufferView names a source range in another buffer, a mode
-// (ATTRIBUTES, TRIANGLES, INDICES), count, byteStride and a filter (NONE,
-// OCTAHEDRAL, QUATERNION, EXPONENTIAL). Decoded with Debian's
-// libmeshoptimizer 0.18 (vertex codec version 0, index codecs 0 and 1: what
-// EXT_meshopt_compression allows; KHR_meshopt_compression's newer codecs are not
-// in 0.18) into a new buffer the view then points at.
-Status decodeMeshoptViews(tinygltf::Model& model, size_t maxBytes, int64_t& decodedViews) {
-  const size_t views = model.bufferViews.size();
-  uint64_t total = 0;
-  for (size_t i = 0; i < views; ++i) {
-    auto it = model.bufferViews[i].extensions.find("EXT_meshopt_compression");
-    if (it == model.bufferViews[i].extensions.end()) continue;
-    const tinygltf::Value& ext = it->second;
-    const std::string name = "bufferView " + std::to_string(i) + " EXT_meshopt_compression";
-    auto integer = [&](const char* key, int64_t fallback, int64_t& out) {
-      const tinygltf::Value& v = ext.Get(key);
-      if (!v.IsNumber() && !v.IsInt()) {
-        out = fallback;
-        return fallback >= 0;
-      }
-      const double d = v.GetNumberAsDouble();
-      if (!(d >= 0 && d <= 9.0e15) || d != std::floor(d)) return false;
-      out = int64_t(d);
-      return true;
-    };
-    int64_t buffer, offset, length, stride, count;
-    if (!ext.IsObject() || !integer("buffer", -1, buffer) || !integer("byteOffset", 0, offset) ||
-        !integer("byteLength", -1, length) || !integer("byteStride", -1, stride) || !integer("count", -1, count))
-      return fail(Code::BadHeader, name + " needs non-negative integers buffer, byteLength, byteStride and count");
-    const std::string mode = ext.Get("mode").IsString() ? ext.Get("mode").Get<std::string>() : "";
-    const std::string filter = ext.Get("filter").IsString() ? ext.Get("filter").Get<std::string>() : "NONE";
-    if (size_t(buffer) >= model.buffers.size())
-      return fail(Code::BadHeader, name + " refers to buffer " + std::to_string(buffer) + ", which does not exist");
-    const std::vector<unsigned char>& source = model.buffers[size_t(buffer)].data;
-    if (uint64_t(offset) > source.size() || uint64_t(length) > source.size() - uint64_t(offset))
-      return fail(Code::Truncated, name + " reads bytes " + std::to_string(offset) + ".." + std::to_string(offset + length) +
-                                       " of buffer " + std::to_string(buffer) + ", which has " +
-                                       std::to_string(source.size()) + " bytes");
-    if (mode == "ATTRIBUTES") {
-      if (stride == 0 || stride % 4 != 0 || stride > 256)
-        return fail(Code::BadHeader, name + ": ATTRIBUTES byteStride " + std::to_string(stride) + " is not a multiple of 4 in 4..256");
-    } else if (mode == "TRIANGLES" || mode == "INDICES") {
-      if (stride != 2 && stride != 4) return fail(Code::BadHeader, name + ": " + mode + " byteStride must be 2 or 4");
-      if (mode == "TRIANGLES" && count % 3 != 0) return fail(Code::BadHeader, name + ": TRIANGLES count is not a multiple of 3");
-      if (filter != "NONE") return fail(Code::BadHeader, name + ": " + mode + " data cannot have a filter");
-    } else {
-      return fail(Code::BadHeader, name + ": unknown mode '" + mode + "' (ATTRIBUTES, TRIANGLES or INDICES)");
-    }
-    const uint64_t bytes = uint64_t(stride) * uint64_t(count);
-    total += bytes;
-    if (bytes > maxBytes || total > maxBytes)
-      return fail(Code::TooLarge, name + " decodes to " + std::to_string(bytes) + " bytes, over maxBytes " + std::to_string(maxBytes));
-    std::vector<unsigned char> out(static_cast<size_t>(bytes));
-    const unsigned char* in = source.data() + offset;
-    int rc = 0;
-    if (mode == "ATTRIBUTES") rc = meshopt_decodeVertexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
-    else if (mode == "TRIANGLES") rc = meshopt_decodeIndexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
-    else rc = meshopt_decodeIndexSequence(out.data(), size_t(count), size_t(stride), in, size_t(length));
-    if (rc != 0)
-      return fail(Code::ParseError, name + " (" + mode + ", " + std::to_string(count) + " elements of " + std::to_string(stride) +
-                                        " bytes) does not decode" +
-                                        (rc == -1 ? ": its codec version is newer than libmeshoptimizer 0.18 decodes"
-                                                  : ": the data is malformed"));
-    if (filter == "OCTAHEDRAL") {
-      if (stride != 4 && stride != 8) return fail(Code::BadHeader, name + ": OCTAHEDRAL filter needs byteStride 4 or 8");
-      meshopt_decodeFilterOct(out.data(), size_t(count), size_t(stride));
-    } else if (filter == "QUATERNION") {
-      if (stride != 8) return fail(Code::BadHeader, name + ": QUATERNION filter needs byteStride 8");
-      meshopt_decodeFilterQuat(out.data(), size_t(count), size_t(stride));
-    } else if (filter == "EXPONENTIAL") {
-      meshopt_decodeFilterExp(out.data(), size_t(count), size_t(stride));
-    } else if (filter != "NONE") {
-      return fail(Code::BadHeader, name + ": unknown filter '" + filter + "'");
-    }
-    tinygltf::Buffer decoded;
-    decoded.data = std::move(out);
-    model.buffers.push_back(std::move(decoded));
-    tinygltf::BufferView& view = model.bufferViews[i];
-    view.buffer = int(model.buffers.size() - 1);
-    view.byteOffset = 0;
-    view.byteLength = size_t(bytes);
-    if (mode == "ATTRIBUTES") view.byteStride = size_t(stride);
-    ++decodedViews;
-  }
-  return Status::success();
-}
-#endif
-
 struct Collector {
   const tinygltf::Model& model;
   const ReadOptions& options;
@@ -569,39 +426,45 @@ struct Collector {
   void addAttributes(const tinygltf::Primitive& primitive, bool draco, const Eigen::Matrix4d& world, size_t count,
                      const std::string& what) {
     if (!attributes) return;
-    const size_t maxZeroFilled = count;
     if (allNormals) {
-      auto normal = primitive.attributes.find("NORMAL");
-      std::vector<double> values;
-      size_t n = 0;
-      allNormals = !draco && normal != primitive.attributes.end() &&
-                   readAccessor(model, normal->second, TINYGLTF_TYPE_VEC3, what + " NORMAL", maxZeroFilled, values, n).ok() &&
-                   n == count;
       const Eigen::Matrix3d normalMatrix = world.topLeftCorner<3, 3>().inverse().transpose();
-      for (size_t v = 0; v < count && allNormals; ++v) {
-        const Eigen::Vector3d m = normalMatrix * Eigen::Vector3d(values[3 * v], values[3 * v + 1], values[3 * v + 2]);
-        const double length = m.norm();
-        float f[3];
-        allNormals = length > 0 && toFiniteFloat(m[0] / length, f[0]) && toFiniteFloat(m[1] / length, f[1]) &&
-                     toFiniteFloat(m[2] / length, f[2]);
-        attributes->vertexNormals.insert(attributes->vertexNormals.end(), f, f + 3);
-      }
+      allNormals = !draco && appendVertexFloats<3>(primitive, "NORMAL", TINYGLTF_TYPE_VEC3, count, what,
+                                                   attributes->vertexNormals, [&](const double* in, float* f) {
+                                                     const Eigen::Vector3d m = normalMatrix * Eigen::Vector3d(in[0], in[1], in[2]);
+                                                     const double length = m.norm();
+                                                     return length > 0 && toFiniteFloat(m[0] / length, f[0]) &&
+                                                            toFiniteFloat(m[1] / length, f[1]) &&
+                                                            toFiniteFloat(m[2] / length, f[2]);
+                                                   });
       if (!allNormals) attributes->vertexNormals.clear();
     }
     if (allUvs) {
-      auto uv = primitive.attributes.find("TEXCOORD_0");
-      std::vector<double> values;
-      size_t n = 0;
-      allUvs = !draco && uv != primitive.attributes.end() &&
-               readAccessor(model, uv->second, TINYGLTF_TYPE_VEC2, what + " TEXCOORD_0", maxZeroFilled, values, n).ok() &&
-               n == count;
-      for (size_t v = 0; v < count && allUvs; ++v) {
-        float f[2];
-        allUvs = toFiniteFloat(values[2 * v], f[0]) && toFiniteFloat(1.0 - values[2 * v + 1], f[1]);
-        attributes->vertexUvs.insert(attributes->vertexUvs.end(), f, f + 2);
-      }
+      allUvs = !draco && appendVertexFloats<2>(primitive, "TEXCOORD_0", TINYGLTF_TYPE_VEC2, count, what,
+                                               attributes->vertexUvs, [](const double* in, float* f) {
+                                                 return toFiniteFloat(in[0], f[0]) && toFiniteFloat(1.0 - in[1], f[1]);
+                                               });
       if (!allUvs) attributes->vertexUvs.clear();
     }
+  }
+
+  // The VEC-`N` accessor of attribute `name` for a primitive's `count` vertices,
+  // each element turned into N floats by `convert(in, out)` and appended to
+  // `out`. False when the attribute is missing, unreadable, of another count, or
+  // `convert` refuses an element (the caller then drops the attribute).
+  template <size_t N, class Convert>
+  bool appendVertexFloats(const tinygltf::Primitive& primitive, const char* name, int type, size_t count,
+                          const std::string& what, std::vector<float>& out, Convert convert) const {
+    auto attribute = primitive.attributes.find(name);
+    if (attribute == primitive.attributes.end()) return false;
+    std::vector<double> values;
+    size_t n = 0;
+    if (!readAccessor(model, attribute->second, type, what + " " + name, count, values, n).ok() || n != count) return false;
+    for (size_t v = 0; v < count; ++v) {
+      float f[N];
+      if (!convert(&values[N * v], f)) return false;
+      out.insert(out.end(), f, f + N);
+    }
+    return true;
   }
 
   Status addMesh(int meshIndex, const Eigen::Matrix4d& world) {

@@ -47,6 +47,21 @@ int64_t attributeIndex(std::string_view corner, int part, int64_t total, int64_t
   return resolved >= 0 && resolved < total ? resolved : -1;
 }
 
+// Per soup corner, the `width` floats of its vt / vn value `corner[c]` (an
+// index into `values` / `ok`, -1 = none), appended to `out`; `out` is left
+// empty when any corner has no usable value.
+void gatherCornerValues(const std::vector<int32_t>& corner, const std::vector<float>& values,
+                        const std::vector<char>& ok, size_t width, std::vector<float>& out) {
+  out.reserve(width * corner.size());
+  for (const int32_t i : corner) {
+    if (i < 0 || size_t(i) >= ok.size() || !ok[size_t(i)]) {
+      out.clear();
+      return;
+    }
+    out.insert(out.end(), values.begin() + width * size_t(i), values.begin() + width * size_t(i) + width);
+  }
+}
+
 }  // namespace
 
 bool looksLikeObj(const uint8_t* data, size_t size) {
@@ -191,28 +206,8 @@ Status parseObj(const uint8_t* data, size_t size, const ReadOptions& options, Me
   info.fileVertices = vertices;
   info.fileFaces = faces;
   // Per-corner values; any corner without a usable vt (vn) leaves UVs (normals) out.
-  if (wantUvs) {
-    std::vector<float>& out = attributes->cornerUvs;
-    out.reserve(2 * cornerUv.size());
-    for (const int32_t i : cornerUv) {
-      if (i < 0 || size_t(i) >= uvOk.size() || !uvOk[size_t(i)]) {
-        out.clear();
-        break;
-      }
-      out.insert(out.end(), uvValues.begin() + 2 * i, uvValues.begin() + 2 * i + 2);
-    }
-  }
-  if (wantNormals) {
-    std::vector<float>& out = attributes->cornerNormals;
-    out.reserve(3 * cornerNormal.size());
-    for (const int32_t i : cornerNormal) {
-      if (i < 0 || size_t(i) >= normalOk.size() || !normalOk[size_t(i)]) {
-        out.clear();
-        break;
-      }
-      out.insert(out.end(), normalValues.begin() + 3 * i, normalValues.begin() + 3 * i + 3);
-    }
-  }
+  if (wantUvs) gatherCornerValues(cornerUv, uvValues, uvOk, 2, attributes->cornerUvs);
+  if (wantNormals) gatherCornerValues(cornerNormal, normalValues, normalOk, 3, attributes->cornerNormals);
   return Status::success();
 }
 
