@@ -27,6 +27,18 @@ inline int32_t prevHalfedge(int32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
 inline int32_t tailVertex(const Mesh& m, int32_t h) { return m.triangles[h]; }
 inline int32_t headVertex(const Mesh& m, int32_t h) { return m.triangles[nextHalfedge(h)]; }
 
+// A halfedge by its undirected edge: lo = min, hi = max of its two vertices.
+struct HalfedgeKey {
+  int32_t lo, hi, h;
+};
+
+// The halfedges of the faces with keep(face) (every face when `keep` is null),
+// in order of (lo, hi), ties by h: equal keys are the same edge. A counting
+// sort by lo (the halfedges in h order), then each lo's few keys by (hi, h):
+// the order std::sort by (lo, hi, h) gives, in O(halfedges) (docs/benchmark.md,
+// "Profile, issue 19").
+std::vector<HalfedgeKey> sortedHalfedgeKeys(const Mesh& mesh, const std::vector<char>* keep = nullptr);
+
 // Builds twins and edge ids. Fails with NonManifoldEdge when an edge has more
 // than two faces, or NonOrientable when two faces traverse an edge the same way
 // (the message names the edge's vertices and the faces).
