@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numeric>
 
 namespace toricut {
@@ -74,7 +75,7 @@ double cycleAlignment(const Mesh& mesh, const Halfedges& he, const Curvature& k,
 FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he,
                                            const std::vector<uint8_t>& virtualVertex, const Curvature& curvature,
                                            const HomologyCoords& coords, const SurfaceIndex& index,
-                                           const CycleOptions& options) {
+                                           const CycleOptions& options, TreeCotree* shared) {
   FundamentalCycles out;
   const int32_t rank = coords.rank();
   if (rank == 0) return out;
@@ -98,7 +99,9 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     return offs;
   };
 
-  TreeCotree tc(mesh, he, virtualVertex);
+  std::unique_ptr<TreeCotree> own;  // the caller's TreeCotree of this surface, when given (HomologyCoords ran it too)
+  if (!shared) own = std::make_unique<TreeCotree>(mesh, he, virtualVertex);
+  TreeCotree& tc = shared ? *shared : *own;
   const int32_t root = firstRealVertex(mesh, he, virtualVertex);
   std::vector<Cycle> good;
   Gf2Span span;

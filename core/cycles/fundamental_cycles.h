@@ -48,7 +48,7 @@ double cycleAlignment(const Mesh& mesh, const Halfedges& he, const Curvature& cu
 FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he,
                                            const std::vector<uint8_t>& virtualVertex, const Curvature& curvature,
                                            const HomologyCoords& coords, const SurfaceIndex& index,
-                                           const CycleOptions& options);
+                                           const CycleOptions& options, TreeCotree* tc = nullptr);
 
 double cycleLength(const Mesh& mesh, const Cycle& c);
 

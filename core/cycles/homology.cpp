@@ -1,10 +1,12 @@
 #include "cycles/homology.h"
 
 #include <deque>
+#include <memory>
 
 namespace toricut {
 
-HomologyCoords::HomologyCoords(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex)
+HomologyCoords::HomologyCoords(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                               TreeCotree* shared)
     : mesh_(mesh), he_(he) {
   const int32_t ne = he.numEdges();
   const int32_t nf = static_cast<int32_t>(mesh.numTriangles());
@@ -12,7 +14,9 @@ HomologyCoords::HomologyCoords(const Mesh& mesh, const Halfedges& he, const std:
   while (root < static_cast<int32_t>(mesh.numVertices()) &&
          ((root < static_cast<int32_t>(virtualVertex.size()) && virtualVertex[root]) || he.vertexHalfedge[root] < 0))
     ++root;
-  TreeCotree tc(mesh, he, virtualVertex);
+  std::unique_ptr<TreeCotree> own;
+  if (!shared) own = std::make_unique<TreeCotree>(mesh, he, virtualVertex);
+  TreeCotree& tc = shared ? *shared : *own;
   const std::vector<int32_t> gens = tc.run(std::vector<double>(ne, 1.0), root);
   rank_ = static_cast<int32_t>(gens.size());
   words_ = (rank_ + 63) / 64;

@@ -17,7 +17,10 @@ using Bits = std::vector<uint64_t>;
 class HomologyCoords {
  public:
   // Reference basis: unit-weight tree-cotree from the first non-virtual vertex.
-  HomologyCoords(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex);
+  // `tc`, when given, is a TreeCotree of the same surface to run (its graphs
+  // are then built once for this and Algorithm 1, computeFundamentalCycles).
+  HomologyCoords(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                 TreeCotree* tc = nullptr);
   int32_t rank() const { return rank_; }  // 2g
   Bits coords(const Cycle& c) const;      // XOR over the loop's edges
   Bits edgeCoords(int32_t e) const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <new>
 #include <string>
 #include <utility>
@@ -161,14 +162,16 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
 
   t0 = Clock::now();
   report("cycles", 0.1);
-  const HomologyCoords coords(s.mesh, s.he, s.isVirtual);
+  auto tree = std::make_unique<TreeCotree>(s.mesh, s.he, s.isVirtual);  // one graph for both
+  const HomologyCoords coords(s.mesh, s.he, s.isVirtual, tree.get());
   if (coords.rank() != 2 * dc.genus)
     return fail(Code::SplitFailed, name + "tree-cotree found " + std::to_string(coords.rank()) +
                                        " generators for genus " + std::to_string(dc.genus));
   CycleOptions co;
   co.maxIterations = options.maxIterations;
   const SurfaceIndex index(s.mesh);  // validates every push-off against the surface
-  const FundamentalCycles fc = computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, coords, index, co);
+  const FundamentalCycles fc = computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, coords, index, co, tree.get());
+  tree.reset();
   dc.iterations = fc.iterations;
   dc.goodCycles = fc.goodCycles;
   for (size_t i = 0; i < fc.cycles.size(); ++i) {
