@@ -1,5 +1,6 @@
 #include "cycles/homology.h"
 
+#include <algorithm>
 #include <deque>
 #include <memory>
 
@@ -91,7 +92,27 @@ Bits Gf2Span::reduce(Bits v) const {
   return v;
 }
 
-bool Gf2Span::independent(const Bits& v) const { return lowestBit(reduce(v)) >= 0; }
+bool Gf2Span::independent(const Bits& v) const {
+  // reduce() without its copy of v on the heap (called per candidate loop by
+  // the shortest-loop searches): a few words on the stack.
+  uint64_t small[4];
+  std::vector<uint64_t> large;
+  uint64_t* r = small;
+  if (v.size() > 4) {
+    large.assign(v.begin(), v.end());
+    r = large.data();
+  } else {
+    std::copy(v.begin(), v.end(), small);
+  }
+  for (size_t i = 0; i < rows_.size(); ++i) {
+    const int32_t p = pivots_[i];
+    if ((r[p / 64] >> (p % 64)) & 1)
+      for (size_t w = 0; w < v.size(); ++w) r[w] ^= rows_[i][w];
+  }
+  for (size_t w = 0; w < v.size(); ++w)
+    if (r[w]) return true;
+  return false;
+}
 
 bool Gf2Span::add(const Bits& v) {
   Bits r = reduce(v);

@@ -14,10 +14,7 @@ ShortestLoopFinder::ShortestLoopFinder(const Mesh& mesh, const Halfedges& he, co
       coords_(coords),
       words_(coords.words()),
       edgeLength_(he.numEdges()),
-      dist_(mesh.numVertices(), 0.0),
-      parentHalfedge_(mesh.numVertices(), -1),
-      settled_(mesh.numVertices(), 0),
-      mark_(mesh.numVertices(), 0),
+      state_(mesh.numVertices()),
       potential_(mesh.numVertices() * static_cast<size_t>(words_), 0) {
   for (int32_t e = 0; e < he.numEdges(); ++e)
     edgeLength_[e] = norm(mesh.position(edgeHead(mesh, he, e)) - mesh.position(edgeTail(mesh, he, e)));
@@ -43,10 +40,10 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
   // Dijkstra from r within the allowed region, radius maxLength / 2 (every vertex of
   // a loop through r of length L is within L / 2 of r).
   auto relax = [&](int32_t v, double d, int32_t h) {
-    if (mark_[v] != s || d < dist_[v]) {
-      mark_[v] = s;
-      dist_[v] = d;
-      parentHalfedge_[v] = h;
+    if (state_[v].mark != s || d < state_[v].dist) {
+      state_[v].mark = s;
+      state_[v].dist = d;
+      state_[v].parentHalfedge = h;
       queue_.emplace_back(d, v);
       std::push_heap(queue_.begin(), queue_.end(), later);
     }
@@ -55,10 +52,10 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
   auto addClosing = [&](int32_t h) {
     const int32_t a = tailVertex(mesh_, h), b = headVertex(mesh_, h);
     const int32_t e = he_.edge[h];
-    if ((parentHalfedge_[a] >= 0 && he_.edge[parentHalfedge_[a]] == e) ||
-        (parentHalfedge_[b] >= 0 && he_.edge[parentHalfedge_[b]] == e))
+    if ((state_[a].parentHalfedge >= 0 && he_.edge[state_[a].parentHalfedge] == e) ||
+        (state_[b].parentHalfedge >= 0 && he_.edge[state_[b].parentHalfedge] == e))
       return;
-    const double loop = dist_[a] + edgeLength_[e] + dist_[b];
+    const double loop = state_[a].dist + edgeLength_[e] + state_[b].dist;
     if (!(loop <= maxLength)) return;
     // A trivial loop (class zero, most closing edges) is never taken: not queued.
     const uint64_t* pa = &potential_[static_cast<size_t>(a) * words_];
@@ -81,18 +78,18 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
     if (span.independent(cls_)) return false;  // not in target + span (trivial ones were never queued)
     // The loop a -> ... -> lca -> ... -> b, closed by the edge (b, a).
     const uint32_t m = ++stamp_;
-    for (int32_t x = a;; x = tailVertex(mesh_, parentHalfedge_[x])) {
-      mark_[x] = m;
-      if (parentHalfedge_[x] < 0) break;
+    for (int32_t x = a;; x = tailVertex(mesh_, state_[x].parentHalfedge)) {
+      state_[x].mark = m;
+      if (state_[x].parentHalfedge < 0) break;
     }
     fromB_.clear();
     int32_t lca = b;
-    while (mark_[lca] != m) {
+    while (state_[lca].mark != m) {
       fromB_.push_back(lca);
-      lca = tailVertex(mesh_, parentHalfedge_[lca]);
+      lca = tailVertex(mesh_, state_[lca].parentHalfedge);
     }
     out.clear();
-    for (int32_t x = a; x != lca; x = tailVertex(mesh_, parentHalfedge_[x])) out.push_back(x);
+    for (int32_t x = a; x != lca; x = tailVertex(mesh_, state_[x].parentHalfedge)) out.push_back(x);
     out.push_back(lca);
     for (auto it = fromB_.rbegin(); it != fromB_.rend(); ++it) out.push_back(*it);
     return true;
@@ -114,12 +111,12 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
     const int32_t v = queue_.front().second;
     std::pop_heap(queue_.begin(), queue_.end(), later);
     queue_.pop_back();
-    if (settled_[v] == s || d > dist_[v]) continue;
+    if (state_[v].settled == s || d > state_[v].dist) continue;
     if (d > 0.5 * maxLength) break;
     if (drain(2 * d * (1 - 1e-12), c)) return c;
-    settled_[v] = s;
+    state_[v].settled = s;
     uint64_t* pv = &potential_[static_cast<size_t>(v) * words_];
-    const int32_t ph = parentHalfedge_[v];
+    const int32_t ph = state_[v].parentHalfedge;
     if (ph < 0) {
       std::fill(pv, pv + words_, 0);
     } else {
@@ -130,7 +127,7 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
     forEachOutgoing(he_, v, [&](int32_t h) {
       const int32_t u = headVertex(mesh_, h);
       if (edgeAllowed && !(*edgeAllowed)(he_.edge[h])) {
-      } else if (settled_[u] != s) {
+      } else if (state_[u].settled != s) {
         if (allowed(u)) relax(u, d + edgeLength_[he_.edge[h]], h);
       } else if (v <= u) {
         addClosing(h);  // v -> u, v the smaller end
@@ -138,7 +135,7 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
       // The incoming halfedge of the same face, from a settled smaller end.
       const int32_t g = prevHalfedge(h);
       const int32_t w = tailVertex(mesh_, g);
-      if (w < v && settled_[w] == s && (!edgeAllowed || (*edgeAllowed)(he_.edge[g]))) addClosing(g);
+      if (w < v && state_[w].settled == s && (!edgeAllowed || (*edgeAllowed)(he_.edge[g]))) addClosing(g);
     });
   }
   if (drain(std::numeric_limits<double>::infinity(), c)) return c;
@@ -173,7 +170,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::function<bool(int32
     // The tree root, or where the trimmed tail attached: the loop's vertex nearest the root.
     at = 0;
     for (size_t k = 1; k < best.size(); ++k)
-      if (dist_[best[k]] < dist_[best[at]]) at = k;
+      if (state_[best[k]].dist < state_[best[at]].dist) at = k;
     if (unchanged) break;
   }
   if (!found) return c;
@@ -194,7 +191,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::function<bool(int32
     bestLength = nextLength;
     at = 0;
     for (size_t j = 1; j < best.size(); ++j)
-      if (dist_[best[j]] < dist_[best[at]]) at = j;
+      if (state_[best[j]].dist < state_[best[at]].dist) at = j;
   }
   return best;
 }

@@ -41,9 +41,15 @@ class ShortestLoopFinder {
   const HomologyCoords& coords_;
   int32_t words_ = 0;
   std::vector<double> edgeLength_;       // per edge
-  std::vector<double> dist_;
-  std::vector<int32_t> parentHalfedge_;  // halfedge into v from its parent, -1 at the root
-  std::vector<uint32_t> settled_, mark_;
+  // Per vertex, together (one cache line touched per vertex a search reaches,
+  // not four): distance, the halfedge into v from its parent (-1 at the root),
+  // and the stamps of the search that settled and reached it.
+  struct VertexState {
+    double dist = 0.0;
+    int32_t parentHalfedge = -1;
+    uint32_t settled = 0, mark = 0;
+  };
+  std::vector<VertexState> state_;
   uint32_t stamp_ = 0;
   std::vector<uint64_t> potential_;      // words_ per vertex: class of the tree path from the root
   // Scratch reused by every call (no per-call allocation): the Dijkstra queue,
