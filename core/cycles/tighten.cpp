@@ -32,7 +32,6 @@ bool CycleTightener::shorterPath(const Cycle& c, size_t start, int window, std::
   const size_t n = c.size();
   ++stamp_;
   const uint32_t s = stamp_;
-  for (int32_t v : c) onCycle_[v] = s;
   std::vector<int32_t> faces, diskVerts;
   double oldLen = 0;
   for (int k = 0; k < window; ++k) {
@@ -67,7 +66,7 @@ bool CycleTightener::shorterPath(const Cycle& c, size_t start, int window, std::
   for (int k = 0; k <= window; ++k) windowVerts.push_back(c[(start + k) % n]);
   auto allowed = [&](int32_t v) {
     if (inDisk_[v] != s || forbidden_[v]) return false;
-    if (onCycle_[v] == s) return std::find(windowVerts.begin(), windowVerts.end(), v) != windowVerts.end();
+    if (onCycle_[v] == cycleStamp_) return std::find(windowVerts.begin(), windowVerts.end(), v) != windowVerts.end();
     return true;
   };
   for (int32_t v : diskVerts) dist_[v] = std::numeric_limits<double>::infinity(), prev_[v] = -1;
@@ -104,8 +103,14 @@ bool CycleTightener::shorterPath(const Cycle& c, size_t start, int window, std::
   return true;
 }
 
+void CycleTightener::stampCycle(const Cycle& c) {
+  ++cycleStamp_;
+  for (int32_t v : c) onCycle_[v] = cycleStamp_;
+}
+
 Cycle CycleTightener::tighten(const Cycle& input, int window, int passes) {
   Cycle c = input;
+  stampCycle(c);
   for (int pass = 0; pass < passes; ++pass) {
     bool improved = false;
     for (size_t start = 0; c.size() > static_cast<size_t>(window) + 2 && start < c.size(); start += window / 2) {
@@ -116,6 +121,7 @@ Cycle CycleTightener::tighten(const Cycle& input, int window, int passes) {
       Cycle next(path.begin(), path.end());
       for (size_t k = window + 1; k < n; ++k) next.push_back(c[(start + k) % n]);
       c.swap(next);
+      stampCycle(c);
       improved = true;
       start = 0;  // indices changed; continue sweeping from the spliced window
     }

@@ -22,6 +22,7 @@ class CycleTightener {
   Cycle tighten(const Cycle& c, int window = 8, int passes = 20);
 
  private:
+  // c's vertices must be stamped (stampCycle) when it is called.
   bool shorterPath(const Cycle& c, size_t start, int window, std::vector<int32_t>& path);
 
   const Mesh& mesh_;
@@ -31,6 +32,10 @@ class CycleTightener {
   FaceSetAnalyzer analyzer_;
   std::vector<uint32_t> onCycle_, inDisk_, faceMark_, seen_;
   uint32_t stamp_ = 0;
+  // onCycle_[v] == cycleStamp_: v is on the loop being tightened; stamped by
+  // tighten() once per version of the loop, not by every window's search.
+  uint32_t cycleStamp_ = 0;
+  void stampCycle(const Cycle& c);
   std::vector<double> dist_;
   std::vector<int32_t> prev_;
 };
