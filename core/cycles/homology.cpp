@@ -61,6 +61,10 @@ HomologyCoords::HomologyCoords(const Mesh& mesh, const Halfedges& he, const std:
       for (int32_t w = 0; w < words_; ++w) dst[w] ^= src[w];
     }
   }
+  zero_.assign(ne, 1);
+  for (int32_t e = 0; e < ne; ++e)
+    for (int32_t w = 0; w < words_; ++w)
+      if (bits_[static_cast<size_t>(e) * words_ + w]) zero_[e] = 0;
 }
 
 Bits HomologyCoords::edgeCoords(int32_t e) const {

@@ -26,12 +26,17 @@ class HomologyCoords {
   Bits edgeCoords(int32_t e) const;
   const uint64_t* edgeBits(int32_t e) const { return &bits_[static_cast<size_t>(e) * words_]; }  // words() of them
   int32_t words() const { return words_; }
+  // Whether edge e's coordinates are all zero (most edges: the tree's and the
+  // cotree's away from the generators' dual paths); one byte per edge, so a
+  // search can skip reading the bits.
+  bool edgeIsZero(int32_t e) const { return zero_[e] != 0; }
 
  private:
   const Mesh& mesh_;
   const Halfedges& he_;
   int32_t rank_ = 0, words_ = 0;
   std::vector<uint64_t> bits_;  // words_ per edge
+  std::vector<uint8_t> zero_;   // per edge: all of its words are 0
 };
 
 // Incremental GF(2) row echelon form: add() inserts a vector if it is not in

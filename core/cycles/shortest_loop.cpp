@@ -60,9 +60,13 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
     // A trivial loop (class zero, most closing edges) is never taken: not queued.
     const uint64_t* pa = &potential_[static_cast<size_t>(a) * words_];
     const uint64_t* pb = &potential_[static_cast<size_t>(b) * words_];
-    const uint64_t* eb = coords_.edgeBits(e);
     bool zero = true;
-    for (int32_t w = 0; w < words_ && zero; ++w) zero = (pa[w] ^ pb[w] ^ eb[w]) == 0;
+    if (coords_.edgeIsZero(e)) {
+      for (int32_t w = 0; w < words_ && zero; ++w) zero = pa[w] == pb[w];
+    } else {
+      const uint64_t* eb = coords_.edgeBits(e);
+      for (int32_t w = 0; w < words_ && zero; ++w) zero = (pa[w] ^ pb[w] ^ eb[w]) == 0;
+    }
     if (!zero) {
       closing_.emplace_back(loop, h);
       std::push_heap(closing_.begin(), closing_.end(), later);
@@ -121,8 +125,13 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
       std::fill(pv, pv + words_, 0);
     } else {
       const uint64_t* pu = &potential_[static_cast<size_t>(tailVertex(mesh_, ph)) * words_];
-      const uint64_t* e = coords_.edgeBits(he_.edge[ph]);
-      for (int32_t w = 0; w < words_; ++w) pv[w] = pu[w] ^ e[w];
+      const int32_t pe = he_.edge[ph];
+      if (coords_.edgeIsZero(pe)) {
+        std::copy(pu, pu + words_, pv);
+      } else {
+        const uint64_t* e = coords_.edgeBits(pe);
+        for (int32_t w = 0; w < words_; ++w) pv[w] = pu[w] ^ e[w];
+      }
     }
     forEachOutgoing(he_, v, [&](int32_t h) {
       const int32_t u = headVertex(mesh_, h);
