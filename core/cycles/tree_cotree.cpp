@@ -20,12 +20,6 @@ struct TreeCotree::Graphs {
   Csr primal;
   std::vector<int32_t> primalArcEdge;  // CSR arc index -> mesh edge
   std::vector<int32_t> dualArcEdge;    // the interior edges (one dual arc each), increasing
-  // Scratch of run(), kept across runs (Algorithm 1 runs it once per iteration).
-  std::vector<double> arcW, sigma;
-  std::vector<size_t> pred;
-  std::vector<uint8_t> inTree, inCotree;
-  std::vector<std::pair<double, int32_t>> order;  // (key, edge)
-  std::vector<int32_t> up, size;                  // union-find over faces
 };
 
 int32_t findEdge(const Mesh& mesh, const Halfedges& he, int32_t a, int32_t b) {
@@ -91,15 +85,13 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   double maxW = 0;
   for (int32_t e = 0; e < ne; ++e) maxW = std::max(maxW, weight[e]);
   const double spokeW = 1e6 * (maxW > 0 ? maxW : 1.0);
-  std::vector<double>& arcW = g.arcW;
-  arcW.resize(g.primalArcEdge.size());
+  std::vector<double> arcW(g.primalArcEdge.size());
   for (size_t i = 0; i < arcW.size(); ++i) {
     const int32_t e = g.primalArcEdge[i];
     const bool spoke = virtual_[edgeTail(mesh_, he_, e)] || virtual_[edgeHead(mesh_, he_, e)];
     arcW[i] = spoke ? spokeW : std::max(weight[e], 1e-300);
   }
-  std::vector<size_t>& pred = g.pred;
-  pred.resize(nv);
+  std::vector<size_t> pred(nv);
   dist_.assign(nv, std::numeric_limits<double>::infinity());
   auto primalIndex = boost::get(boost::edge_index, g.primal);
   auto vertexIndex = boost::get(boost::vertex_index, g.primal);
@@ -110,8 +102,7 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
           .weight_map(boost::make_iterator_property_map(arcW.begin(), primalIndex)));
   parentVertex_.assign(nv, -1);
   parentEdge_.assign(nv, -1);
-  std::vector<uint8_t>& inTree = g.inTree;
-  inTree.assign(ne, 0);
+  std::vector<uint8_t> inTree(ne, 0);
   for (int32_t v = 0; v < nv; ++v) {
     if (v == root || static_cast<int32_t>(pred[v]) == v) continue;  // root or unreachable
     parentVertex_[v] = static_cast<int32_t>(pred[v]);
@@ -126,10 +117,8 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   //    arcs are sorted once by (key, edge id), a total order, so ties are
   //    broken the same way on every platform; union-find over the faces
   //    replaces Boost's edge heap (docs/benchmark.md, "Profile").
-  std::vector<double>& sigma = g.sigma;
-  sigma.assign(ne, 0);
-  std::vector<std::pair<double, int32_t>>& order = g.order;  // (key, edge)
-  order.clear();
+  std::vector<double> sigma(ne, 0);
+  std::vector<std::pair<double, int32_t>> order;  // (key, edge)
   order.reserve(g.dualArcEdge.size());
   for (const int32_t e : g.dualArcEdge) {
     const int32_t a = edgeTail(mesh_, he_, e), b = edgeHead(mesh_, he_, e);
@@ -142,17 +131,13 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   }
   std::sort(order.begin(), order.end());
   const int32_t nf = static_cast<int32_t>(mesh_.numTriangles());
-  std::vector<int32_t>& up = g.up;  // union-find over faces
-  std::vector<int32_t>& size = g.size;
-  up.resize(nf);
-  size.assign(nf, 1);
+  std::vector<int32_t> up(nf), size(nf, 1);  // union-find over faces
   for (int32_t f = 0; f < nf; ++f) up[f] = f;
   auto find = [&](int32_t x) {
     while (up[x] != x) x = up[x] = up[up[x]];
     return x;
   };
-  std::vector<uint8_t>& inCotree = g.inCotree;
-  inCotree.assign(ne, 0);
+  std::vector<uint8_t> inCotree(ne, 0);
   for (const auto& [key, e] : order) {
     const int32_t h = he_.edgeHalfedge[e];
     int32_t x = find(faceOf(h)), y = find(faceOf(he_.twin[h]));
