@@ -1,10 +1,13 @@
 #include "cycles/homology.h"
 
+#include <algorithm>
 #include <deque>
+#include <memory>
 
 namespace toricut {
 
-HomologyCoords::HomologyCoords(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex)
+HomologyCoords::HomologyCoords(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                               TreeCotree* shared)
     : mesh_(mesh), he_(he) {
   const int32_t ne = he.numEdges();
   const int32_t nf = static_cast<int32_t>(mesh.numTriangles());
@@ -12,7 +15,9 @@ HomologyCoords::HomologyCoords(const Mesh& mesh, const Halfedges& he, const std:
   while (root < static_cast<int32_t>(mesh.numVertices()) &&
          ((root < static_cast<int32_t>(virtualVertex.size()) && virtualVertex[root]) || he.vertexHalfedge[root] < 0))
     ++root;
-  TreeCotree tc(mesh, he, virtualVertex);
+  std::unique_ptr<TreeCotree> own;
+  if (!shared) own = std::make_unique<TreeCotree>(mesh, he, virtualVertex);
+  TreeCotree& tc = shared ? *shared : *own;
   const std::vector<int32_t> gens = tc.run(std::vector<double>(ne, 1.0), root);
   rank_ = static_cast<int32_t>(gens.size());
   words_ = (rank_ + 63) / 64;
@@ -56,6 +61,10 @@ HomologyCoords::HomologyCoords(const Mesh& mesh, const Halfedges& he, const std:
       for (int32_t w = 0; w < words_; ++w) dst[w] ^= src[w];
     }
   }
+  zero_.assign(ne, 1);
+  for (int32_t e = 0; e < ne; ++e)
+    for (int32_t w = 0; w < words_; ++w)
+      if (bits_[static_cast<size_t>(e) * words_ + w]) zero_[e] = 0;
 }
 
 Bits HomologyCoords::edgeCoords(int32_t e) const {
@@ -87,7 +96,27 @@ Bits Gf2Span::reduce(Bits v) const {
   return v;
 }
 
-bool Gf2Span::independent(const Bits& v) const { return lowestBit(reduce(v)) >= 0; }
+bool Gf2Span::independent(const Bits& v) const {
+  // reduce() without its copy of v on the heap (called per candidate loop by
+  // the shortest-loop searches): a few words on the stack.
+  uint64_t small[4];
+  std::vector<uint64_t> large;
+  uint64_t* r = small;
+  if (v.size() > 4) {
+    large.assign(v.begin(), v.end());
+    r = large.data();
+  } else {
+    std::copy(v.begin(), v.end(), small);
+  }
+  for (size_t i = 0; i < rows_.size(); ++i) {
+    const int32_t p = pivots_[i];
+    if ((r[p / 64] >> (p % 64)) & 1)
+      for (size_t w = 0; w < v.size(); ++w) r[w] ^= rows_[i][w];
+  }
+  for (size_t w = 0; w < v.size(); ++w)
+    if (r[w]) return true;
+  return false;
+}
 
 bool Gf2Span::add(const Bits& v) {
   Bits r = reduce(v);

@@ -45,26 +45,26 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
     : mesh_(mesh), he_(he), virtual_(virtualVertex), graphs_(std::make_unique<Graphs>()) {
   if (virtual_.size() < mesh.numVertices()) virtual_.resize(mesh.numVertices(), 0);
   const int32_t ne = he.numEdges();
-  std::vector<std::pair<size_t, size_t>> arcs;
-  arcs.reserve(2 * static_cast<size_t>(ne));
-  for (int32_t e = 0; e < ne; ++e) {
-    const size_t a = edgeTail(mesh, he, e), b = edgeHead(mesh, he, e);
-    arcs.push_back({a, b});
-    arcs.push_back({b, a});
-  }
-  // Sorted construction keeps arc order = input order within each source, so
-  // order the arcs by source ourselves (a stable counting sort) and remember
-  // which edge each came from.
+  // Both arcs of every edge, (tail, head) then (head, tail), ordered by source
+  // with a stable counting sort (sorted construction keeps arc order = input
+  // order within each source), remembering which edge each came from.
   const size_t nv = mesh.numVertices();
   std::vector<size_t> start(nv + 1, 0);
-  for (const auto& arc : arcs) ++start[arc.first + 1];
+  for (int32_t e = 0; e < ne; ++e) {
+    ++start[static_cast<size_t>(edgeTail(mesh, he, e)) + 1];
+    ++start[static_cast<size_t>(edgeHead(mesh, he, e)) + 1];
+  }
   for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<std::pair<size_t, size_t>> sorted(arcs.size());
-  graphs_->primalArcEdge.resize(arcs.size());
-  for (size_t i = 0; i < arcs.size(); ++i) {
-    const size_t at = start[arcs[i].first]++;
-    sorted[at] = arcs[i];
-    graphs_->primalArcEdge[at] = static_cast<int32_t>(i / 2);
+  std::vector<std::pair<size_t, size_t>> sorted(2 * static_cast<size_t>(ne));
+  graphs_->primalArcEdge.resize(sorted.size());
+  for (int32_t e = 0; e < ne; ++e) {
+    const size_t a = edgeTail(mesh, he, e), b = edgeHead(mesh, he, e);
+    const size_t ab = start[a]++;
+    sorted[ab] = {a, b};
+    graphs_->primalArcEdge[ab] = e;
+    const size_t ba = start[b]++;
+    sorted[ba] = {b, a};
+    graphs_->primalArcEdge[ba] = e;
   }
   graphs_->primal = Csr(boost::edges_are_sorted, sorted.begin(), sorted.end(), mesh.numVertices());
 
