@@ -32,6 +32,7 @@ Status parseDecomposeOptions(const std::string& text, DecomposeRequest& out) {
     else if (key == "disjoint" && value.is_boolean()) out.options.disjoint = value.get<bool>();
     else if (key == "includeMesh" && value.is_boolean()) out.includeMesh = value.get<bool>();
     else if (key == "trace" && value.is_boolean()) out.options.trace = value.get<bool>();
+    else if (key == "smoothBorders" && value.is_boolean()) out.options.smoothBorders = value.get<bool>();
     else return fail(Code::InvalidArgument, "unknown option or wrong type: \"" + key + "\"");
   }
   if (!(out.options.alpha >= 0) || !(out.options.beta >= 0) || !(out.weldTolerance >= 0))
@@ -120,7 +121,8 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   const BorderMeasures bm = measureBorders(r.mesh, r.labels, r.terminals);
   j["measures"] = {{"bboxDiagonal", boundingBoxDiagonal(r.mesh)}, {"cutLength", cutLength(r.mesh, r.cuts, r.cutClosed)},
                    {"balance", bm.balance}, {"largestPartAreaRatio", bm.largestPartAreaRatio},
-                   {"creaseFraction", bm.creaseFraction}};
+                   {"creaseFraction", bm.creaseFraction}, {"turnMean", bm.turnMeanDegrees},
+                   {"turnP95", bm.turnP95Degrees}, {"turnVertices", bm.turnVertices}};
   j["cuts"] = points(r.mesh, r.cuts);
   j["cutVertices"] = r.cuts;
   j["cutsClosed"] = r.cutClosed;
@@ -146,10 +148,13 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   j["options"] = {{"alpha", request.options.alpha}, {"beta", request.options.beta},
                   {"disjoint", request.options.disjoint}, {"weldTolerance", request.weldTolerance},
                   {"maxIterations", request.options.maxIterations},
-                  {"maxRefinements", request.options.maxRefinements}, {"trace", request.options.trace}};
-  j["refined"] = r.refinementLevels > 0;
+                  {"maxRefinements", request.options.maxRefinements}, {"trace", request.options.trace},
+                  {"smoothBorders", request.options.smoothBorders}};
+  const bool refined = r.refinementLevels > 0 || r.smoothedBorders > 0;
+  j["refined"] = refined;
   j["refinementLevels"] = r.refinementLevels;
-  if (r.refinementLevels > 0 || request.includeMesh)
+  j["smoothedBorders"] = r.smoothedBorders;
+  if (refined || request.includeMesh)
     j["mesh"] = {{"positions", r.mesh.positions}, {"triangles", r.mesh.triangles}, {"inputTriangle", r.inputTriangle}};
   std::vector<std::string> warnings = info.warnings;
   if (prepared) warnings.insert(warnings.end(), prepared->warnings.begin(), prepared->warnings.end());

@@ -1,5 +1,6 @@
 // toricut decompose FILE [--json OUT] [--parts-dir DIR] [--glb OUT] [--alpha A]
 //                        [--beta B] [--disjoint] [--weld-tolerance T] [--max-iterations N] [--trace]
+//                        [--smooth-borders]
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -20,8 +21,11 @@ int usage() {
                "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
                "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
                "                          [--max-iterations N] [--max-refinements N] [--include-mesh] [--trace] [--quiet]\n"
+               "                          [--smooth-borders]\n"
                "  --include-mesh  write the result's mesh into the JSON even when it was not refined\n"
                "  --max-refinements N  rounds of local refinement allowed where the seeds do not fit (0..4, default 4)\n"
+               "  --smooth-borders  straighten the borders inside the faces next to them (splits those faces;\n"
+               "                    the JSON then carries the refined mesh); certified again, else left as they were\n"
                "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
   return 2;
 }
@@ -67,6 +71,7 @@ int runDecompose(int argc, char** argv) {
     else if (a == "--max-refinements" && value(x) && x >= 0 && x <= 4 && x == static_cast<int>(x))
       req.options.maxRefinements = static_cast<int>(x);
     else if (a == "--disjoint") req.options.disjoint = true;
+    else if (a == "--smooth-borders") req.options.smoothBorders = true;
     else if (a == "--include-mesh") req.includeMesh = true;
     else if (a == "--quiet") quiet = true;
     else if (a == "--trace") req.options.trace = true;
@@ -150,6 +155,9 @@ int runDecompose(int argc, char** argv) {
     if (r.refinementLevels)
       std::printf("refined where the seeds needed room (%d round(s)): %zu triangles; labels refer to the refined mesh\n",
                   r.refinementLevels, r.mesh.numTriangles());
+    if (r.smoothedBorders)
+      std::printf("%d border(s) straightened inside their faces: %zu triangles; labels refer to the refined mesh\n",
+                  r.smoothedBorders, r.mesh.numTriangles());
     std::printf("%6s %9s %12s %6s %9s\n", "part", "faces", "area", "genus", "boundary");
     for (const DecomposedPart& p : r.parts)
       std::printf("%6d %9d %12.6g %6d %9d\n", p.label, p.faces, p.area, p.genus, p.boundaryLoops);

@@ -14,6 +14,7 @@
 #include "cycles/terminals.h"
 #include "decompose/cut_pieces.h"
 #include "decompose/loop_distance.h"
+#include "decompose/smooth_result.h"
 #include "partition/partition.h"
 #include "seeds/seeds.h"
 #include "topology/surface.h"
@@ -471,6 +472,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     for (const CertificatePart& p : r.certificate.partList)
       r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
     r.timings.verify = msSince(tVerify);
+    if (r.certificate.ok && options.smoothBorders) smoothDecomposition(r);  // certified again, or left as it is
     r.timings.total = msSince(tStart);
     if (progress) progress("verify", 1);
     if (!r.certificate.ok)

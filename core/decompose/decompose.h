@@ -29,6 +29,7 @@ struct DecomposeOptions {
   int maxIterations = 6; // Algorithm 1 iterations (the paper: 5g)
   int maxRefinements = 4;  // 1->4 refinements when g seeds do not fit
   bool trace = false;    // fill DecomposeResult::trace with the seed and min-cut stages' diagnostics
+  bool smoothBorders = false;  // straighten the borders inside the faces next to them (core/smooth, docs/algorithm.md §6.9)
 };
 
 struct DecomposeTimings {
@@ -53,11 +54,14 @@ struct DecomposedComponent {
 };
 
 struct DecomposeResult {
-  // The mesh the labels and loops refer to: the welded input, or the refined
-  // mesh when refinementLevels > 0 (triangle t of the input became 4^levels
-  // consecutive triangles starting at t * 4^levels).
+  // The mesh the labels and loops refer to: the welded input, or a refined mesh
+  // when refinementLevels > 0 (local red-green refinement, mesh/subdivide.h)
+  // or smoothedBorders > 0 (faces split along the borders, core/smooth). The
+  // input vertices keep their ids; the children of an input triangle follow
+  // each other in input order, but their number varies: inputTriangle maps them.
   Mesh mesh;
   int refinementLevels = 0;
+  int32_t smoothedBorders = 0;  // options.smoothBorders: borders straightened inside faces (0: none, or the option off)
   std::vector<int32_t> inputTriangle;  // per triangle of `mesh`: the input triangle it lies in
   std::vector<int32_t> labels;  // per triangle: part >= 0; -1 genus-0 component; -2 dropped degenerate face
   int32_t genus = 0;            // total

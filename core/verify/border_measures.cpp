@@ -1,6 +1,7 @@
 #include "verify/border_measures.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -154,6 +155,59 @@ BorderMeasures measureBorders(const Mesh& mesh, const std::vector<int32_t>& labe
     if (concave && dot(n0, n1) < creaseCos) creaseLength += l;
   }
   out.borderEdges = static_cast<int32_t>(border.size());
+
+  // Turns at the border vertices where two parts meet (docs/algorithm.md §6.9).
+  {
+    std::vector<std::array<int32_t, 2>> next(nv, {-1, -1});
+    std::vector<int32_t> degree(nv, 0);
+    for (int32_t e : border)
+      for (int s = 0; s < 2; ++s) {
+        const int32_t v = s ? edges[e].b : edges[e].a, o = s ? edges[e].a : edges[e].b;
+        if (degree[v] < 2) next[v][degree[v]] = o;
+        ++degree[v];
+      }
+    std::vector<Vec3> vn(nv, Vec3{0, 0, 0});
+    // Distinct labels round each candidate vertex (up to 3: more means a junction).
+    std::vector<std::array<int32_t, 3>> seen(nv, {-3, -3, -3});
+    std::vector<int32_t> numLabels(nv, 0);
+    for (int32_t f = 0; f < nf; ++f) {
+      if (!kept(f)) continue;
+      const Vec3 p = mesh.position(mesh.corner(f, 0));
+      const Vec3 n = static_cast<double>(sigma[f]) *
+                     cross(mesh.position(mesh.corner(f, 1)) - p, mesh.position(mesh.corner(f, 2)) - p);
+      for (int j = 0; j < 3; ++j) {
+        const int32_t v = mesh.corner(f, j);
+        if (degree[v] != 2) continue;
+        vn[v] = vn[v] + n;
+        const int32_t l = labels[f];
+        if (std::find(seen[v].begin(), seen[v].begin() + std::min(numLabels[v], 3), l) != seen[v].begin() + std::min(numLabels[v], 3)) continue;
+        if (numLabels[v] < 3) seen[v][numLabels[v]] = l;
+        ++numLabels[v];
+      }
+    }
+    std::vector<double> turns;
+    for (int32_t v = 0; v < nv; ++v) {
+      if (degree[v] != 2 || numLabels[v] != 2 || seen[v][0] < 0 || seen[v][1] < 0) continue;
+      const Vec3 n = normalized(vn[v]);
+      const Vec3 d1 = mesh.position(v) - mesh.position(next[v][0]);
+      const Vec3 d2 = mesh.position(next[v][1]) - mesh.position(v);
+      const Vec3 t1 = d1 - dot(d1, n) * n, t2 = d2 - dot(d2, n) * n;
+      if (!(norm(t1) > 0) || !(norm(t2) > 0)) continue;
+      turns.push_back(std::atan2(norm(cross(t1, t2)), dot(t1, t2)) * 180.0 / 3.14159265358979323846);
+    }
+    out.turnVertices = static_cast<int32_t>(turns.size());
+    if (!turns.empty()) {
+      std::sort(turns.begin(), turns.end());
+      double sum = 0;
+      int32_t sharp = 0;
+      for (double a : turns) sum += a, sharp += a > kSharpTurnDegrees;
+      out.turnMeanDegrees = sum / turns.size();
+      const size_t rank = static_cast<size_t>(std::ceil(0.95 * turns.size()));
+      out.turnP95Degrees = turns[std::max<size_t>(1, rank) - 1];
+      out.turnMaxDegrees = turns.back();
+      out.sharpTurnFraction = static_cast<double>(sharp) / turns.size();
+    }
+  }
   out.creaseFraction = out.borderLength > 0 ? creaseLength / out.borderLength : 0;
 
   // The part of each terminal: the label of the faces along its edges.

@@ -26,7 +26,17 @@ struct BorderMeasures {
   // (oriented consistently and outward per component) turns inward by more than
   // creaseAngleDegrees.
   double creaseFraction = 0;
+  // Smoothness (docs/algorithm.md §6.9): the turn at every border vertex where
+  // exactly two parts meet and exactly two border edges (junctions where 3+
+  // parts meet, and border ends on an input boundary, are left out): the angle
+  // in degrees between the incoming and outgoing border segment, both
+  // projected to the vertex's tangent plane (area-weighted normal). 0 = straight.
+  int32_t turnVertices = 0;
+  double turnMeanDegrees = 0, turnP95Degrees = 0, turnMaxDegrees = 0;
+  double sharpTurnFraction = 0;  // of those vertices, the fraction turning by more than kSharpTurnDegrees
 };
+
+constexpr double kSharpTurnDegrees = 60.0;
 
 constexpr double kCreaseAngleDegrees = 20.0;
 

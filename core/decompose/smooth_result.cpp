@@ -1,0 +1,111 @@
+#include "decompose/smooth_result.h"
+
+#include <chrono>
+#include <string>
+
+#include "decompose/cut_pieces.h"
+#include "mesh/halfedges.h"
+#include "smooth/smooth_borders.h"
+#include "topology/prepare.h"
+
+namespace toricut {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+void keepUnsmoothed(DecomposeResult& r, const std::string& why) {
+  r.warnings.push_back("smooth borders: " + why + "; the borders are left along mesh edges");
+}
+
+}  // namespace
+
+void smoothDecomposition(DecomposeResult& r) {
+  const auto tStart = Clock::now();
+  std::vector<int32_t> protectedVertices;
+  for (const auto& loop : r.terminals) protectedVertices.insert(protectedVertices.end(), loop.begin(), loop.end());
+  SmoothBordersInput in;
+  in.mesh = &r.mesh;
+  in.labels = &r.labels;
+  in.protectedVertices = &protectedVertices;
+  SmoothBordersOutput out;
+  Status st = smoothBorders(in, out);
+  if (!st.ok()) {
+    r.timings.decomp += msSince(tStart);
+    return keepUnsmoothed(r, st.message);
+  }
+  if (out.bordersSmoothed == 0) {
+    r.timings.decomp += msSince(tStart);
+    return keepUnsmoothed(r, "no border has room to be straightened (" + std::to_string(out.borders) + " borders, " +
+                                 std::to_string(out.bordersRejected) + " rejected)");
+  }
+  DecomposeResult s;  // the smoothed claims
+  s.mesh = std::move(out.mesh);
+  s.labels = std::move(out.labels);
+  s.inputTriangle.resize(out.parent.size());
+  for (size_t t = 0; t < out.parent.size(); ++t) s.inputTriangle[t] = r.inputTriangle[out.parent[t]];
+  auto remapAll = [&](const std::vector<std::vector<int32_t>>& loops) {
+    std::vector<std::vector<int32_t>> res;
+    for (const auto& loop : loops) res.push_back(remapEdgeLoop(out, loop, true));
+    return res;
+  };
+  s.tunnels = remapAll(r.tunnels);
+  s.handles = remapAll(r.handles);
+  s.otherCycles = remapAll(r.otherCycles);
+  s.terminals = remapAll(r.terminals);
+  // The cuts, read off the labels on the prepared (manifold) smoothed mesh, as decompose() does.
+  PreparedMesh prep;
+  Halfedges phe;
+  st = prepareForDecomposition(s.mesh, prep);
+  if (st.ok()) st = buildHalfedges(prep.mesh, phe);
+  if (!st.ok()) {
+    r.timings.decomp += msSince(tStart);
+    return keepUnsmoothed(r, "the smoothed mesh cannot be prepared again (" + st.message + ")");
+  }
+  std::vector<int32_t> prepLabels(prep.mesh.numTriangles());
+  for (size_t f = 0; f < prepLabels.size(); ++f) prepLabels[f] = s.labels[prep.inputTriangle[f]];
+  for (CutPiece& p : cutPieces(prep.mesh, phe, prepLabels)) {
+    for (int32_t& v : p.vertices) v = prep.vertexOrigin[v];
+    s.cuts.push_back(std::move(p.vertices));
+    s.cutClosed.push_back(p.closed);
+  }
+  r.timings.decomp += msSince(tStart);
+
+  const auto tVerify = Clock::now();
+  std::vector<std::vector<int32_t>> cycles = s.tunnels;
+  cycles.insert(cycles.end(), s.handles.begin(), s.handles.end());
+  cycles.insert(cycles.end(), s.otherCycles.begin(), s.otherCycles.end());
+  CertificateInput ci;
+  ci.mesh = &s.mesh;
+  ci.labels = &s.labels;
+  ci.cuts = &s.cuts;
+  ci.cutsMayBeArcs = true;
+  ci.cutClosed = &s.cutClosed;
+  ci.cycles = &cycles;
+  ci.terminals = &s.terminals;
+  const Certificate cert = verifyDecomposition(ci);
+  r.timings.verify += msSince(tVerify);
+  if (!cert.ok)
+    return keepUnsmoothed(r, "the certificate rejected the smoothed result (" +
+                                 (cert.failures.empty() ? std::string("?") : cert.failures[0]) + ")");
+  r.mesh = std::move(s.mesh);
+  r.labels = std::move(s.labels);
+  r.inputTriangle = std::move(s.inputTriangle);
+  r.tunnels = std::move(s.tunnels);
+  r.handles = std::move(s.handles);
+  r.otherCycles = std::move(s.otherCycles);
+  r.terminals = std::move(s.terminals);
+  r.cuts = std::move(s.cuts);
+  r.cutClosed = std::move(s.cutClosed);
+  r.certificate = cert;
+  r.parts.clear();
+  for (const CertificatePart& p : r.certificate.partList)
+    r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
+  r.smoothedBorders = out.bordersSmoothed;
+  if (out.bordersRejected > 0)
+    r.warnings.push_back("smooth borders: " + std::to_string(out.bordersRejected) + " of " +
+                         std::to_string(out.borders) + " borders left along mesh edges (no room for a level set there)");
+}
+
+}  // namespace toricut
