@@ -21,26 +21,32 @@ void keepUnsmoothed(DecomposeResult& r, const std::string& why) {
 
 }  // namespace
 
-void smoothDecomposition(DecomposeResult& r) {
-  const auto tStart = Clock::now();
+namespace {
+
+// One attempt: the smoothed claims for r with the borders of `frozen` parts
+// kept, in `s`, and its certificate. False (with `why`) when nothing changed or
+// the smoothed mesh cannot be prepared.
+bool smoothOnce(const DecomposeResult& r, const std::vector<int32_t>& frozen, DecomposeResult& s,
+                SmoothBordersOutput& out, std::string& why) {
   std::vector<int32_t> protectedVertices;
   for (const auto& loop : r.terminals) protectedVertices.insert(protectedVertices.end(), loop.begin(), loop.end());
   SmoothBordersInput in;
   in.mesh = &r.mesh;
   in.labels = &r.labels;
   in.protectedVertices = &protectedVertices;
-  SmoothBordersOutput out;
+  in.frozenLabels = &frozen;
   Status st = smoothBorders(in, out);
   if (!st.ok()) {
-    r.timings.decomp += msSince(tStart);
-    return keepUnsmoothed(r, st.message);
+    why = st.message;
+    return false;
   }
   if (out.bordersSmoothed == 0) {
-    r.timings.decomp += msSince(tStart);
-    return keepUnsmoothed(r, "no border has room to be straightened (" + std::to_string(out.borders) + " borders, " +
-                                 std::to_string(out.bordersRejected) + " rejected)");
+    why = "no border has room to be straightened (" + std::to_string(out.borders) + " borders, " +
+          std::to_string(out.bordersRejected) + " rejected locally, " + std::to_string(frozen.size()) +
+          " parts kept as they were)";
+    return false;
   }
-  DecomposeResult s;  // the smoothed claims
+  s = DecomposeResult{};
   s.mesh = std::move(out.mesh);
   s.labels = std::move(out.labels);
   s.inputTriangle.resize(out.parent.size());
@@ -60,8 +66,8 @@ void smoothDecomposition(DecomposeResult& r) {
   st = prepareForDecomposition(s.mesh, prep);
   if (st.ok()) st = buildHalfedges(prep.mesh, phe);
   if (!st.ok()) {
-    r.timings.decomp += msSince(tStart);
-    return keepUnsmoothed(r, "the smoothed mesh cannot be prepared again (" + st.message + ")");
+    why = "the smoothed mesh cannot be prepared again (" + st.message + ")";
+    return false;
   }
   std::vector<int32_t> prepLabels(prep.mesh.numTriangles());
   for (size_t f = 0; f < prepLabels.size(); ++f) prepLabels[f] = s.labels[prep.inputTriangle[f]];
@@ -70,9 +76,10 @@ void smoothDecomposition(DecomposeResult& r) {
     s.cuts.push_back(std::move(p.vertices));
     s.cutClosed.push_back(p.closed);
   }
-  r.timings.decomp += msSince(tStart);
+  return true;
+}
 
-  const auto tVerify = Clock::now();
+Certificate certify(const DecomposeResult& s) {
   std::vector<std::vector<int32_t>> cycles = s.tunnels;
   cycles.insert(cycles.end(), s.handles.begin(), s.handles.end());
   cycles.insert(cycles.end(), s.otherCycles.begin(), s.otherCycles.end());
@@ -84,28 +91,65 @@ void smoothDecomposition(DecomposeResult& r) {
   ci.cutClosed = &s.cutClosed;
   ci.cycles = &cycles;
   ci.terminals = &s.terminals;
-  const Certificate cert = verifyDecomposition(ci);
-  r.timings.verify += msSince(tVerify);
-  if (!cert.ok)
-    return keepUnsmoothed(r, "the certificate rejected the smoothed result (" +
-                                 (cert.failures.empty() ? std::string("?") : cert.failures[0]) + ")");
-  r.mesh = std::move(s.mesh);
-  r.labels = std::move(s.labels);
-  r.inputTriangle = std::move(s.inputTriangle);
-  r.tunnels = std::move(s.tunnels);
-  r.handles = std::move(s.handles);
-  r.otherCycles = std::move(s.otherCycles);
-  r.terminals = std::move(s.terminals);
-  r.cuts = std::move(s.cuts);
-  r.cutClosed = std::move(s.cutClosed);
-  r.certificate = cert;
-  r.parts.clear();
-  for (const CertificatePart& p : r.certificate.partList)
-    r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
-  r.smoothedBorders = out.bordersSmoothed;
-  if (out.bordersRejected > 0)
-    r.warnings.push_back("smooth borders: " + std::to_string(out.bordersRejected) + " of " +
-                         std::to_string(out.borders) + " borders left along mesh edges (no room for a level set there)");
+  return verifyDecomposition(ci);
+}
+
+}  // namespace
+
+void smoothDecomposition(DecomposeResult& r) {
+  // A part the certificate rejects (not connected, genus != 1) keeps its borders
+  // in the next attempt; any other failure keeps the whole unsmoothed result.
+  constexpr int kAttempts = 4;
+  std::vector<int32_t> frozen;
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    const auto tStart = Clock::now();
+    DecomposeResult s;
+    SmoothBordersOutput out;
+    std::string why;
+    const bool made = smoothOnce(r, frozen, s, out, why);
+    r.timings.decomp += msSince(tStart);
+    if (!made) return keepUnsmoothed(r, why);
+    const auto tVerify = Clock::now();
+    const Certificate cert = certify(s);
+    r.timings.verify += msSince(tVerify);
+    if (!cert.ok) {
+      std::vector<int32_t> bad;
+      for (const CertificatePart& p : cert.partList)
+        if (p.genus != 1 || !p.connected) bad.push_back(p.label);
+      bool partFailuresOnly = !bad.empty();
+      for (const std::string& f : cert.failures)
+        partFailuresOnly &= f.rfind("O-2", 0) == 0 || f.rfind("O-3", 0) == 0 || f.rfind("O-4", 0) == 0;
+      if (!partFailuresOnly || attempt + 1 == kAttempts)
+        return keepUnsmoothed(r, "the certificate rejected the smoothed result (" +
+                                     (cert.failures.empty() ? std::string("?") : cert.failures[0]) + ")");
+      frozen.insert(frozen.end(), bad.begin(), bad.end());
+      continue;
+    }
+    r.mesh = std::move(s.mesh);
+    r.labels = std::move(s.labels);
+    r.inputTriangle = std::move(s.inputTriangle);
+    r.tunnels = std::move(s.tunnels);
+    r.handles = std::move(s.handles);
+    r.otherCycles = std::move(s.otherCycles);
+    r.terminals = std::move(s.terminals);
+    r.cuts = std::move(s.cuts);
+    r.cutClosed = std::move(s.cutClosed);
+    r.certificate = cert;
+    r.parts.clear();
+    for (const CertificatePart& p : r.certificate.partList)
+      r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
+    r.smoothedBorders = out.bordersSmoothed;
+    if (!frozen.empty()) {
+      std::string list;
+      for (int32_t l : frozen) list += (list.empty() ? "" : ", ") + std::to_string(l);
+      r.warnings.push_back("smooth borders: the borders of part(s) " + list +
+                           " are left along mesh edges (their smoothed borders changed the part's topology)");
+    }
+    if (out.bordersRejected > 0)
+      r.warnings.push_back("smooth borders: " + std::to_string(out.bordersRejected) + " of " +
+                           std::to_string(out.borders) + " borders left along mesh edges (no level set in their band keeps the parts' topology and shortens the border)");
+    return;
+  }
 }
 
 }  // namespace toricut

@@ -269,13 +269,18 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     return l;
   };
 
-  // Candidates: within k rings of exactly one pair's border (no other within
-  // k+1), clean with clean neighbours, not protected, only that pair's two
+  // Candidates: within k rings of one pair's border and at least two rings
+  // nearer to it than to any other pair's (so candidates of two pairs are never
+  // neighbours, and no face has free vertices of two pairs), clean with clean neighbours, not protected, only that pair's two
   // labels, and when on the border, a simple border vertex (two label changes round it).
+  std::vector<uint8_t> pairFrozen(np, 0);
+  if (in.frozenLabels)
+    for (int32_t p = 0; p < np; ++p)
+      for (int32_t l : *in.frozenLabels) pairFrozen[p] |= l == pairs[p].a || l == pairs[p].b;
   std::vector<int32_t> cand(nv, kNone);
-  std::vector<int8_t> mixed(nv, 0);
+  std::vector<int8_t> mixed(nv, 0), pinched(nv, 0);
   for (int32_t v = 0; v < nv; ++v) {
-    if (p1[v] == kNone || d1[v] > k || d2[v] <= k + 1 || !clean[v] || isProtected[v]) continue;
+    if (p1[v] == kNone || pairFrozen[p1[v]] || d1[v] > k || d2[v] <= d1[v] + 1 || !clean[v] || isProtected[v]) continue;
     bool ok = true;
     for (int32_t i = t.adjStart[v]; i < t.adjStart[v + 1] && ok; ++i) ok = clean[t.adj[i]] != 0;
     if (!ok) continue;
@@ -291,9 +296,9 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     if (!ok) continue;
     int changes = 0;
     for (size_t i = 0; i < n; ++i) changes += fanLabels[i] != fanLabels[(i + 1) % n];
-    if (changes != 0 && changes != 2) continue;
     cand[v] = p1[v];
     mixed[v] = changes != 0;
+    pinched[v] = changes > 2;  // the border passes v more than once: free, or nothing
   }
 
   // Per pair: free vertices (all neighbours pure a/b, or mixed candidates of
@@ -302,19 +307,31 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
   std::vector<int32_t> pure(nv, -3);
   for (int32_t v = 0; v < nv; ++v)
     if (p1[v] != kNone) pure[v] = pureLabel(v);
+  // A pinched candidate (the border passes it twice) may only be free: it
+  // leaves S when it is not (fixpoint, shrinking).
+  std::vector<uint8_t> inCand(nv, 0);
+  for (int32_t v = 0; v < nv; ++v) inCand[v] = cand[v] != kNone;
   auto inS = [&](int32_t n, int32_t p) {
     if (n < 0 || n >= nv) return false;
     const int32_t l = p1[n] != kNone ? pure[n] : pureLabel(n);
     if (l == pairs[p].a || l == pairs[p].b) return true;
-    return cand[n] == p && mixed[n];
+    return cand[n] == p && mixed[n] && inCand[n];
   };
+  auto allNeighboursInS = [&](int32_t v, int32_t p) {
+    for (int32_t i = t.adjStart[v]; i < t.adjStart[v + 1]; ++i)
+      if (!inS(t.adj[i], p)) return false;
+    return true;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int32_t v = 0; v < nv; ++v)
+      if (inCand[v] && pinched[v] && !allNeighboursInS(v, cand[v])) inCand[v] = 0, changed = true;
+  }
   std::vector<std::vector<int32_t>> freeList(np);
   for (int32_t v = 0; v < nv; ++v) {
-    if (cand[v] == kNone) continue;
+    if (!inCand[v]) continue;
     const int32_t p = cand[v];
-    bool all = true;
-    for (int32_t i = t.adjStart[v]; i < t.adjStart[v + 1] && all; ++i) all = inS(t.adj[i], p);
-    if (all) {
+    if (allNeighboursInS(v, p)) {
       freeOf[v] = p;
       freeList[p].push_back(v);
     } else if (mixed[v]) {
@@ -343,6 +360,9 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     for (int j = 0; j < 3; ++j)
       if (freeOf[m.corner(f, j)] != kNone) facePair[f] = freeOf[m.corner(f, j)];
 
+  std::vector<std::vector<int32_t>> facesOfPair(np);
+  for (int32_t f = 0; f < nf; ++f)
+    if (facePair[f] != kNone) facesOfPair[facePair[f]].push_back(f);
   std::vector<uint8_t> pairOk(np, 0);
   for (int32_t p = 0; p < np; ++p) {
     const std::vector<int32_t>& U = freeList[p];
@@ -415,6 +435,122 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
       snapped[u] = 1;
       phi[u] = 0.5;
       ++out.snapped;
+    }
+
+    // The level set must have as many pieces as the old border inside the
+    // pair's faces, and join the anchors as the old border did. The maximum
+    // principle rules out islands, not a level set that passes a hole on the
+    // other side: where the band reaches round the corner of a hole (a pair of
+    // pants, not an annulus; coarse meshes, thin bars) one border loop could
+    // become two. And where the band meets the untouched border at four or
+    // more anchors, another pairing would change the parts' topology. Union-find over border points
+    // (vertices; crossings as nv + index), once along the old border edges and
+    // once along the new border, inside the pair's faces.
+    {
+      std::map<uint64_t, int32_t> crossingNode;
+      std::map<int32_t, uint64_t> keyOfNode;
+      std::vector<int32_t> parentOld, parentNew;
+      auto node = [&](uint64_t key) {
+        auto ins = crossingNode.emplace(key, nv + static_cast<int32_t>(crossingNode.size()));
+        keyOfNode[ins.first->second] = key;
+        return ins.first->second;
+      };
+      std::map<int32_t, int32_t> ufOld, ufNew;
+      double oldLength = 0, newLength = 0;
+      auto pointOf = [&](int32_t nodeId) -> Vec3 {
+        if (nodeId < nv) return m.position(nodeId);
+        const uint64_t key = keyOfNode[nodeId];
+        const int32_t lo = static_cast<int32_t>(key >> 32), hi = static_cast<int32_t>(key & 0xffffffffu);
+        const double vl = value(lo, p), vh = value(hi, p);
+        const double sp = std::min(0.999, std::max(0.001, (0.5 - vl) / (vh - vl)));
+        return m.position(lo) + sp * (m.position(hi) - m.position(lo));
+      };
+      auto find = [](std::map<int32_t, int32_t>& uf, int32_t x) {
+        while (true) {
+          auto it = uf.find(x);
+          if (it == uf.end() || it->second == x) return x;
+          x = it->second;
+        }
+      };
+      auto unite = [&](std::map<int32_t, int32_t>& uf, int32_t a, int32_t b) {
+        a = find(uf, a), b = find(uf, b);
+        if (a != b) uf[a] = b;
+      };
+      auto newLabel = [&](int32_t f) -> int32_t {  // uniform new label of a face, or -9 when split
+        if (facePair[f] != p) return labels[f];
+        int neg = 0, pos = 0;
+        for (int j = 0; j < 3; ++j) {
+          const int sj = sideOf(m.corner(f, j), p);
+          neg += sj < 0, pos += sj > 0;
+        }
+        if (neg && pos) return -9;
+        return neg ? pairs[p].a : pos ? pairs[p].b : labels[f];
+      };
+      for (int32_t f : facesOfPair[p]) {
+        const int32_t c[3] = {m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)};
+        int sd[3];
+        for (int j = 0; j < 3; ++j) sd[j] = sideOf(c[j], p);
+        const bool neg = sd[0] < 0 || sd[1] < 0 || sd[2] < 0, pos = sd[0] > 0 || sd[1] > 0 || sd[2] > 0;
+        if (neg && pos) {
+          std::vector<int32_t> ends;
+          for (int j = 0; j < 3; ++j) {
+            if (sd[j] == 0) ends.push_back(c[j]);
+            const int a = sd[j], b = sd[(j + 1) % 3];
+            if (a * b < 0) ends.push_back(node(edgeKey(c[j], c[(j + 1) % 3])));
+          }
+          if (ends.size() == 2) {
+            unite(ufNew, ends[0], ends[1]);
+            newLength += norm(pointOf(ends[0]) - pointOf(ends[1]));
+          }
+        }
+        for (int j = 0; j < 3; ++j) {
+          const int32_t a = c[j], b = c[(j + 1) % 3];
+          const int32_t e = t.findEdge(a, b);
+          if (e < 0 || t.edgeCount[e] != 2) continue;
+          const int32_t g = t.edgeFaces[e][0] == f ? t.edgeFaces[e][1] : t.edgeFaces[e][0];
+          // Edges inside the pair's faces count once (from the face with the smaller id, or the only one).
+          const bool once = facePair[g] != p || f < g;
+          if (labels[f] != labels[g]) {
+            unite(ufOld, a, b);
+            if (once) oldLength += norm(m.position(a) - m.position(b));
+          }
+          const int32_t lf = newLabel(f), lg = newLabel(g);
+          if (sd[j] == 0 && sd[(j + 1) % 3] == 0 && lf != -9 && lg != -9 && lf != lg) {
+            unite(ufNew, a, b);
+            if (once) newLength += norm(m.position(a) - m.position(b));
+          }
+        }
+      }
+      auto pieces = [&](std::map<int32_t, int32_t>& uf) {
+        std::vector<int32_t> keys;
+        for (const auto& kv : uf) keys.push_back(kv.first);
+        std::vector<int32_t> roots;
+        for (int32_t x : keys) roots.push_back(find(uf, x));
+        for (int32_t v = 0; v < nv; ++v)
+          if (anchorOf[v] == p) roots.push_back(find(uf, v));
+        std::sort(roots.begin(), roots.end());
+        return std::unique(roots.begin(), roots.end()) - roots.begin();
+      };
+      // Every united node is in the map (as a key, or as a root it points to).
+      for (auto* uf : {&ufOld, &ufNew}) {
+        std::vector<int32_t> targets;
+        for (const auto& kv : *uf) targets.push_back(kv.second);
+        for (int32_t x : targets) uf->emplace(x, x);
+      }
+      std::map<int32_t, int32_t> oldToNew, newToOld;
+      // And it must not be longer than the border it replaces (a straightened border is shorter).
+      bool same = pieces(ufOld) == pieces(ufNew) && newLength <= oldLength;
+      for (int32_t v = 0; v < nv && same; ++v) {
+        if (anchorOf[v] != p) continue;
+        const int32_t ro = find(ufOld, v), rn = find(ufNew, v);
+        const auto a = oldToNew.emplace(ro, rn), b = newToOld.emplace(rn, ro);
+        same = a.first->second == rn && b.first->second == ro;
+      }
+      if (!same) {
+        ++out.bordersRejected;
+        for (int32_t u : U) snapped[u] = 0;
+        continue;
+      }
     }
 
     // Every anchor's fan must keep one stretch of each label (two changes).

@@ -34,6 +34,8 @@ struct SmoothBordersInput {
   const std::vector<int32_t>* labels = nullptr;  // per triangle: part >= 0, -1 genus-0 component, -2 dropped
   // Vertices that must stay where they are with their fans' labels (the terminal loops).
   const std::vector<int32_t>* protectedVertices = nullptr;
+  // Parts whose borders stay as they are (the caller's retry after a rejected certificate).
+  const std::vector<int32_t>* frozenLabels = nullptr;
   SmoothBordersOptions options;
 };
 

@@ -79,7 +79,8 @@ TEST(SmoothBorders, GridPlateWithJunctionsIsCertifiedAndEveryPartGenusOne) {
   expectEveryPartATorus(b.smooth);
   const BorderMeasures before = measureBorders(b.plain.mesh, b.plain.labels, b.plain.terminals);
   const BorderMeasures after = measureBorders(b.smooth.mesh, b.smooth.labels, b.smooth.terminals);
-  if (b.smooth.smoothedBorders > 0) EXPECT_LT(after.turnMeanDegrees, before.turnMeanDegrees);
+  EXPECT_GT(b.smooth.smoothedBorders, 0);
+  EXPECT_LT(after.turnMeanDegrees, before.turnMeanDegrees);
 }
 
 TEST(SmoothBorders, TheChildrenOfEveryInputTriangleTileIt) {
@@ -95,7 +96,9 @@ TEST(SmoothBorders, TheChildrenOfEveryInputTriangleTileIt) {
   for (size_t t = 0; t < r.mesh.numTriangles(); ++t) {
     ASSERT_GE(r.inputTriangle[t], 0);
     ASSERT_LT(static_cast<size_t>(r.inputTriangle[t]), m.numTriangles());
-    if (t > 0) EXPECT_LE(r.inputTriangle[t - 1], r.inputTriangle[t]) << "children follow in input order";
+    if (t > 0) {
+      EXPECT_LE(r.inputTriangle[t - 1], r.inputTriangle[t]) << "children follow in input order";
+    }
     area[r.inputTriangle[t]] += triangleArea(r.mesh, t);
   }
   for (size_t t = 0; t < m.numTriangles(); ++t)
