@@ -1,15 +1,15 @@
 // The page: loading (drop, picker, ?model=, gallery), the diagnosis panel, the
-// job panel (progress, cancel), options, the result legend, view toggles and
-// exports. All heavy work goes through toricut.js (a module worker); the viewer
-// (viewer.js) only draws.
+// job panel (progress, cancel), options, view toggles and exports; the result
+// panel (certificate, measures, legend) is result_panel.js. All heavy work goes
+// through toricut.js (a module worker); the viewer (viewer.js) only draws.
 import { createToricut, defaultOptions } from './toricut.js';
 import { createViewer, cutsViewStyle, loopStyles } from './viewer.js';
 import { coreInput, meshToOff } from './mesh_loader.js';
 import { findDefectEdges, findNonManifoldVertices } from './defects.js';
 import { explainFailure } from './messages.js';
 import { exportGlb, exportJson, exportPartsZip, download } from './export.js';
-
-const $ = (id) => document.getElementById(id);
+import { $, el, fmt } from './ui.js';
+import { markLegend, refinedAttributes, renderResultPanel, showAllParts } from './result_panel.js';
 
 // Gallery: procedural meshes from the core's generators, and small real meshes in samples/.
 const gallery = [
@@ -40,19 +40,6 @@ const state = {
   job: 0,          // increments per load / run: stale replies are ignored
   busy: false,
 };
-
-// ---------------------------------------------------------------- small UI helpers
-function el(tag, attrs = {}, ...children) {
-  const node = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === 'class') node.className = v;
-    else if (k === 'dataset') Object.assign(node.dataset, v);
-    else if (k.startsWith('on')) node.addEventListener(k.slice(2), v);
-    else node.setAttribute(k, v);
-  }
-  for (const c of children) if (c !== null && c !== undefined) node.append(c);
-  return node;
-}
 
 function showMessage(kind, title, detail) {
   const box = $('message');
@@ -94,14 +81,6 @@ function setProgress(text, fraction) {
   $('progress-bar').style.width = pct + '%';
   $('progress').setAttribute('aria-valuenow', String(pct));
 }
-
-/** A number for people: digit groups, a few significant digits, never an exponent ("1,580", "0.0123"). */
-function formatNumber(x, digits = 4) {
-  if (!Number.isFinite(x)) return String(x);
-  if (Number.isInteger(x)) return x.toLocaleString('en');
-  return x.toLocaleString('en', { maximumSignificantDigits: digits });
-}
-const fmt = (x) => (typeof x === 'number' ? formatNumber(x) : String(x));
 
 function totalGenus(info) {
   return typeof info.genus === 'number' ? info.genus : null;
@@ -376,7 +355,7 @@ function updateRunButton() {
 
 function currentOptions() {
   return { alpha: Number($('alpha').value), beta: Number($('beta').value),
-    disjoint: $('disjoint').checked, weldTolerance: defaultOptions.weldTolerance };
+    disjoint: $('disjoint').checked, smoothBorders: $('smooth-borders').checked, weldTolerance: defaultOptions.weldTolerance };
 }
 
 // The core's stages in order (core/api ProgressFn), with words for the progress line.
@@ -455,50 +434,6 @@ async function runDecompose() {
   performance.mark('toricut:result');
 }
 
-/**
- * The file's normals and UVs on the core's refined mesh: each refined triangle lies in
- * its input triangle (inputTriangle), so each corner's values are the input triangle's
- * interpolated at the corner's barycentric coordinates (normals renormalised).
- * {normals, uvs}, each null when the input has none or the map does not fit.
- */
-function refinedAttributes(input, refined, inputTriangle) {
-  const none = { normals: null, uvs: null };
-  if (!input || !(input.normals || input.uvs) || !Array.isArray(inputTriangle) ||
-      inputTriangle.length * 3 !== refined.triangles.length) return none;
-  const nt = refined.triangles.length / 3;
-  const normals = input.normals ? new Float32Array(9 * nt) : null;
-  const uvs = input.uvs ? new Float32Array(6 * nt) : null;
-  const P = input.positions, Q = refined.positions;
-  for (let t = 0; t < nt; t++) {
-    const s = inputTriangle[t];
-    if (!(s >= 0 && 3 * s < input.triangles.length)) return none;
-    const [a, b, c] = [3 * input.triangles[3 * s], 3 * input.triangles[3 * s + 1], 3 * input.triangles[3 * s + 2]];
-    const e1 = [P[b] - P[a], P[b + 1] - P[a + 1], P[b + 2] - P[a + 2]];
-    const e2 = [P[c] - P[a], P[c + 1] - P[a + 1], P[c + 2] - P[a + 2]];
-    const d11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2], d12 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
-    const d22 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
-    const det = d11 * d22 - d12 * d12;
-    for (let i = 0; i < 3; i++) {
-      const q = 3 * refined.triangles[3 * t + i];
-      const r = [Q[q] - P[a], Q[q + 1] - P[a + 1], Q[q + 2] - P[a + 2]];
-      const r1 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2], r2 = r[0] * e2[0] + r[1] * e2[1] + r[2] * e2[2];
-      const wb = det > 0 ? (d22 * r1 - d12 * r2) / det : 1 / 3, wc = det > 0 ? (d11 * r2 - d12 * r1) / det : 1 / 3;
-      const w = [1 - wb - wc, wb, wc];
-      const c = 3 * t + i;
-      if (normals) {
-        const n = [0, 0, 0];
-        for (let k = 0; k < 3; k++) for (let j = 0; j < 3; j++) n[j] += w[k] * input.normals[9 * s + 3 * k + j];
-        const len = Math.hypot(...n) || 1;
-        for (let j = 0; j < 3; j++) normals[3 * c + j] = n[j] / len;
-      }
-      if (uvs) {
-        for (let j = 0; j < 2; j++) uvs[2 * c + j] = w.reduce((sum, wk, k) => sum + wk * input.uvs[6 * s + 2 * k + j], 0);
-      }
-    }
-  }
-  return { normals, uvs };
-}
-
 function clearResult() {
   state.result = null;
   state.labels = null;
@@ -516,7 +451,7 @@ function showResult(result, elapsedMs) {
   state.result = result;
   let mesh = state.displayMesh;
   if (result.mesh && result.mesh.positions && result.mesh.triangles) {
-    // The core refined the mesh (very coarse input): show its mesh, which the labels refer to.
+    // The core refined the mesh (seeds needed room, or smoothed borders split faces): show its mesh, which the labels refer to.
     mesh = { positions: Float32Array.from(result.mesh.positions.flat ? result.mesh.positions.flat() : result.mesh.positions),
       triangles: Uint32Array.from(result.mesh.triangles.flat ? result.mesh.triangles.flat() : result.mesh.triangles) };
     Object.assign(mesh, refinedAttributes(state.input && state.input.mesh, mesh, result.mesh.inputTriangle));
@@ -538,141 +473,9 @@ function showResult(result, elapsedMs) {
   state.viewer.setLoops('handles', polylines(result.handles));
   applyToggles();
 
-  // Certificate.
-  const cert = result.certificate || {};
-  const g = typeof result.genus === 'number' ? result.genus : totalGenus(state.info);
-  const resultParts = Array.isArray(result.parts) ? result.parts : [];
-  const tori = resultParts.filter((p) => p.label === undefined || p.label >= 0);
-  const allGenusOne = tori.length > 0 && tori.every((p) => p.genus === undefined || p.genus === 1);
-  const certBox = $('certificate');
-  if (cert.ok === true) {
-    certBox.className = 'certificate ok';
-    certBox.textContent = `genus ${g} → ${tori.length} ${tori.length === 1 ? 'part' : 'parts'}, each genus 1: verified`;
-  } else {
-    certBox.className = 'certificate bad';
-    const failures = Array.isArray(cert.failures) ? cert.failures.map((f) => (typeof f === 'string' ? f : f.message || f.check || JSON.stringify(f))) : [];
-    certBox.textContent = `genus ${g} → ${tori.length} parts${allGenusOne ? ', each genus 1' : ''}: NOT verified` +
-      (failures.length ? ` — ${failures.join('; ')}` : cert.ok === undefined ? ' (no certificate returned)' : '');
-  }
-  certBox.dataset.verified = String(cert.ok === true);
-  const t = result.timings || {};
-  const total = typeof t.total === 'number' ? t.total : null;
-  const inputTriangles = result.input && result.input.triangles;
-  const outputTriangles = Array.isArray(result.labels) ? result.labels.length : 0;
-  const refined = result.refinementLevels > 0
-    ? ` The seeds needed room: the core split ${outputTriangles - inputTriangles} more triangles where they collided ` +
-      `(${result.refinementLevels} ${result.refinementLevels === 1 ? 'round' : 'rounds'}, ${outputTriangles} triangles for ${inputTriangles}), and the view shows the refined mesh.`
-    : '';
-  const loops = (result.components || []).reduce((n, c) => n + ((c.seedSource && c.seedSource.loops) || 0), 0);
-  const seeded = loops > 0
-    ? ` ${loops} ${loops === 1 ? 'torus grew' : 'tori grew'} round a shortest loop where no tunnel had room.`
-    : '';
-  $('timings').textContent = (total !== null
-    ? `Core time: ${formatSeconds(total)} (preprocessing ${formatSeconds(t.pre)}, cycles ${formatSeconds(t.cycles)}, cuts ${formatSeconds(t.decomp)}, check ${formatSeconds(t.verify)}).`
-    : `Took ${(elapsedMs / 1000).toFixed(2)} s.`) + refined + seeded;
-
-  renderMeasures(result.measures);
-  renderLegend(parts, resultParts);
-  $('result-panel').hidden = false;
+  renderResultPanel(result, { parts, viewer: state.viewer, genus: totalGenus(state.info), elapsedMs });
   for (const id of ['export-glb', 'export-stl', 'export-obj']) $(id).disabled = !state.labels;
   $('export-json').disabled = false;
-}
-
-// Where the borders lie (docs/decompose-schema.md `measures`, core/verify/border_measures.h):
-// balance (1 = every border midway between the tunnels of its two parts, 0 = hugging
-// a tunnel) and the total border length relative to the bounding-box diagonal. A
-// figure the core did not report is shown as "–", never guessed. The rows carry the
-// numbers as data-value (tests).
-function renderMeasures(measures) {
-  const m = measures && typeof measures === 'object' ? measures : {};
-  const num = (x) => (typeof x === 'number' && Number.isFinite(x) ? x : null);
-  const balance = num(m.balance);
-  const length = num(m.cutLength) !== null && num(m.bboxDiagonal) > 0 ? m.cutLength / m.bboxDiagonal : null;
-  const row = (key, label, value, text, title) => [
-    el('dt', { title }, label),
-    el('dd', { dataset: { key, value: value === null ? '' : String(value) }, title }, value === null ? '–' : text),
-  ];
-  $('measures').replaceChildren(
-    ...row('balance', 'border balance', balance, balance === null ? '' : balance.toFixed(2),
-      '1 = every border midway between the tunnels of the two tori it separates, 0 = borders hugging a tunnel'),
-    ...row('borderLength', 'border length', length, length === null ? '' : `${formatNumber(length, 3)} × bbox diagonal`,
-      'total length of the borders between tori ÷ the diagonal of the bounding box'));
-}
-
-function formatSeconds(ms) {
-  // The core reports milliseconds (core/decompose/decompose.h DecomposeTimings).
-  if (typeof ms !== 'number') return '–';
-  return ms >= 1000 ? (ms / 1000).toFixed(2) + ' s' : Math.round(ms) + ' ms';
-}
-
-// Tori are numbered by their label, from 0, as in the labels, the GLB's node names
-// and the per-torus files.
-const partName = (label) => (label >= 0 ? `Torus ${label}` : 'No torus (genus-0 pieces)');
-
-function renderLegend(parts, resultParts) {
-  const info = new Map(resultParts.map((p) => [p.label, p]));
-  const list = $('legend');
-  list.replaceChildren();
-  for (const part of parts) {
-    const meta = info.get(part.label) || {};
-    const area = typeof meta.area === 'number' ? `, area ${formatNumber(meta.area, 3)}` : '';
-    const faces = meta.faces !== undefined ? meta.faces : part.faces;
-    const hide = el('button', { type: 'button', class: 'button tiny hide', 'aria-pressed': 'false' }, 'Hide');
-    hide.addEventListener('click', () => {
-      const hidden = hide.getAttribute('aria-pressed') !== 'true';
-      hide.setAttribute('aria-pressed', String(hidden));
-      hide.textContent = hidden ? 'Show' : 'Hide';
-      row.classList.toggle('hidden', hidden);
-      state.viewer.setPartVisible(part.label, !hidden);
-    });
-    const isolate = el('button', { type: 'button', class: 'button tiny isolate' }, 'Isolate');
-    isolate.addEventListener('click', () => isolatePart(part.label));
-    const name = el('button', { type: 'button', class: 'name', title: 'Select' }, partName(part.label));
-    name.addEventListener('click', () => state.viewer.select(state.viewer.selected === part.label ? null : part.label));
-    const row = el('li', { class: 'torus', dataset: { label: String(part.label), colour: part.colour } },
-      el('span', { class: 'swatch' }),
-      name,
-      el('span', { class: 'meta' }, `${fmt(faces)} faces${area}`),
-      hide, isolate);
-    row.addEventListener('mouseenter', () => state.viewer.highlight(part.label));
-    row.addEventListener('mouseleave', () => state.viewer.highlight(null));
-    row.querySelector('.swatch').style.background = part.colour;
-    list.append(row);
-  }
-}
-
-function isolatePart(label) {
-  state.viewer.isolate(label);
-  for (const r of $('legend').children) {
-    const on = Number(r.dataset.label) === label;
-    r.classList.toggle('hidden', !on);
-    const b = r.querySelector('button[aria-pressed]');
-    b.setAttribute('aria-pressed', String(!on));
-    b.textContent = on ? 'Hide' : 'Show';
-  }
-}
-
-/** Legend rows follow the view: the hovered torus and the selected one. */
-function markLegend(className, label) {
-  for (const r of $('legend').children) {
-    const on = label !== null && Number(r.dataset.label) === label;
-    r.classList.toggle(className, on);
-    if (className === 'selected') {
-      if (on) r.setAttribute('aria-current', 'true');
-      else r.removeAttribute('aria-current');
-      if (on) r.scrollIntoView({ block: 'nearest' });
-    }
-  }
-}
-
-function showAllParts() {
-  state.viewer.showAll();
-  for (const r of $('legend').children) {
-    r.classList.remove('hidden');
-    const b = r.querySelector('button[aria-pressed]');
-    b.setAttribute('aria-pressed', 'false');
-    b.textContent = 'Hide';
-  }
 }
 
 function applyToggles() {
@@ -750,7 +553,7 @@ function wireControls() {
   $('run').addEventListener('click', () => runDecompose());
   let rerun = 0;
   for (const id of weightFields) $(id).addEventListener('input', updateRunButton);
-  for (const id of [...weightFields, 'disjoint']) {
+  for (const id of [...weightFields, 'disjoint', 'smooth-borders']) {
     $(id).addEventListener('change', () => {
       clearTimeout(rerun);
       updateRunButton();
@@ -776,7 +579,7 @@ function wireControls() {
       applyToggles();
     }
   });
-  $('show-all').addEventListener('click', showAllParts);
+  $('show-all').addEventListener('click', () => showAllParts(state.viewer));
   $('export-glb').addEventListener('click', onExportGlb);
   $('export-json').addEventListener('click', onExportJson);
   $('export-stl').addEventListener('click', () => onExportParts('stl'));

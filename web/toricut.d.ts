@@ -16,6 +16,11 @@ export interface ToricutOptions {
   maxRefinements?: number;
   /** Return the seed and min-cut stages' diagnostics as `trace`, also with a failure (default false). */
   trace?: boolean;
+  /**
+   * Straighten the borders inside the faces next to them (docs/algorithm.md §6.9): the faces they cross
+   * are split, and the result (`refined`, with `mesh`) is certified on that mesh (default false).
+   */
+  smoothBorders?: boolean;
 }
 
 export declare const defaultOptions: Readonly<Required<Omit<ToricutOptions, 'maxIterations' | 'maxRefinements' | 'trace'>>>;
@@ -156,9 +161,14 @@ export interface DecomposeResult {
   /**
    * Border length and bounding-box diagonal of the result's mesh, and where the borders lie
    * (docs/decompose-schema.md, core/verify/border_measures.h): balance in [0, 1] (1 = midway
-   * between tunnels), largest / mean part area, fraction of the border length on concave creases.
+   * between tunnels), largest / mean part area, fraction of the border length on concave creases, and
+   * the border turn (docs/algorithm.md §6.9): mean and 95th percentile in degrees over `turnVertices`
+   * border vertices where two parts meet.
    */
-  measures: { bboxDiagonal: number; cutLength: number; balance: number; largestPartAreaRatio: number; creaseFraction: number };
+  measures: {
+    bboxDiagonal: number; cutLength: number; balance: number; largestPartAreaRatio: number; creaseFraction: number;
+    turnMean: number; turnP95: number; turnVertices: number;
+  };
   cuts: Polyline[];
   cutVertices: number[][];
   cutsClosed: boolean[];
@@ -172,8 +182,11 @@ export interface DecomposeResult {
   /** Milliseconds. */
   timings: { pre: number; cycles: number; decomp: number; verify: number; total: number };
   options: Required<ToricutOptions>;
+  /** The labels refer to a refined mesh: refinementLevels > 0 or smoothedBorders > 0. */
   refined: boolean;
   refinementLevels: number;
+  /** With `smoothBorders`: the borders straightened inside faces (0: none could be, see `warnings`). */
+  smoothedBorders: number;
   /** The refined mesh (flat arrays), only when `refined`; inputTriangle[t] is the input triangle that t lies in. */
   mesh?: { positions: number[]; triangles: number[]; inputTriangle: number[] };
   warnings: string[];

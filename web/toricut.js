@@ -17,7 +17,7 @@
 // {ok:false, code:'out_of_memory' | 'worker_failed'} and the next call gets a fresh core.
 
 /** Default decompose options (README "Options"). */
-export const defaultOptions = Object.freeze({ alpha: 4, beta: 0.5, disjoint: false, weldTolerance: 0 });
+export const defaultOptions = Object.freeze({ alpha: 4, beta: 0.5, disjoint: false, weldTolerance: 0, smoothBorders: false });
 
 const isNode = typeof process !== 'undefined' && process.versions != null && process.versions.node != null &&
   typeof window === 'undefined' && typeof WorkerGlobalScope === 'undefined';
