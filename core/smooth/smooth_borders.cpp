@@ -341,11 +341,17 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
 
   std::vector<double> phi(nv, 0.0);
   std::vector<uint8_t> snapped(nv, 0);
+  // Fixed values: 1/2 -/+ (ring distance to the pair's border) / (2(k+1)) on
+  // pure a / b vertices (0 and 1 at k+1 rings). Proportional to the distance,
+  // not 0/1 at whatever depth the band reaches, so a band cut short on one side
+  // (another border near) does not pull the level set towards that side.
   auto value = [&](int32_t v, int32_t p) -> double {
     if (freeOf[v] == p) return phi[v];
     if (anchorOf[v] == p) return 0.5;
     const int32_t l = p1[v] != kNone ? pure[v] : pureLabel(v);
-    return l == pairs[p].a ? 0.0 : 1.0;
+    const int32_t d = p1[v] == p ? d1[v] : std::min(d2[v], k + 1);
+    const double off = 0.5 * std::min(1.0, std::max(1, d) / static_cast<double>(k + 1));
+    return l == pairs[p].a ? 0.5 - off : 0.5 + off;
   };
   auto sideOf = [&](int32_t v, int32_t p) -> int {
     if (anchorOf[v] == p || (freeOf[v] == p && snapped[v])) return 0;
