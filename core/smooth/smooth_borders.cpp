@@ -250,6 +250,35 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
   if (in.protectedVertices)
     for (int32_t v : *in.protectedVertices)
       if (v >= 0 && v < nv) isProtected[v] = 1;
+  // Borders on concave creases stay there (eq. (1)'s beta term put them
+  // there, paper §5.4): the vertices of a border edge whose faces turn inward
+  // by more than opt.creaseDegrees are kept out of every band. Orientation from
+  // the faces' own winding; an edge both faces run the same way is skipped.
+  if (opt.creaseDegrees < 180) {
+    const double cosCrease = std::cos(opt.creaseDegrees * 3.14159265358979323846 / 180.0);
+    for (size_t e = 0; e < t.edgeKeys.size(); ++e) {
+      if (t.edgeCount[e] != 2) continue;
+      const int32_t f0 = t.edgeFaces[e][0], f1 = t.edgeFaces[e][1];
+      if (labels[f0] < 0 || labels[f1] < 0 || labels[f0] == labels[f1]) continue;
+      const int32_t a = static_cast<int32_t>(t.edgeKeys[e] >> 32), b = static_cast<int32_t>(t.edgeKeys[e] & 0xffffffffu);
+      auto runs = [&](int32_t f) {  // +1: f runs a -> b
+        for (int j = 0; j < 3; ++j)
+          if (m.corner(f, j) == a && m.corner(f, (j + 1) % 3) == b) return 1;
+        return -1;
+      };
+      if (runs(f0) == runs(f1)) continue;
+      auto normalOf = [&](int32_t f) {
+        const Vec3 p0 = m.position(m.corner(f, 0));
+        return normalized(cross(m.position(m.corner(f, 1)) - p0, m.position(m.corner(f, 2)) - p0));
+      };
+      int32_t w1 = -1;
+      for (int j = 0; j < 3; ++j)
+        if (m.corner(f1, j) != a && m.corner(f1, j) != b) w1 = m.corner(f1, j);
+      const Vec3 n0 = normalOf(f0), n1 = normalOf(f1);
+      if (w1 >= 0 && dot(n0, m.position(w1) - m.position(a)) > 0 && dot(n0, n1) < cosCrease)
+        isProtected[a] = isProtected[b] = 1;
+    }
+  }
   std::vector<std::vector<int32_t>> link(nv);
   std::vector<uint8_t> clean(nv, 0);
   for (int32_t v = 0; v < nv; ++v)

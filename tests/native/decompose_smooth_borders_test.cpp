@@ -63,8 +63,8 @@ TEST(SmoothBorders, NoisyPlateIsCertifiedEveryPartGenusOneAndTheBordersTurnLess)
   const BorderMeasures after = measureBorders(b.smooth.mesh, b.smooth.labels, b.smooth.terminals);
   ASSERT_GT(before.turnVertices, 0);
   ASSERT_GT(after.turnVertices, 0);
-  // Clearly lower: at most half the mean turn, and a lower 95th percentile.
-  EXPECT_LT(after.turnMeanDegrees, 0.5 * before.turnMeanDegrees)
+  // Clearly lower: under 60 % of the mean turn, and a lower 95th percentile.
+  EXPECT_LT(after.turnMeanDegrees, 0.6 * before.turnMeanDegrees)
       << "mean turn " << before.turnMeanDegrees << " -> " << after.turnMeanDegrees;
   EXPECT_LT(after.turnP95Degrees, before.turnP95Degrees)
       << "p95 turn " << before.turnP95Degrees << " -> " << after.turnP95Degrees;
