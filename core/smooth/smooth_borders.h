@@ -27,7 +27,7 @@ struct SmoothBordersOptions {
   int rings = 3;             // band half-width in vertex rings round the border
   double snapFraction = 0.15;  // a crossing this close (fraction of the edge) to a vertex moves onto the vertex
   double minWeight = 0.05;   // clamp of the cotangent weights (> 0: the maximum principle)
-  double creaseDegrees = 30;  // border edges on concave creases sharper than this stay (>= 180: none)
+  double creaseDegrees = 20;  // border edges on concave creases sharper than this stay (as border_measures.h counts them; >= 180: none)
 };
 
 struct SmoothBordersInput {

@@ -63,8 +63,9 @@ TEST(SmoothBorders, NoisyPlateIsCertifiedEveryPartGenusOneAndTheBordersTurnLess)
   const BorderMeasures after = measureBorders(b.smooth.mesh, b.smooth.labels, b.smooth.terminals);
   ASSERT_GT(before.turnVertices, 0);
   ASSERT_GT(after.turnVertices, 0);
-  // Clearly lower: under 60 % of the mean turn, and a lower 95th percentile.
-  EXPECT_LT(after.turnMeanDegrees, 0.6 * before.turnMeanDegrees)
+  // Clearly lower: under two thirds of the mean turn, and a lower 95th percentile
+  // (borders on the noise's concave creases stay where they are, §6.9).
+  EXPECT_LT(after.turnMeanDegrees, 2.0 / 3.0 * before.turnMeanDegrees)
       << "mean turn " << before.turnMeanDegrees << " -> " << after.turnMeanDegrees;
   EXPECT_LT(after.turnP95Degrees, before.turnP95Degrees)
       << "p95 turn " << before.turnP95Degrees << " -> " << after.turnP95Degrees;
@@ -145,4 +146,41 @@ TEST(SmoothBorders, AStaircaseBetweenTwoLabelsBecomesAStraighterBorderWithoutIsl
   }
   const BorderMeasures b = measureBorders(m, labels, {}), a = measureBorders(out.mesh, out.labels, {});
   EXPECT_LT(a.turnMeanDegrees, b.turnMeanDegrees);
+}
+
+TEST(SmoothBorders, ABorderOnAConcaveCreaseStaysOnIt) {
+  // The V-groove of decompose_border_balance_test.cpp round the bar of a
+  // 2-hole plate, off the midpoint: with a large beta the border lies in the
+  // groove, and smoothing must not pull it out.
+  Mesh m = makeHolePlate(2, 12, 4);
+  const double groove = 0.3, width = 0.12, depth = 0.06;
+  for (size_t v = 0; v < m.numVertices(); ++v) {
+    const double t = 1 - std::abs(m.positions[3 * v] - groove) / width;
+    if (t <= 0) continue;
+    m.positions[3 * v + 1] *= 1 - depth * t;
+    m.positions[3 * v + 2] *= 1 - depth * t;
+  }
+  DecomposeOptions o;
+  o.beta = 8;
+  o.smoothBorders = true;
+  DecomposeResult r;
+  ASSERT_TRUE(decompose(m, o, r).ok());
+  ASSERT_TRUE(r.certificate.ok);
+  // Length-weighted mean x of the border (edges between the two parts).
+  double sum = 0, length = 0;
+  for (const auto& cut : r.cuts)
+    for (size_t i = 0; i + 1 < cut.size(); ++i) {
+      const Vec3 a = r.mesh.position(cut[i]), b = r.mesh.position(cut[i + 1]);
+      const double l = norm(b - a);
+      sum += l * 0.5 * (a[0] + b[0]);
+      length += l;
+    }
+  ASSERT_GT(length, 0);
+  EXPECT_LT(std::abs(sum / length - groove), 0.05) << "border at x = " << sum / length;
+  DecomposeResult plain;
+  o.smoothBorders = false;
+  ASSERT_TRUE(decompose(m, o, plain).ok());
+  const double before = measureBorders(plain.mesh, plain.labels, plain.terminals).creaseFraction;
+  const double after = measureBorders(r.mesh, r.labels, r.terminals).creaseFraction;
+  EXPECT_GE(after, 0.9 * before) << "crease fraction " << before << " -> " << after;
 }
