@@ -16,10 +16,7 @@ export interface ToricutOptions {
   maxRefinements?: number;
   /** Return the seed and min-cut stages' diagnostics as `trace`, also with a failure (default false). */
   trace?: boolean;
-  /**
-   * Straighten the borders inside the faces next to them (docs/algorithm.md §6.9): the faces they cross
-   * are split, and the result (`refined`, with `mesh`) is certified on that mesh (default false).
-   */
+  /** Straighten the borders inside the faces next to them, splitting those faces; the result (`refined`, with `mesh`) is certified on that mesh (docs/algorithm.md §6.9; default false). */
   smoothBorders?: boolean;
 }
 
