@@ -449,7 +449,13 @@ function polylines(list) {
 
 function showResult(result, elapsedMs) {
   state.result = result;
-  let mesh = state.displayMesh;
+  // The input's own mesh, unless the result refers to a refined one (an earlier
+  // refined or smoothed result may be on view: go back to the input's).
+  let mesh = (state.input && state.input.mesh) || state.displayMesh;
+  if (!(result.mesh && result.mesh.positions && result.mesh.triangles) && mesh && mesh !== state.displayMesh) {
+    showMesh(mesh);
+    highlightDefects(mesh, state.info);
+  }
   if (result.mesh && result.mesh.positions && result.mesh.triangles) {
     // The core refined the mesh (seeds needed room, or smoothed borders split faces): show its mesh, which the labels refer to.
     mesh = { positions: Float32Array.from(result.mesh.positions.flat ? result.mesh.positions.flat() : result.mesh.positions),
