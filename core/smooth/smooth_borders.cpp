@@ -403,7 +403,6 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     const std::vector<int32_t>& U = freeList[p];
     if (U.empty()) continue;
     // The Dirichlet problem on U, clamped cotangent weights.
-    std::vector<int32_t> index(0);
     std::map<int32_t, int32_t> idx;
     for (size_t i = 0; i < U.size(); ++i) idx[U[i]] = static_cast<int32_t>(i);
     std::vector<Eigen::Triplet<double>> trip;
@@ -484,7 +483,6 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     {
       std::map<uint64_t, int32_t> crossingNode;
       std::map<int32_t, uint64_t> keyOfNode;
-      std::vector<int32_t> parentOld, parentNew;
       auto node = [&](uint64_t key) {
         auto ins = crossingNode.emplace(key, nv + static_cast<int32_t>(crossingNode.size()));
         keyOfNode[ins.first->second] = key;
