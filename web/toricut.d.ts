@@ -164,7 +164,7 @@ export interface DecomposeResult {
    */
   measures: {
     bboxDiagonal: number; cutLength: number; balance: number; largestPartAreaRatio: number; creaseFraction: number;
-    turnMean: number; turnP95: number; turnVertices: number;
+    turnMean: number; turnP95: number; turnMax: number; turnSharpFraction: number; turnVertices: number;
   };
   cuts: Polyline[];
   cutVertices: number[][];

@@ -122,7 +122,8 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   j["measures"] = {{"bboxDiagonal", boundingBoxDiagonal(r.mesh)}, {"cutLength", cutLength(r.mesh, r.cuts, r.cutClosed)},
                    {"balance", bm.balance}, {"largestPartAreaRatio", bm.largestPartAreaRatio},
                    {"creaseFraction", bm.creaseFraction}, {"turnMean", bm.turnMeanDegrees},
-                   {"turnP95", bm.turnP95Degrees}, {"turnVertices", bm.turnVertices}};
+                   {"turnP95", bm.turnP95Degrees}, {"turnMax", bm.turnMaxDegrees},
+                   {"turnSharpFraction", bm.sharpTurnFraction}, {"turnVertices", bm.turnVertices}};
   j["cuts"] = points(r.mesh, r.cuts);
   j["cutVertices"] = r.cuts;
   j["cutsClosed"] = r.cutClosed;
