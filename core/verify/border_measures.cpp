@@ -1,5 +1,7 @@
 #include "verify/border_measures.h"
 
+#include "mesh/portable_math.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -193,7 +195,8 @@ BorderMeasures measureBorders(const Mesh& mesh, const std::vector<int32_t>& labe
       const Vec3 d2 = mesh.position(next[v][1]) - mesh.position(v);
       const Vec3 t1 = d1 - dot(d1, n) * n, t2 = d2 - dot(d2, n) * n;
       if (!(norm(t1) > 0) || !(norm(t2) > 0)) continue;
-      turns.push_back(std::atan2(norm(cross(t1, t2)), dot(t1, t2)) * 180.0 / 3.14159265358979323846);
+      // portableAtan2: libm's atan2 differs in the last bit between the native and WASM builds.
+      turns.push_back(portableAtan2(norm(cross(t1, t2)), dot(t1, t2)) * 180.0 / 3.14159265358979323846);
     }
     out.turnVertices = static_cast<int32_t>(turns.size());
     if (!turns.empty()) {
