@@ -17,7 +17,7 @@ export const loopStyles = {
   defects: { colour: '#ff2020', width: 4, label: 'Defects' },
 };
 
-// The cuts view (issue 18): the cut loops again, white with a dark outline, lifted off
+// The cuts view: the cut loops again, white with a dark outline, lifted off
 // the surface along its normal, so a border reads on every torus colour (light and
 // dark) and is not half-buried in the triangles it runs along.
 export const cutsViewStyle = { colour: '#ffffff', width: 3.5, outline: '#000000', outlineWidth: 7.5, lift: 0.004 };

@@ -51,7 +51,7 @@ LoopDistances twoNearestLoopDistances(const Mesh& mesh, const Halfedges& he, con
   // before it is popped; when one of its loop comes first, u is settled by that
   // loop or by two others. Such entries are not pushed, which leaves the
   // settled distances, loops and their order as they were (docs/benchmark.md,
-  // "Profile, issue 19"); without this every relaxation was pushed.
+  // "Second round, outside the seeds"); without this every relaxation was pushed.
   struct Best {
     double d1 = std::numeric_limits<double>::infinity(), d2 = std::numeric_limits<double>::infinity();
     int32_t l1 = -1, l2 = -1;

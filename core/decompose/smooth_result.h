@@ -1,5 +1,5 @@
-// The smooth-borders option on a finished decomposition (issue 18 item 3;
-// docs/algorithm.md §6.9): core/smooth straightens the borders inside the faces
+// The smooth-borders option on a finished decomposition (docs/algorithm.md
+// §6.9): core/smooth straightens the borders inside the faces
 // next to them; this file carries the result over to the refined mesh (labels,
 // input-triangle map, the loops with the new vertices on their split edges,
 // the cuts read off again) and certifies it again (core/verify, §7). A result

@@ -36,7 +36,7 @@ struct HalfedgeKey {
 // in order of (lo, hi), ties by h: equal keys are the same edge. A counting
 // sort by lo (the halfedges in h order), then each lo's few keys by (hi, h):
 // the order std::sort by (lo, hi, h) gives, in O(halfedges) (docs/benchmark.md,
-// "Profile, issue 19").
+// "Second round, outside the seeds").
 std::vector<HalfedgeKey> sortedHalfedgeKeys(const Mesh& mesh, const std::vector<char>* keep = nullptr);
 
 // Builds twins and edge ids. Fails with NonManifoldEdge when an edge has more

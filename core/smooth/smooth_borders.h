@@ -1,4 +1,4 @@
-// Smooth borders (issue 18, item 3; docs/algorithm.md §6.9): the borders the
+// Smooth borders (docs/algorithm.md §6.9): the borders the
 // min-cuts return run along mesh edges (paper §5, Algorithm 2: a cut is a set of
 // dual edges), so on a coarse or noisy mesh they are staircases. This stage
 // straightens each border between two parts A and B inside the faces next to

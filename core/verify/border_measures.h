@@ -1,4 +1,4 @@
-// Measures of where the borders between parts lie (issue 18; docs/algorithm.md
+// Measures of where the borders between parts lie (docs/algorithm.md
 // §6.8), computed from a labelled mesh and the terminal loops alone, like the
 // certificate: nothing of the decomposition stages is used. They judge the
 // placement the paper asks of eq. (1) (paper §5.4, "Symmetry", Fig. 11: splitting
