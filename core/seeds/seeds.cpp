@@ -111,7 +111,7 @@ class SeedBuilder {
   std::vector<uint8_t> baseForbidden_, baseForbiddenNear_;  // the same before any loop was taken
   std::vector<std::pair<int32_t, int32_t>> copies_;  // (input vertex, vertex) of the vertices with copies, sorted
   std::vector<uint8_t> blocked_;  // per vertex: on a seed
-  std::vector<int32_t> blockedAt_;  // per vertex: the number of seeds placed when it was blocked (0: free)
+  std::vector<int32_t> takenAt_;  // per vertex: the number of seeds placed when a face at it was last taken (0: never)
   int32_t placed_ = 0;              // seeds placed so far
   std::vector<uint8_t> onBoundary_;  // per vertex: on an input boundary (a vertex of a cone)
   std::vector<uint8_t> crowded_, baseCrowded_;  // per face: at a vertex on a seed or on an input boundary; the latter only
@@ -304,10 +304,8 @@ void SeedBuilder::block(const std::vector<int32_t>& seed) {
   for (int32_t f : seed)
     for (int c = 0; c < 3; ++c) {
       const int32_t v = mesh_.corner(f, c);
-      if (!blocked_[v]) {
-        blockedAt_[v] = placed_;
-        forEachOutgoing(he_, v, [&](int32_t h) { crowded_[faceOf(h)] = 1; });
-      }
+      takenAt_[v] = placed_;
+      if (!blocked_[v]) forEachOutgoing(he_, v, [&](int32_t h) { crowded_[faceOf(h)] = 1; });
       blocked_[v] = 1;
       allowed_[v] = apart_[v] = 0;
       forEachOutgoing(he_, v, [&](int32_t h) { apart_[headVertex(mesh_, h)] = 0; });
@@ -473,7 +471,7 @@ Status SeedBuilder::setUp() {
   for (int32_t h = 0; h < 3 * numFaces_; ++h)
     if (he_.twin[h] >= 0) crossing_[h] = norm(centroid[faceOf(he_.twin[h])] - centroid[faceOf(h)]);
   blocked_.assign(nv, 0);
-  blockedAt_.assign(nv, 0);
+  takenAt_.assign(nv, 0);
   forbidden_.assign(nv, 0);
   // Forbidden: the cone apexes (every face at them virtual). Loops may pass a
   // boundary's vertices; the band then holds only their real faces.
@@ -616,7 +614,8 @@ Status SeedBuilder::placeLoopSeeds() {
   // Per root: the seed last built round its loop, and how many seeds were
   // placed then (-1: none). Seeds only take faces and block vertices, so the
   // band, its gaps and the strip's price stay as they were, and the strip
-  // stays a shortest one, while no vertex of the built seed is blocked since:
+  // stays a shortest one, while no face at a vertex of the built seed has been
+  // taken since (a vertex already on a seed may be passed by the next one):
   // the seed is then reused, not built again. Clean seeds are also kept by
   // their loop (from its least vertex on) across samplings, where most loops
   // are found again, until a rip-up frees faces.
@@ -626,7 +625,7 @@ Status SeedBuilder::placeLoopSeeds() {
   auto unchangedSince = [&](const std::vector<int32_t>& seed, int32_t at) {
     return std::all_of(seed.begin(), seed.end(), [&](int32_t f) {
       for (int c = 0; c < 3; ++c)
-        if (blockedAt_[mesh_.corner(f, c)] > at) return false;
+        if (takenAt_[mesh_.corner(f, c)] > at) return false;
       return true;
     });
   };
