@@ -13,8 +13,10 @@
 #include "cycles/fundamental_cycles.h"
 #include "cycles/homology.h"
 #include "cycles/terminals.h"
+#include "decompose/coarsen_result.h"
 #include "decompose/cut_pieces.h"
 #include "decompose/loop_distance.h"
+#include "decompose/recertify.h"
 #include "decompose/smooth_result.h"
 #include "partition/partition.h"
 #include "seeds/seeds.h"
@@ -409,6 +411,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     Mesh current = welded;
     Carried carried;          // seeds per triangle of `current`, kept across refinement
     std::vector<int> rounds;  // per component: refinements so far
+    std::vector<CoarserLevel> levels;  // the meshes refined, coarsest first (taken back at the end)
     std::vector<int32_t> origin(welded.numTriangles());  // per triangle of `current`: its input triangle
     for (size_t t = 0; t < origin.size(); ++t) origin[t] = static_cast<int32_t>(t);
     Status st;
@@ -439,6 +442,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
         which += (which.empty() ? "" : ", ") + std::to_string(ci);
       }
       RefinedMesh refined = refineLocally(current, outcome.red);
+      levels.push_back({current.triangles, static_cast<int32_t>(current.numVertices()), origin, refined.parent});
       r.warnings.push_back("refined " + std::to_string(refined.red) + " triangles 1->4 and bisected " +
                            std::to_string(refined.green) + " (level " + std::to_string(level + 1) +
                            ", component " + which + "), where the seeds need room: " + outcome.refineReason);
@@ -460,21 +464,11 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
 
     const auto tVerify = Clock::now();
     if (progress) progress("verify", 0);
-    std::vector<std::vector<int32_t>> cycles = r.tunnels;
-    cycles.insert(cycles.end(), r.handles.begin(), r.handles.end());
-    cycles.insert(cycles.end(), r.otherCycles.begin(), r.otherCycles.end());
-    CertificateInput ci;
-    ci.mesh = &r.mesh;
-    ci.labels = &r.labels;
-    ci.cuts = &r.cuts;
-    ci.cutsMayBeArcs = true;
-    ci.cutClosed = &r.cutClosed;
-    ci.cycles = &cycles;
-    ci.terminals = &r.terminals;
-    r.certificate = verifyDecomposition(ci);
+    r.certificate = certifyResult(r);
     for (const CertificatePart& p : r.certificate.partList)
       r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
     r.timings.verify = msSince(tVerify);
+    if (r.certificate.ok && r.refinementLevels > 0) coarsenDecomposition(levels, r);  // certified again, or left as it is
     if (r.certificate.ok && options.smoothBorders) smoothDecomposition(r);  // certified again, or left as it is
     r.timings.total = msSince(tStart);
     if (progress) progress("verify", 1);

@@ -3,10 +3,8 @@
 #include <chrono>
 #include <string>
 
-#include "decompose/cut_pieces.h"
-#include "mesh/halfedges.h"
+#include "decompose/recertify.h"
 #include "smooth/smooth_borders.h"
-#include "topology/prepare.h"
 
 namespace toricut {
 
@@ -61,37 +59,7 @@ bool smoothOnce(const DecomposeResult& r, const std::vector<int32_t>& frozen, De
   s.otherCycles = remapAll(r.otherCycles);
   s.terminals = remapAll(r.terminals);
   // The cuts, read off the labels on the prepared (manifold) smoothed mesh, as decompose() does.
-  PreparedMesh prep;
-  Halfedges phe;
-  st = prepareForDecomposition(s.mesh, prep);
-  if (st.ok()) st = buildHalfedges(prep.mesh, phe);
-  if (!st.ok()) {
-    why = "the smoothed mesh cannot be prepared again (" + st.message + ")";
-    return false;
-  }
-  std::vector<int32_t> prepLabels(prep.mesh.numTriangles());
-  for (size_t f = 0; f < prepLabels.size(); ++f) prepLabels[f] = s.labels[prep.inputTriangle[f]];
-  for (CutPiece& p : cutPieces(prep.mesh, phe, prepLabels)) {
-    for (int32_t& v : p.vertices) v = prep.vertexOrigin[v];
-    s.cuts.push_back(std::move(p.vertices));
-    s.cutClosed.push_back(p.closed);
-  }
-  return true;
-}
-
-Certificate certify(const DecomposeResult& s) {
-  std::vector<std::vector<int32_t>> cycles = s.tunnels;
-  cycles.insert(cycles.end(), s.handles.begin(), s.handles.end());
-  cycles.insert(cycles.end(), s.otherCycles.begin(), s.otherCycles.end());
-  CertificateInput ci;
-  ci.mesh = &s.mesh;
-  ci.labels = &s.labels;
-  ci.cuts = &s.cuts;
-  ci.cutsMayBeArcs = true;
-  ci.cutClosed = &s.cutClosed;
-  ci.cycles = &cycles;
-  ci.terminals = &s.terminals;
-  return verifyDecomposition(ci);
+  return readCuts(s, why);
 }
 
 }  // namespace
@@ -110,7 +78,7 @@ void smoothDecomposition(DecomposeResult& r) {
     r.timings.decomp += msSince(tStart);
     if (!made) return keepUnsmoothed(r, why);
     const auto tVerify = Clock::now();
-    const Certificate cert = certify(s);
+    const Certificate cert = certifyResult(s);
     r.timings.verify += msSince(tVerify);
     if (!cert.ok) {
       std::vector<int32_t> bad;
@@ -125,19 +93,7 @@ void smoothDecomposition(DecomposeResult& r) {
       frozen.insert(frozen.end(), bad.begin(), bad.end());
       continue;
     }
-    r.mesh = std::move(s.mesh);
-    r.labels = std::move(s.labels);
-    r.inputTriangle = std::move(s.inputTriangle);
-    r.tunnels = std::move(s.tunnels);
-    r.handles = std::move(s.handles);
-    r.otherCycles = std::move(s.otherCycles);
-    r.terminals = std::move(s.terminals);
-    r.cuts = std::move(s.cuts);
-    r.cutClosed = std::move(s.cutClosed);
-    r.certificate = cert;
-    r.parts.clear();
-    for (const CertificatePart& p : r.certificate.partList)
-      r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
+    adoptResult(r, std::move(s), cert);
     r.smoothedBorders = out.bordersSmoothed;
     if (!frozen.empty()) {
       std::string list;
