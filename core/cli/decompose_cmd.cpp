@@ -21,9 +21,11 @@ int usage() {
                "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
                "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
                "                          [--max-iterations N] [--max-refinements N] [--include-mesh] [--trace] [--quiet]\n"
-               "                          [--smooth-borders]\n"
+               "                          [--smooth-borders] [--keep-refinement]\n"
                "  --include-mesh  write the result's mesh into the JSON even when it was not refined\n"
                "  --max-refinements N  rounds of local refinement allowed where the seeds do not fit (0..4, default 4)\n"
+               "  --keep-refinement  return the mesh as refined for the seeds (refinement is otherwise taken back\n"
+               "                     where no border or terminal needs it)\n"
                "  --smooth-borders  straighten the borders inside the faces next to them (splits those faces;\n"
                "                    the JSON then carries the refined mesh); certified again, else left as they were\n"
                "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
@@ -72,6 +74,7 @@ int runDecompose(int argc, char** argv) {
       req.options.maxRefinements = static_cast<int>(x);
     else if (a == "--disjoint") req.options.disjoint = true;
     else if (a == "--smooth-borders") req.options.smoothBorders = true;
+    else if (a == "--keep-refinement") req.options.keepRefinement = true;
     else if (a == "--include-mesh") req.includeMesh = true;
     else if (a == "--quiet") quiet = true;
     else if (a == "--trace") req.options.trace = true;

@@ -468,7 +468,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     for (const CertificatePart& p : r.certificate.partList)
       r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
     r.timings.verify = msSince(tVerify);
-    if (r.certificate.ok && r.refinementLevels > 0) coarsenDecomposition(levels, r);  // certified again, or left as it is
+    if (r.certificate.ok && r.refinementLevels > 0 && !options.keepRefinement) coarsenDecomposition(levels, r);  // certified again, or left as it is
     if (r.certificate.ok && options.smoothBorders) smoothDecomposition(r);  // certified again, or left as it is
     r.timings.total = msSince(tStart);
     if (progress) progress("verify", 1);

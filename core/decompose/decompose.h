@@ -30,6 +30,7 @@ struct DecomposeOptions {
   int maxRefinements = 4;  // 1->4 refinements when g seeds do not fit
   bool trace = false;    // fill DecomposeResult::trace with the seed and min-cut stages' diagnostics
   bool smoothBorders = false;  // straighten the borders inside the faces next to them (core/smooth, docs/algorithm.md §6.9)
+  bool keepRefinement = false;  // the mesh as refined for the seeds; else taken back where no border needs it (docs/algorithm.md §6.6)
 };
 
 struct DecomposeTimings {

@@ -68,6 +68,46 @@ TEST(DecomposePipeline, CoarseFourByFourGridIsCutOnItsOwnTriangles) {
   EXPECT_EQ(r.refinementLevels, 0);
 }
 
+// A coarse 6 x 6 grid plate needs a refinement for its seeds. The seeds kept
+// from one sampling to the next must still be free when reused (a seed that
+// overlapped a later one failed the next level: docs/algorithm.md §6.2).
+TEST(DecomposePipeline, CoarseSixBySixGridIsCertifiedAfterARefinement) {
+  DecomposeResult r;
+  expectTori(makeGridPlate(6, 6, 1, 1), 36, r);
+}
+
+// The refinement is taken back where no border or terminal needs it
+// (docs/algorithm.md §6.6): fewer triangles than the mesh the seeds were placed
+// on, every part still a torus, and inside each input triangle no label that
+// the refined result did not have there (one label where it had one).
+TEST(DecomposePipeline, RefinementIsTakenBackWhereNoBorderNeedsIt) {
+  const Mesh plate = makeGridPlate(6, 6, 1, 1);
+  DecomposeResult coarse, refined;
+  DecomposeOptions keep;
+  keep.keepRefinement = true;
+  expectTori(plate, 36, refined, keep);
+  expectTori(plate, 36, coarse);
+  ASSERT_GT(refined.refinementLevels, 0);
+  EXPECT_LT(coarse.mesh.numTriangles(), refined.mesh.numTriangles());
+  const size_t n = plate.numTriangles();
+  std::vector<std::set<int32_t>> before(n), after(n);
+  for (size_t t = 0; t < refined.labels.size(); ++t) before[refined.inputTriangle[t]].insert(refined.labels[t]);
+  ASSERT_EQ(coarse.inputTriangle.size(), coarse.mesh.numTriangles());
+  for (size_t t = 0; t < coarse.labels.size(); ++t) after[coarse.inputTriangle[t]].insert(coarse.labels[t]);
+  size_t whole = 0;
+  for (size_t t = 0; t < n; ++t) {
+    for (int32_t l : after[t]) EXPECT_TRUE(before[t].count(l)) << "input triangle " << t << " label " << l;
+    if (before[t].size() == 1) EXPECT_EQ(after[t], before[t]) << "input triangle " << t;
+  }
+  for (size_t t = 0; t < coarse.mesh.numTriangles(); ++t) {
+    const int32_t u = coarse.inputTriangle[t];
+    std::set<int32_t> a{coarse.mesh.corner(t, 0), coarse.mesh.corner(t, 1), coarse.mesh.corner(t, 2)};
+    std::set<int32_t> b{plate.corner(u, 0), plate.corner(u, 1), plate.corner(u, 2)};
+    whole += a == b;
+  }
+  EXPECT_GT(whole, 0u);
+}
+
 // A field of 70 holes close together, coarse (3 cells per unit, one wall layer):
 // the seeds collide, the mesh is refined where they do, and every part is a torus.
 TEST(DecomposePipeline, AFieldOfSeventyHolesCloseTogetherGivesSeventyTori) {
