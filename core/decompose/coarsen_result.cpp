@@ -245,13 +245,7 @@ bool coarsenToLevel(const CoarserLevel& level, DecomposeResult& r, std::vector<i
   for (int round = 0; round < 16 && !built; ++round)
     built = buildCoarser(welded, level.origin, r, pieces, holders, keep, s, next, why);
   if (!built) return false;
-  r.mesh = std::move(s.mesh);
-  r.labels = std::move(s.labels);
-  r.inputTriangle = std::move(s.inputTriangle);
-  r.tunnels = std::move(s.tunnels);
-  r.handles = std::move(s.handles);
-  r.otherCycles = std::move(s.otherCycles);
-  r.terminals = std::move(s.terminals);
+  takeMesh(r, std::move(s));
   ancestor = std::move(next);
   return true;
 }
@@ -261,14 +255,8 @@ bool coarsenToLevel(const CoarserLevel& level, DecomposeResult& r, std::vector<i
 void coarsenDecomposition(const std::vector<CoarserLevel>& levels, DecomposeResult& r) {
   if (levels.empty()) return;
   const auto tStart = Clock::now();
-  DecomposeResult s;
-  s.mesh = r.mesh;
-  s.labels = r.labels;
-  s.inputTriangle = r.inputTriangle;
-  s.tunnels = r.tunnels;
-  s.handles = r.handles;
-  s.otherCycles = r.otherCycles;
-  s.terminals = r.terminals;
+  DecomposeResult s, copy = r;
+  takeMesh(s, std::move(copy));
   std::vector<int32_t> ancestor = levels.back().parent;
   std::string why;
   bool built = ancestor.size() == s.mesh.numTriangles();

@@ -44,7 +44,7 @@ Certificate certifyResult(const DecomposeResult& s) {
   return verifyDecomposition(ci);
 }
 
-void adoptResult(DecomposeResult& r, DecomposeResult&& s, const Certificate& cert) {
+void takeMesh(DecomposeResult& r, DecomposeResult&& s) {
   r.mesh = std::move(s.mesh);
   r.labels = std::move(s.labels);
   r.inputTriangle = std::move(s.inputTriangle);
@@ -52,6 +52,10 @@ void adoptResult(DecomposeResult& r, DecomposeResult&& s, const Certificate& cer
   r.handles = std::move(s.handles);
   r.otherCycles = std::move(s.otherCycles);
   r.terminals = std::move(s.terminals);
+}
+
+void adoptResult(DecomposeResult& r, DecomposeResult&& s, const Certificate& cert) {
+  takeMesh(r, std::move(s));
   r.cuts = std::move(s.cuts);
   r.cutClosed = std::move(s.cutClosed);
   r.certificate = cert;

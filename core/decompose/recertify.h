@@ -17,6 +17,9 @@ bool readCuts(DecomposeResult& s, std::string& why);
 // The certificate of s: its labels, cuts, Algorithm 1's cycles and terminals.
 Certificate certifyResult(const DecomposeResult& s);
 
+// r takes s's mesh, labels, inputTriangle and loops.
+void takeMesh(DecomposeResult& r, DecomposeResult&& s);
+
 // r takes s's mesh, labels, inputTriangle, loops, cuts and `cert` (and the parts it lists).
 void adoptResult(DecomposeResult& r, DecomposeResult&& s, const Certificate& cert);
 

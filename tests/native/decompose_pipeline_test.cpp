@@ -97,7 +97,9 @@ TEST(DecomposePipeline, RefinementIsTakenBackWhereNoBorderNeedsIt) {
   size_t whole = 0;
   for (size_t t = 0; t < n; ++t) {
     for (int32_t l : after[t]) EXPECT_TRUE(before[t].count(l)) << "input triangle " << t << " label " << l;
-    if (before[t].size() == 1) EXPECT_EQ(after[t], before[t]) << "input triangle " << t;
+    if (before[t].size() == 1) {
+      EXPECT_EQ(after[t], before[t]) << "input triangle " << t;
+    }
   }
   for (size_t t = 0; t < coarse.mesh.numTriangles(); ++t) {
     const int32_t u = coarse.inputTriangle[t];
