@@ -52,7 +52,7 @@ std::vector<int32_t> walkRim(const Mesh& refined, const Pieces& p, const int32_t
   for (size_t steps = 0; steps <= next.size(); ++steps) {
     auto it = std::lower_bound(next.begin(), next.end(), std::make_pair(v, int32_t{-1}));
     if (it == next.end() || it->first != v || (it + 1 != next.end() && (it + 1)->first == v)) return {};
-    if (v == corner[seen]) ++seen;
+    if (seen < 3 && v == corner[seen]) ++seen;
     else if (v == corner[0] || v == corner[1] || v == corner[2]) return {};  // corners out of order
     rim.push_back(v);
     v = it->second;
