@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
-#include <unordered_set>
+#include <unordered_map>
 #include <utility>
 
 #include "decompose/recertify.h"
@@ -102,22 +102,146 @@ bool triangulateRim(const Mesh& mesh, std::vector<int32_t> poly, std::vector<int
   return true;
 }
 
+// The coarser mesh being built from one level: per refined vertex its id in
+// it (-1: given up), per level triangle given back its rim polygon there
+// (empty when kept split), and its edges with the labels beside them.
+struct Coarser {
+  std::vector<int32_t> id;
+  std::vector<std::vector<int32_t>> rimOf;
+  std::unordered_map<uint64_t, std::pair<int32_t, int32_t>> edgeLabels;  // labels of its two faces (one: both the same)
+};
+
+// Where a loop's vertex given up goes: a corner of the level shared by every
+// level triangle the vertex lies in and joined to it by a refined edge (the
+// refined vertices are midpoints of the level's edges, so this is an end of
+// its edge). -1 if there is none.
+int32_t cornerFor(const Mesh& m, const Mesh& welded, const std::vector<Pieces>& pieces,
+                  const std::vector<int32_t>& holders, int32_t v) {
+  for (int32_t t : holders)
+    for (int32_t f = pieces[t].first; f < pieces[t].end; ++f)
+      for (int c = 0; c < 3; ++c) {
+        if (m.corner(f, c) != v) continue;
+        for (int32_t w : {m.corner(f, (c + 1) % 3), m.corner(f, (c + 2) % 3)}) {
+          bool everywhere = w < static_cast<int32_t>(welded.numVertices());
+          for (int32_t u : holders)
+            everywhere = everywhere && (welded.corner(u, 0) == w || welded.corner(u, 1) == w || welded.corner(u, 2) == w);
+          if (everywhere) return w;
+        }
+      }
+  return -1;
+}
+
+// A loop of the refined mesh carried to the coarser one by a homotopy
+// (docs/algorithm.md §6.6): each vertex given up moves along its edge to a
+// corner, and each step u -> v, which lies in one level triangle T, becomes
+// the shorter way between their images round T's rim (a disk, so the loop's
+// class is kept), for a terminal the way that stays inside its part.
+// Backtracks are then taken out. Empty if a step has no such way, with the
+// loop's vertices whose triangles must stay split for it in `trouble`.
+std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vector<Pieces>& pieces,
+                               const std::vector<std::vector<int32_t>>& holders, const Coarser& c, const Mesh& coarse,
+                               const std::vector<int32_t>& loop, bool insideOnePart, std::vector<int32_t>& trouble) {
+  auto image = [&](int32_t v) { return c.id[v] >= 0 ? c.id[v] : cornerFor(m, welded, pieces, holders[v], v); };
+  // The level triangle of the refined face holding edge (u, v), given back.
+  auto triangleOf = [&](int32_t u, int32_t v) {
+    for (int32_t t : holders[u])
+      for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) {
+        bool hu = false, hv = false;
+        for (int k = 0; k < 3; ++k) {
+          hu = hu || m.corner(f, k) == u;
+          hv = hv || m.corner(f, k) == v;
+        }
+        if (hu && hv) return c.rimOf[t].empty() ? -1 : t;
+      }
+    return -1;
+  };
+  auto inside = [&](int32_t a, int32_t b) {
+    const auto it = c.edgeLabels.find(edgeKey(a, b));
+    return it != c.edgeLabels.end() && it->second.first == it->second.second;
+  };
+  auto length = [&](int32_t a, int32_t b) { return norm(coarse.position(a) - coarse.position(b)); };
+  std::vector<int32_t> walk;
+  const size_t n = loop.size();
+  for (size_t k = 0; k < n; ++k) {
+    const int32_t u = loop[k], v = loop[(k + 1) % n];
+    const int32_t a = image(u), b = image(v);
+    trouble = {u, v};
+    if (a < 0 || b < 0) return {};
+    walk.push_back(a);
+    if (a == b) continue;
+    if (c.edgeLabels.count(edgeKey(a, b)) != 0 && (!insideOnePart || inside(a, b))) continue;  // along an edge of the coarser mesh
+    const int32_t t = triangleOf(u, v);
+    if (t < 0) return {};
+    const std::vector<int32_t>& rim = c.rimOf[t];
+    const auto ia = std::find(rim.begin(), rim.end(), a), ib = std::find(rim.begin(), rim.end(), b);
+    if (ia == rim.end() || ib == rim.end()) return {};
+    const size_t r = rim.size(), i = static_cast<size_t>(ia - rim.begin()), j = static_cast<size_t>(ib - rim.begin());
+    std::vector<int32_t> way[2];
+    double cost[2] = {0, 0};
+    for (int dir = 0; dir < 2; ++dir) {
+      for (size_t x = i; x != j;) {
+        const size_t y = dir == 0 ? (x + 1) % r : (x + r - 1) % r;
+        cost[dir] += length(rim[x], rim[y]) + (insideOnePart && !inside(rim[x], rim[y]) ? 1e30 : 0.0);
+        if (y != j) way[dir].push_back(rim[y]);
+        x = y;
+      }
+    }
+    const int best = cost[0] <= cost[1] ? 0 : 1;
+    if (cost[best] >= 1e30) return {};  // a terminal would run along a border
+    walk.insert(walk.end(), way[best].begin(), way[best].end());
+  }
+  std::vector<int32_t> out;  // consecutive repeats and backtracks (x, y, x) taken out
+  for (int32_t v : walk) {
+    if (!out.empty() && out.back() == v) continue;
+    if (out.size() >= 2 && out[out.size() - 2] == v) {
+      out.pop_back();
+      continue;
+    }
+    out.push_back(v);
+  }
+  size_t lo = 0;  // ... also across the loop's closing step
+  while (out.size() - lo >= 3 && (out[lo] == out.back() || out[lo + 1] == out.back())) {
+    if (out[lo] == out.back()) out.pop_back();
+    else {
+      out.pop_back();
+      ++lo;
+    }
+  }
+  out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(lo));
+  trouble = loop;
+  if (out.size() < 3) return {};
+  if (insideOnePart) {  // every edge between two faces of one part, the same for all
+    int32_t label = -1;
+    for (size_t k = 0; k < out.size(); ++k) {
+      const auto it = c.edgeLabels.find(edgeKey(out[k], out[(k + 1) % out.size()]));
+      if (it == c.edgeLabels.end() || it->second.first != it->second.second) return {};
+      if (label >= 0 && it->second.first != label) return {};
+      label = it->second.first;
+    }
+  }
+  trouble.clear();
+  return out;
+}
+
 // One coarser mesh for the input triangles marked `keep` (the others whole, or
-// as their rim polygon), with r's loops on it. False (and the input triangles
-// a loop needs split marked in `keep`) when a loop has no path on it.
+// as their rim polygon), with r's loops carried onto it. False (and the input
+// triangles a loop needs split marked in `keep`) when a loop cannot be carried.
 bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const DecomposeResult& r,
                   const std::vector<Pieces>& pieces, const std::vector<std::vector<int32_t>>& holders,
                   std::vector<uint8_t>& keep, DecomposeResult& s, std::vector<int32_t>& ancestor, std::string& why) {
   const Mesh& m = r.mesh;
   const int32_t nt = static_cast<int32_t>(welded.numTriangles());
   const int32_t nvIn = static_cast<int32_t>(welded.numVertices());
-  std::vector<int32_t> id(m.numVertices(), -1);
+  Coarser c;
+  std::vector<int32_t>& id = c.id;
+  id.assign(m.numVertices(), -1);
+  c.rimOf.assign(nt, {});
   for (int32_t v = 0; v < nvIn; ++v) id[v] = v;
   for (int32_t t = 0; t < nt; ++t)
     if (keep[t])
       for (int32_t f = pieces[t].first; f < pieces[t].end; ++f)
-        for (int c = 0; c < 3; ++c)
-          if (m.corner(f, c) >= nvIn) id[m.corner(f, c)] = -2;  // kept
+        for (int k = 0; k < 3; ++k)
+          if (m.corner(f, k) >= nvIn) id[m.corner(f, k)] = -2;  // kept
   s = DecomposeResult{};
   ancestor.clear();
   s.mesh.positions.assign(welded.positions.begin(), welded.positions.end());
@@ -127,23 +251,29 @@ bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const 
       for (int k = 0; k < 3; ++k) s.mesh.positions.push_back(m.positions[3 * v + k]);
     }
   bool ok = true;
-  auto emit = [&](int32_t a, int32_t b, int32_t c, int32_t t, int32_t label) {
-    s.mesh.triangles.insert(s.mesh.triangles.end(), {a, b, c});
+  const bool seeds = r.seedOf.size() == m.numTriangles();
+  auto emit = [&](int32_t a, int32_t b, int32_t cc, int32_t t, int32_t label, int32_t seed) {
+    s.mesh.triangles.insert(s.mesh.triangles.end(), {a, b, cc});
     s.inputTriangle.push_back(origin[t]);
     ancestor.push_back(t);
     s.labels.push_back(label);
+    s.seedOf.push_back(seed);
   };
   for (int32_t t = 0; t < nt; ++t) {
     const Pieces& p = pieces[t];
     if (keep[t]) {
-      for (int32_t f = p.first; f < p.end; ++f) emit(id[m.corner(f, 0)], id[m.corner(f, 1)], id[m.corner(f, 2)], t, r.labels[f]);
+      for (int32_t f = p.first; f < p.end; ++f)
+        emit(id[m.corner(f, 0)], id[m.corner(f, 1)], id[m.corner(f, 2)], t, r.labels[f], seeds ? r.seedOf[f] : -1);
       continue;
     }
+    int32_t seed = -1;  // a triangle given back holds the seed of any of its pieces (§6.6)
+    for (int32_t f = p.first; f < p.end && seeds; ++f) seed = std::max(seed, r.seedOf[f]);
     std::vector<int32_t> poly;
     for (int32_t v : p.rim)
       if (id[v] >= 0) poly.push_back(id[v]);
     if (poly.size() == 3) {
-      emit(welded.corner(t, 0), welded.corner(t, 1), welded.corner(t, 2), t, r.labels[p.first]);
+      emit(welded.corner(t, 0), welded.corner(t, 1), welded.corner(t, 2), t, r.labels[p.first], seed);
+      c.rimOf[t] = std::move(poly);
       continue;
     }
     std::vector<int32_t> tris;
@@ -153,38 +283,225 @@ bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const 
       ok = false;
       continue;
     }
-    for (size_t k = 0; k < tris.size(); k += 3) emit(tris[k], tris[k + 1], tris[k + 2], t, r.labels[p.first]);
+    for (size_t k = 0; k < tris.size(); k += 3) emit(tris[k], tris[k + 1], tris[k + 2], t, r.labels[p.first], seed);
+    c.rimOf[t] = std::move(poly);
   }
-  // The loops: vertices given up are dropped; each step must be an edge.
+  if (!seeds) s.seedOf.clear();
   if (!ok) return false;
-  std::unordered_set<uint64_t> edges;
   for (size_t f = 0; f < s.mesh.numTriangles(); ++f)
-    for (int c = 0; c < 3; ++c) edges.insert(edgeKey(s.mesh.corner(f, c), s.mesh.corner(f, (c + 1) % 3)));
-  auto remap = [&](const std::vector<std::vector<int32_t>>& loops) {
+    for (int k = 0; k < 3; ++k) {
+      const auto ins = c.edgeLabels.emplace(edgeKey(s.mesh.corner(f, k), s.mesh.corner(f, (k + 1) % 3)),
+                                            std::make_pair(s.labels[f], s.labels[f]));
+      if (!ins.second) ins.first->second.second = s.labels[f];
+    }
+  // The loops; where one cannot be carried, the triangles round its vertices
+  // given up stay split (round all of its vertices, if it gave up none).
+  std::vector<int32_t> terminalAt(s.mesh.numVertices(), -1);
+  auto carry = [&](const std::vector<std::vector<int32_t>>& loops, bool terminals) {
     std::vector<std::vector<int32_t>> res;
-    for (const auto& loop : loops) {
-      std::vector<int32_t> c;
-      for (int32_t v : loop)
-        if (id[v] >= 0) c.push_back(id[v]);
-      bool fits = loop.empty() || c.size() >= 3;
-      for (size_t k = 0; k < c.size() && fits; ++k) fits = edges.count(edgeKey(c[k], c[(k + 1) % c.size()])) != 0;
-      if (!fits) {  // the triangles round its refined vertices stay split (all of its vertices, if none is)
-        ok = false;
-        const bool refinedVertex = std::any_of(loop.begin(), loop.end(), [&](int32_t v) { return v >= nvIn; });
+    for (size_t k = 0; k < loops.size(); ++k) {
+      const auto& loop = loops[k];
+      std::vector<int32_t> trouble;
+      std::vector<int32_t> out = loop.empty() ? loop : carryLoop(m, welded, pieces, holders, c, s.mesh, loop, terminals, trouble);
+      bool fits = loop.empty() || !out.empty();
+      if (fits && terminals) {  // terminals share no vertex (§7.7 e): where two meet, the pieces there stay
+        std::vector<int32_t> shared;
+        for (int32_t v : out) {
+          if (terminalAt[v] >= 0 && terminalAt[v] != static_cast<int32_t>(k)) shared.push_back(v);
+          terminalAt[v] = static_cast<int32_t>(k);
+        }
         for (int32_t v : loop)
-          if (v >= nvIn || !refinedVertex)
+          for (int32_t w : shared)
+            if (id[v] < 0 && cornerFor(m, welded, pieces, holders[v], v) == w) trouble.push_back(v);
+        fits = shared.empty();
+        if (!fits && trouble.empty()) trouble = loop;
+      }
+      if (!fits) {
+        ok = false;
+        const bool givenUp = std::any_of(trouble.begin(), trouble.end(), [&](int32_t v) { return id[v] < 0; });
+        for (int32_t v : trouble)
+          if (id[v] < 0 || !givenUp)
             for (int32_t t : holders[v]) keep[t] = 1;
       }
-      res.push_back(std::move(c));
+      res.push_back(std::move(out));
     }
     return res;
   };
-  s.tunnels = remap(r.tunnels);
-  s.handles = remap(r.handles);
-  s.otherCycles = remap(r.otherCycles);
-  s.terminals = remap(r.terminals);
+  s.terminals = carry(r.terminals, true);
+  s.tunnels = carry(r.tunnels, false);
+  s.handles = carry(r.handles, false);
+  s.otherCycles = carry(r.otherCycles, false);
   if (!ok) why = "a loop runs through triangles given back whole";
   return ok;
+}
+
+// Per face of m, its neighbours across edges (all faces at an edge with more than two).
+std::vector<std::vector<int32_t>> faceNeighbours(const Mesh& m) {
+  std::vector<std::pair<uint64_t, int32_t>> sides;
+  for (int32_t f = 0; f < static_cast<int32_t>(m.numTriangles()); ++f)
+    for (int c = 0; c < 3; ++c) sides.emplace_back(edgeKey(m.corner(f, c), m.corner(f, (c + 1) % 3)), f);
+  std::sort(sides.begin(), sides.end());
+  std::vector<std::vector<int32_t>> out(m.numTriangles());
+  for (size_t i = 0; i < sides.size();) {
+    size_t j = i;
+    while (j < sides.size() && sides[j].first == sides[i].first) ++j;
+    for (size_t a = i; a < j; ++a)
+      for (size_t b = i; b < j; ++b)
+        if (a != b && sides[a].second != sides[b].second) out[sides[a].second].push_back(sides[b].second);
+    i = j;
+  }
+  return out;
+}
+
+// Per face, whether it lies apart from its part's seed: in a component of its
+// label's faces (connected across edges) that holds no face of the seed (the
+// largest component, for a part without one). False if there is no such face.
+bool apartFromSeed(const std::vector<std::vector<int32_t>>& next, const std::vector<int32_t>& labels,
+                   const std::vector<int32_t>& seedOf, std::vector<int32_t>& component, std::vector<uint8_t>& apart) {
+  int32_t maxLabel = -1;
+  for (int32_t l : labels) maxLabel = std::max(maxLabel, l);
+  std::vector<int32_t> size, home(maxLabel + 1, -1), queue;  // per component; per label: the component kept
+  component.assign(labels.size(), -1);
+  for (size_t f0 = 0; f0 < labels.size(); ++f0) {
+    if (component[f0] >= 0 || labels[f0] < 0) continue;
+    const int32_t c = static_cast<int32_t>(size.size()), l = labels[f0];
+    bool seeded = false;
+    component[f0] = c;
+    queue.assign(1, static_cast<int32_t>(f0));
+    for (size_t q = 0; q < queue.size(); ++q) {
+      seeded = seeded || seedOf[queue[q]] == l;
+      for (int32_t g : next[queue[q]])
+        if (component[g] < 0 && labels[g] == l) {
+          component[g] = c;
+          queue.push_back(g);
+        }
+    }
+    size.push_back(static_cast<int32_t>(queue.size()) + (seeded ? 1 << 30 : 0));
+    if (home[l] < 0 || size[c] > size[home[l]]) home[l] = c;
+  }
+  apart.assign(labels.size(), 0);
+  bool any = false;
+  for (size_t f = 0; f < labels.size(); ++f)
+    if (labels[f] >= 0 && component[f] != home[labels[f]]) {
+      apart[f] = 1;
+      any = true;
+    }
+  return any;
+}
+
+// Borders rounded onto the level's edges (docs/algorithm.md §6.6): a triangle
+// of the level whose pieces went to several parts goes whole to one of them,
+// the part of the seed or terminal in it (none of another part's), else the
+// one with most of its area. By the seed lemma (§6.0) every part stays of
+// genus 1 as long as it holds all of its seed, none of another's, and stays
+// connected; a change that would split a part is undone.
+void roundBorders(DecomposeResult& r, std::vector<Pieces>& pieces) {
+  const Mesh& m = r.mesh;
+  if (r.seedOf.size() != m.numTriangles()) return;
+  std::vector<int32_t> terminalLabel(m.numVertices(), -1);  // per vertex: the part of the terminal through it
+  {
+    std::unordered_map<uint64_t, int32_t> faceAt;  // an edge's face
+    for (int32_t f = 0; f < static_cast<int32_t>(m.numTriangles()); ++f)
+      for (int c = 0; c < 3; ++c) faceAt.emplace(edgeKey(m.corner(f, c), m.corner(f, (c + 1) % 3)), f);
+    for (const auto& loop : r.terminals) {
+      if (loop.size() < 2) continue;
+      const auto it = faceAt.find(edgeKey(loop[0], loop[1]));
+      const int32_t label = it == faceAt.end() ? -2 : r.labels[it->second];
+      for (int32_t v : loop) terminalLabel[v] = terminalLabel[v] == -1 ? label : -2;
+    }
+  }
+  std::vector<int32_t> labels = r.labels;
+  std::vector<int32_t> rounded;  // the level's triangles given to one part
+  for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
+    const Pieces& p = pieces[t];
+    if (p.uniform || p.end - p.first < 2) continue;
+    int32_t seed = -1, terminal = -1;
+    bool fits = true;
+    std::vector<std::pair<int32_t, double>> area;  // per label among the pieces
+    for (int32_t f = p.first; f < p.end && fits; ++f) {
+      const int32_t l = r.labels[f];
+      fits = l >= 0 && (r.seedOf[f] < 0 || r.seedOf[f] == l) && (r.seedOf[f] < 0 || seed < 0 || seed == l);
+      if (r.seedOf[f] >= 0) seed = l;
+      for (int c = 0; c < 3 && fits; ++c) {
+        const int32_t tl = terminalLabel[m.corner(f, c)];
+        fits = tl == -1 || (tl >= 0 && (terminal < 0 || terminal == tl));
+        if (tl >= 0) terminal = tl;
+      }
+      const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
+      auto it = std::find_if(area.begin(), area.end(), [&](const auto& e) { return e.first == l; });
+      if (it == area.end()) area.emplace_back(l, 0.0), it = area.end() - 1;
+      it->second += norm(cross(b - a, c - a));
+    }
+    if (!fits || (seed >= 0 && terminal >= 0 && seed != terminal)) continue;
+    int32_t target = seed >= 0 ? seed : terminal;
+    if (target < 0)
+      target = std::max_element(area.begin(), area.end(), [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+    if (std::none_of(area.begin(), area.end(), [&](const auto& e) { return e.first == target; })) continue;
+    for (int32_t f = p.first; f < p.end; ++f) labels[f] = target;
+    rounded.push_back(t);
+  }
+  if (rounded.empty()) return;
+  // Where a change cut a piece of a part off its seed: a piece inside the
+  // triangles that had several parts goes to a part beside it that had a
+  // piece of them (it holds no seed, so by the lemma any cell may take it, as
+  // in core/partition); any other piece undoes the changes at it. Until no
+  // piece is cut off.
+  std::vector<int32_t> levelOf(m.numTriangles());
+  for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t)
+    for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) levelOf[f] = t;
+  const auto next = faceNeighbours(m);
+  std::vector<uint8_t> isRounded(pieces.size(), 0), apart;
+  for (int32_t t : rounded) isRounded[t] = 1;
+  std::vector<int32_t> component;
+  bool settled = false;
+  for (int step = 0; step < 64 && !settled; ++step) {
+    settled = !apartFromSeed(next, labels, r.seedOf, component, apart);
+    if (settled) break;
+    std::vector<uint8_t> done(labels.size(), 0);
+    for (size_t f0 = 0; f0 < labels.size(); ++f0) {
+      if (!apart[f0] || done[f0]) continue;
+      std::vector<int32_t> piece;
+      for (size_t f = 0; f < labels.size(); ++f)  // (pieces are rare and small)
+        if (component[f] == component[f0]) piece.push_back(static_cast<int32_t>(f));
+      bool inMixed = true;
+      std::vector<std::pair<int32_t, int32_t>> beside;  // labels across its edges, and how often
+      for (int32_t f : piece) {
+        done[f] = 1;
+        inMixed = inMixed && !pieces[levelOf[f]].uniform;
+        auto hadLabel = [&](int32_t l) {  // a part that had a piece of f's triangle
+          for (int32_t h = pieces[levelOf[f]].first; h < pieces[levelOf[f]].end; ++h)
+            if (r.labels[h] == l) return true;
+          return false;
+        };
+        for (int32_t g : next[f])
+          if (labels[g] >= 0 && labels[g] != labels[f0] && !apart[g] && hadLabel(labels[g])) {
+            auto it = std::find_if(beside.begin(), beside.end(), [&](const auto& e) { return e.first == labels[g]; });
+            if (it == beside.end()) beside.emplace_back(labels[g], 1);
+            else ++it->second;
+          }
+      }
+      if (inMixed && !beside.empty()) {
+        const int32_t to = std::max_element(beside.begin(), beside.end(),
+                                            [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+        for (int32_t f : piece) labels[f] = to;
+        continue;
+      }
+      for (int32_t f : piece)
+        for (int32_t g : next[f])
+          for (int32_t t : {levelOf[f], levelOf[g]})
+            if (isRounded[t]) {
+              isRounded[t] = 0;
+              for (int32_t h = pieces[t].first; h < pieces[t].end; ++h) labels[h] = r.labels[h];
+            }
+    }
+  }
+  if (!settled) return;
+  for (size_t t = 0; t < pieces.size(); ++t) {
+    bool uniform = true;
+    for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];
+    pieces[t].uniform = uniform;
+  }
+  r.labels = std::move(labels);
 }
 
 void keepRefined(DecomposeResult& r, const std::string& why) {
@@ -194,7 +511,8 @@ void keepRefined(DecomposeResult& r, const std::string& why) {
 // r's triangles, each inside triangle ancestor[f] of `level` (a coarser mesh of
 // the same surface whose vertices are r's first ones), given back whole where
 // their pieces allow; ancestor becomes the level's triangle of each new one.
-bool coarsenToLevel(const CoarserLevel& level, DecomposeResult& r, std::vector<int32_t>& ancestor, std::string& why) {
+bool coarsenToLevel(const CoarserLevel& level, bool round, DecomposeResult& r, std::vector<int32_t>& ancestor,
+                    std::string& why) {
   const Mesh& m = r.mesh;
   Mesh welded;  // the level's mesh
   welded.positions.assign(m.positions.begin(), m.positions.begin() + 3 * static_cast<size_t>(level.vertices));
@@ -219,6 +537,7 @@ bool coarsenToLevel(const CoarserLevel& level, DecomposeResult& r, std::vector<i
     why = "a triangle has no refined triangle";
     return false;
   }
+  if (round) roundBorders(r, pieces);
   std::vector<uint8_t> keep(nt, 0);
   std::vector<std::vector<int32_t>> holders(m.numVertices());  // per vertex: the level's triangles it lies in
   for (t = 0; t < nt; ++t) {
@@ -234,15 +553,10 @@ bool coarsenToLevel(const CoarserLevel& level, DecomposeResult& r, std::vector<i
       }
     if (p.rim.empty() && p.end - p.first == 1) p.rim.assign(corner, corner + 3);
   }
-  // Terminals keep every vertex: each must stay inside its part (docs/algorithm.md §7.7 e).
-  for (const auto& loop : r.terminals)
-    for (int32_t v : loop)
-      if (v >= level.vertices)
-        for (int32_t u : holders[v]) keep[u] = 1;
   DecomposeResult s;
   std::vector<int32_t> next;
   bool built = false;
-  for (int round = 0; round < 16 && !built; ++round)
+  for (int round = 0; round < 64 && !built; ++round)
     built = buildCoarser(welded, level.origin, r, pieces, holders, keep, s, next, why);
   if (!built) return false;
   takeMesh(r, std::move(s));
@@ -250,31 +564,44 @@ bool coarsenToLevel(const CoarserLevel& level, DecomposeResult& r, std::vector<i
   return true;
 }
 
+// r taken back level by level into s, its borders rounded onto the coarser
+// edges or not, and certified. False (with `why`) when that fails.
+bool coarsened(const std::vector<CoarserLevel>& levels, const DecomposeResult& r, bool round, DecomposeResult& s,
+               Certificate& cert, std::string& why) {
+  DecomposeResult copy = r;
+  s = DecomposeResult{};
+  takeMesh(s, std::move(copy));
+  std::vector<int32_t> ancestor = levels.back().parent;
+  if (ancestor.size() != s.mesh.numTriangles()) {
+    why = "the levels do not match the refined mesh";
+    return false;
+  }
+  for (size_t k = levels.size(); k-- > 0;) {
+    if (!coarsenToLevel(levels[k], round, s, ancestor, why)) return false;
+    if (k > 0)
+      for (int32_t& a : ancestor) a = levels[k - 1].parent[a];
+  }
+  if (!readCuts(s, why)) return false;
+  cert = certifyResult(s);
+  if (!cert.ok) why = "the certificate rejected the coarser result (" + (cert.failures.empty() ? std::string("?") : cert.failures[0]) + ")";
+  return cert.ok;
+}
+
 }  // namespace
 
 void coarsenDecomposition(const std::vector<CoarserLevel>& levels, DecomposeResult& r) {
   if (levels.empty()) return;
   const auto tStart = Clock::now();
-  DecomposeResult s, copy = r;
-  takeMesh(s, std::move(copy));
-  std::vector<int32_t> ancestor = levels.back().parent;
+  DecomposeResult s;
+  Certificate cert;
   std::string why;
-  bool built = ancestor.size() == s.mesh.numTriangles();
-  if (!built) why = "the levels do not match the refined mesh";
-  for (size_t k = levels.size(); k-- > 0 && built;) {
-    built = coarsenToLevel(levels[k], s, ancestor, why);
-    if (built && k > 0)
-      for (int32_t& a : ancestor) a = levels[k - 1].parent[a];
+  bool built = coarsened(levels, r, true, s, cert, why);
+  if (!built) {
+    r.warnings.push_back("borders not rounded onto the input's edges: " + why);
+    built = coarsened(levels, r, false, s, cert, why);
   }
-  if (built) built = readCuts(s, why);
   r.timings.decomp += msSince(tStart);
   if (!built) return keepRefined(r, why);
-  const auto tVerify = Clock::now();
-  const Certificate cert = certifyResult(s);
-  r.timings.verify += msSince(tVerify);
-  if (!cert.ok)
-    return keepRefined(r, "the certificate rejected the coarser result (" +
-                              (cert.failures.empty() ? std::string("?") : cert.failures[0]) + ")");
   const size_t before = r.mesh.numTriangles();
   adoptResult(r, std::move(s), cert);
   const size_t input = levels.front().triangles.size() / 3;

@@ -141,6 +141,7 @@ void traceLoops(const Mesh& mesh, const std::string& name, const char* what,
 struct ComponentRun {
   std::vector<int32_t> faceLabel;
   std::vector<std::vector<int32_t>> loops;
+  std::vector<int32_t> seedOwner;  // per face of s: the seed (= part) holding it, -1 none
   std::vector<int32_t> carryOwner;
   std::vector<SeedSource> carrySource;
 };
@@ -269,6 +270,7 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   if (!st.ok()) return fail(st.code, name + st.message);
   run.faceLabel = std::move(part.faceLabel);
   run.loops = std::move(seeds.loops);
+  run.seedOwner = std::move(seeds.owner);
   return Status::success();
 }
 
@@ -302,6 +304,7 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
   Status st = prepareForDecomposition(mesh, prep);
   if (!st.ok()) return st;
   r.labels.assign(mesh.numTriangles(), -2);
+  r.seedOf.assign(mesh.numTriangles(), -1);
   r.genus = 0;
   for (const ComponentInfo& c : prep.components) r.genus += std::max(0, c.genus);
   r.timings.pre += msSince(tStart);
@@ -376,7 +379,11 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
       r.terminals.push_back(toWelded(loop));
       for (int32_t w : r.terminals.back()) onLoop[w] = 1;
     }
-    for (int32_t f = 0; f < s.realFaces; ++f) r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + run.faceLabel[f];
+    for (int32_t f = 0; f < s.realFaces; ++f) {
+      r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + run.faceLabel[f];
+      if (f < static_cast<int32_t>(run.seedOwner.size()) && run.seedOwner[f] >= 0)
+        r.seedOf[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + run.seedOwner[f];
+    }
     nextLabel += info.genus;
     r.components.push_back(dc);
   }

@@ -65,6 +65,7 @@ struct DecomposeResult {
   int32_t smoothedBorders = 0;  // options.smoothBorders: borders straightened inside faces (0: none, or the option off)
   std::vector<int32_t> inputTriangle;  // per triangle of `mesh`: the input triangle it lies in
   std::vector<int32_t> labels;  // per triangle: part >= 0; -1 genus-0 component; -2 dropped degenerate face
+  std::vector<int32_t> seedOf;  // per triangle: the part whose seed holds it, -1 none (docs/algorithm.md §6.0)
   int32_t genus = 0;            // total
   int32_t numParts = 0;
   std::vector<DecomposedPart> parts;

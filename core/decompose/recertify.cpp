@@ -47,6 +47,7 @@ Certificate certifyResult(const DecomposeResult& s) {
 void takeMesh(DecomposeResult& r, DecomposeResult&& s) {
   r.mesh = std::move(s.mesh);
   r.labels = std::move(s.labels);
+  r.seedOf = std::move(s.seedOf);
   r.inputTriangle = std::move(s.inputTriangle);
   r.tunnels = std::move(s.tunnels);
   r.handles = std::move(s.handles);

@@ -79,7 +79,7 @@ TEST(DecomposePipeline, CoarseSixBySixGridIsCertifiedAfterARefinement) {
 // The refinement is taken back where no border or terminal needs it
 // (docs/algorithm.md §6.6): fewer triangles than the mesh the seeds were placed
 // on, every part still a torus, and inside each input triangle no label that
-// the refined result did not have there (one label where it had one).
+// the refined result did not have there (the same one where it had one).
 TEST(DecomposePipeline, RefinementIsTakenBackWhereNoBorderNeedsIt) {
   const Mesh plate = makeGridPlate(6, 6, 1, 1);
   DecomposeResult coarse, refined;
@@ -108,6 +108,36 @@ TEST(DecomposePipeline, RefinementIsTakenBackWhereNoBorderNeedsIt) {
     whole += a == b;
   }
   EXPECT_GT(whole, 0u);
+}
+
+// Where the refined result split an input triangle between parts, the border
+// is moved onto the input's edges when the seeds allow it, and the terminals
+// and Algorithm 1's cycles are carried onto the coarser mesh rather than
+// keeping their triangles split (docs/algorithm.md §6.6): fewer input
+// triangles shared by two parts, fewer terminal vertices off the input's.
+TEST(DecomposePipeline, BordersAndLoopsAreMovedOntoTheInputsEdgesWhereTheSeedsAllow) {
+  const Mesh plate = makeGridPlate(6, 6, 1, 1);
+  DecomposeResult coarse, refined;
+  DecomposeOptions keep;
+  keep.keepRefinement = true;
+  expectTori(plate, 36, refined, keep);
+  expectTori(plate, 36, coarse);
+  ASSERT_GT(refined.refinementLevels, 0);
+  auto shared = [&](const DecomposeResult& r) {  // input triangles holding pieces of two parts
+    std::vector<std::set<int32_t>> labels(plate.numTriangles());
+    for (size_t t = 0; t < r.labels.size(); ++t) labels[r.inputTriangle[t]].insert(r.labels[t]);
+    return std::count_if(labels.begin(), labels.end(), [](const std::set<int32_t>& l) { return l.size() > 1; });
+  };
+  auto offInput = [&](const DecomposeResult& r) {  // terminal vertices that are not input vertices
+    size_t n = 0;
+    for (const auto& loop : r.terminals)
+      for (int32_t v : loop) n += v >= static_cast<int32_t>(plate.numVertices());
+    return n;
+  };
+  EXPECT_GT(shared(refined), 0);
+  EXPECT_LT(shared(coarse), shared(refined));
+  EXPECT_LT(offInput(coarse), offInput(refined));
+  EXPECT_EQ(coarse.terminals.size(), 36u);
 }
 
 // A field of 70 holes close together, coarse (3 cells per unit, one wall layer):
