@@ -8,6 +8,9 @@
 #include <utility>
 
 #include "decompose/recertify.h"
+#include "mesh/halfedges.h"
+#include "topology/face_topology.h"
+#include "topology/prepare.h"
 
 namespace toricut {
 
@@ -137,11 +140,15 @@ int32_t cornerFor(const Mesh& m, const Mesh& welded, const std::vector<Pieces>& 
 // the shorter way between their images round T's rim (a disk, so the loop's
 // class is kept), for a terminal the way that stays inside its part.
 // Backtracks are then taken out. Empty if a step has no such way, with the
-// loop's vertices whose triangles must stay split for it in `trouble`.
+// loop's vertices whose triangles must stay split for it in `trouble`;
+// `images` gets each vertex's image.
 std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vector<Pieces>& pieces,
                                const std::vector<std::vector<int32_t>>& holders, const Coarser& c, const Mesh& coarse,
-                               const std::vector<int32_t>& loop, bool insideOnePart, std::vector<int32_t>& trouble) {
-  auto image = [&](int32_t v) { return c.id[v] >= 0 ? c.id[v] : cornerFor(m, welded, pieces, holders[v], v); };
+                               const std::vector<int32_t>& loop, bool insideOnePart, std::vector<int32_t>& images,
+                               std::vector<int32_t>& trouble) {
+  images.assign(loop.size(), -1);
+  for (size_t k = 0; k < loop.size(); ++k)
+    images[k] = c.id[loop[k]] >= 0 ? c.id[loop[k]] : cornerFor(m, welded, pieces, holders[loop[k]], loop[k]);
   // The level triangle of the refined face holding edge (u, v), given back.
   auto triangleOf = [&](int32_t u, int32_t v) {
     for (int32_t t : holders[u])
@@ -164,7 +171,7 @@ std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vec
   const size_t n = loop.size();
   for (size_t k = 0; k < n; ++k) {
     const int32_t u = loop[k], v = loop[(k + 1) % n];
-    const int32_t a = image(u), b = image(v);
+    const int32_t a = images[k], b = images[(k + 1) % n];
     trouble = {u, v};
     if (a < 0 || b < 0) return {};
     walk.push_back(a);
@@ -228,10 +235,12 @@ std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vec
 // triangles a loop needs split marked in `keep`) when a loop cannot be carried.
 bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const DecomposeResult& r,
                   const std::vector<Pieces>& pieces, const std::vector<std::vector<int32_t>>& holders,
-                  std::vector<uint8_t>& keep, DecomposeResult& s, std::vector<int32_t>& ancestor, std::string& why) {
+                  std::vector<uint8_t>& keep, DecomposeResult& s, std::vector<int32_t>& ancestor, bool& stuck,
+                  std::string& why) {
   const Mesh& m = r.mesh;
   const int32_t nt = static_cast<int32_t>(welded.numTriangles());
   const int32_t nvIn = static_cast<int32_t>(welded.numVertices());
+  stuck = false;
   Coarser c;
   std::vector<int32_t>& id = c.id;
   id.assign(m.numVertices(), -1);
@@ -297,12 +306,15 @@ bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const 
   // The loops; where one cannot be carried, the triangles round its vertices
   // given up stay split (round all of its vertices, if it gave up none).
   std::vector<int32_t> terminalAt(s.mesh.numVertices(), -1);
+  std::vector<const std::vector<int32_t>*> failed;
+  size_t marked = 0;  // triangles newly kept split
   auto carry = [&](const std::vector<std::vector<int32_t>>& loops, bool terminals) {
     std::vector<std::vector<int32_t>> res;
     for (size_t k = 0; k < loops.size(); ++k) {
       const auto& loop = loops[k];
-      std::vector<int32_t> trouble;
-      std::vector<int32_t> out = loop.empty() ? loop : carryLoop(m, welded, pieces, holders, c, s.mesh, loop, terminals, trouble);
+      std::vector<int32_t> trouble, images;
+      std::vector<int32_t> out =
+          loop.empty() ? loop : carryLoop(m, welded, pieces, holders, c, s.mesh, loop, terminals, images, trouble);
       bool fits = loop.empty() || !out.empty();
       if (fits && terminals) {  // terminals share no vertex (§7.7 e): where two meet, the pieces there stay
         std::vector<int32_t> shared;
@@ -310,18 +322,19 @@ bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const 
           if (terminalAt[v] >= 0 && terminalAt[v] != static_cast<int32_t>(k)) shared.push_back(v);
           terminalAt[v] = static_cast<int32_t>(k);
         }
-        for (int32_t v : loop)
-          for (int32_t w : shared)
-            if (id[v] < 0 && cornerFor(m, welded, pieces, holders[v], v) == w) trouble.push_back(v);
+        for (size_t i = 0; i < loop.size(); ++i)
+          if (id[loop[i]] < 0 && std::find(shared.begin(), shared.end(), images[i]) != shared.end())
+            trouble.push_back(loop[i]);
         fits = shared.empty();
         if (!fits && trouble.empty()) trouble = loop;
       }
       if (!fits) {
         ok = false;
+        failed.push_back(&loop);
         const bool givenUp = std::any_of(trouble.begin(), trouble.end(), [&](int32_t v) { return id[v] < 0; });
         for (int32_t v : trouble)
           if (id[v] < 0 || !givenUp)
-            for (int32_t t : holders[v]) keep[t] = 1;
+            for (int32_t t : holders[v]) marked += !keep[t], keep[t] = 1;
       }
       res.push_back(std::move(out));
     }
@@ -332,6 +345,11 @@ bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const 
   s.handles = carry(r.handles, false);
   s.otherCycles = carry(r.otherCycles, false);
   if (!ok) why = "a loop runs through triangles given back whole";
+  if (!ok && marked == 0)  // nothing more kept at the failed steps: every triangle the failed loops pass
+    for (const auto* loop : failed)
+      for (int32_t v : *loop)
+        for (int32_t t : holders[v]) marked += !keep[t], keep[t] = 1;
+  stuck = !ok && marked == 0;
   return ok;
 }
 
@@ -389,51 +407,127 @@ bool apartFromSeed(const std::vector<std::vector<int32_t>>& next, const std::vec
   return any;
 }
 
+// Per face of r.mesh, the part whose witness holds it (-1 none): a face set of
+// genus >= 1 inside each part, which the seed lemma (docs/algorithm.md §6.0)
+// needs in place of the seed, as thin as the count allows. It starts as the
+// part's faces outside the level's triangles shared with another part, plus
+// its seed's (r.seedOf: the seed, or the witness of the finer level). A part
+// whose faces outside shared triangles have genus >= 1 needs no more; the
+// others give up their seed's pieces in a shared triangle, the part with the
+// least area there first, while their witness keeps genus >= 1.
+std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Pieces>& pieces) {
+  const Mesh& m = r.mesh;
+  std::vector<int32_t> out = r.seedOf;
+  PreparedMesh prep;
+  Halfedges he;
+  if (!prepareForDecomposition(m, prep).ok() || !buildHalfedges(prep.mesh, he).ok()) return out;
+  int32_t parts = 0;
+  for (int32_t l : r.labels) parts = std::max(parts, l + 1);
+  for (const Pieces& p : pieces)
+    for (int32_t f = p.first; f < p.end; ++f) {
+      const int32_t l = r.labels[f];
+      if (l >= 0 && (p.uniform || r.seedOf[f] == l)) out[f] = l;
+    }
+  std::vector<std::vector<int32_t>> faces(parts);  // per part: the prepared faces of its witness
+  for (int32_t f = 0; f < static_cast<int32_t>(prep.mesh.numTriangles()); ++f) {
+    const int32_t t = prep.inputTriangle[f];
+    if (out[t] >= 0) faces[out[t]].push_back(f);
+  }
+  FaceTopologyContext ctx;
+  buildFaceTopologyContext(prep.mesh, he, ctx);
+  FaceSetAnalyzer analyzer(ctx);
+  // Whether part l's witness, less the faces t with drop(t), has genus >= 1.
+  size_t work = 0;
+  auto keepsGenus = [&](int32_t l, auto&& drop) {
+    std::vector<int32_t> rest;
+    for (int32_t f : faces[l])
+      if (out[prep.inputTriangle[f]] == l && !drop(prep.inputTriangle[f])) rest.push_back(f);
+    work += rest.size();
+    int32_t genus = 0;
+    const auto in = [&](int32_t f) { return out[prep.inputTriangle[f]] == l && !drop(prep.inputTriangle[f]); };
+    for (const PartTopology& c : analyzer.analyze(rest, in).components) genus += c.genus();
+    return genus >= 1;
+  };
+  std::vector<uint8_t> thin(parts, 0);  // witness outside every shared triangle
+  std::vector<const Pieces*> pieceOf(m.numTriangles(), nullptr);
+  for (const Pieces& p : pieces)
+    for (int32_t f = p.first; f < p.end; ++f) pieceOf[f] = &p;
+  for (int32_t l = 0; l < parts; ++l)
+    if (keepsGenus(l, [&](int32_t t) { return !pieceOf[t]->uniform; })) thin[l] = 1;
+  for (int32_t f = 0; f < static_cast<int32_t>(m.numTriangles()); ++f)
+    if (out[f] >= 0 && thin[out[f]] && !pieceOf[f]->uniform) out[f] = -1;
+  // Shared triangles that hold the witnesses of two parts: the smaller share gives way where it can.
+  const size_t budget = 64 * m.numTriangles();  // face visits: the count stays linear in the mesh
+  for (const Pieces& p : pieces) {
+    if (p.uniform || work > budget) continue;
+    std::vector<std::pair<double, int32_t>> share;  // (area, part) of the witnesses in it
+    for (int32_t f = p.first; f < p.end; ++f) {
+      if (out[f] < 0) continue;
+      const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
+      auto it = std::find_if(share.begin(), share.end(), [&](const auto& e) { return e.second == out[f]; });
+      if (it == share.end()) share.emplace_back(0.0, out[f]), it = share.end() - 1;
+      it->first += norm(cross(b - a, c - a));
+    }
+    std::sort(share.begin(), share.end());
+    for (size_t k = 0; k + 1 < share.size(); ++k) {
+      const int32_t l = share[k].second;
+      const auto inHere = [&](int32_t t) { return t >= p.first && t < p.end; };
+      if (!keepsGenus(l, inHere)) continue;
+      for (int32_t f = p.first; f < p.end; ++f)
+        if (out[f] == l) out[f] = -1;
+    }
+  }
+  return out;
+}
+
 // Borders rounded onto the level's edges (docs/algorithm.md §6.6): a triangle
 // of the level whose pieces went to several parts goes whole to one of them,
-// the part of the seed or terminal in it (none of another part's), else the
-// one with most of its area. By the seed lemma (§6.0) every part stays of
-// genus 1 as long as it holds all of its seed, none of another's, and stays
-// connected; a change that would split a part is undone.
+// the part of the witness or terminal in it (none of another part's), else
+// the one with most of its area. By the seed lemma (§6.0) every part stays of
+// genus 1 as long as it holds all of its witness, none of another's, and stays
+// connected.
 void roundBorders(DecomposeResult& r, std::vector<Pieces>& pieces) {
   const Mesh& m = r.mesh;
   if (r.seedOf.size() != m.numTriangles()) return;
-  std::vector<int32_t> terminalLabel(m.numVertices(), -1);  // per vertex: the part of the terminal through it
+  const std::vector<int32_t> seeds = r.seedOf;  // preferred where no witness decides
+  const std::vector<int32_t> witness = witnesses(r, pieces);
+  // Per face, the part of a terminal along one of its edges (-1 none, -2 two).
+  std::vector<int32_t> terminalLabel(m.numTriangles(), -1);
   {
-    std::unordered_map<uint64_t, int32_t> faceAt;  // an edge's face
+    std::unordered_map<uint64_t, std::vector<int32_t>> facesAt;  // the faces at each edge
     for (int32_t f = 0; f < static_cast<int32_t>(m.numTriangles()); ++f)
-      for (int c = 0; c < 3; ++c) faceAt.emplace(edgeKey(m.corner(f, c), m.corner(f, (c + 1) % 3)), f);
-    for (const auto& loop : r.terminals) {
-      if (loop.size() < 2) continue;
-      const auto it = faceAt.find(edgeKey(loop[0], loop[1]));
-      const int32_t label = it == faceAt.end() ? -2 : r.labels[it->second];
-      for (int32_t v : loop) terminalLabel[v] = terminalLabel[v] == -1 ? label : -2;
-    }
+      for (int c = 0; c < 3; ++c) facesAt[edgeKey(m.corner(f, c), m.corner(f, (c + 1) % 3))].push_back(f);
+    for (const auto& loop : r.terminals)
+      for (size_t k = 0; k < loop.size(); ++k) {
+        const auto it = facesAt.find(edgeKey(loop[k], loop[(k + 1) % loop.size()]));
+        if (it == facesAt.end()) continue;
+        for (int32_t f : it->second)
+          terminalLabel[f] = terminalLabel[f] == -1 || terminalLabel[f] == r.labels[f] ? r.labels[f] : -2;
+      }
   }
   std::vector<int32_t> labels = r.labels;
   std::vector<int32_t> rounded;  // the level's triangles given to one part
   for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
     const Pieces& p = pieces[t];
     if (p.uniform || p.end - p.first < 2) continue;
-    int32_t seed = -1, terminal = -1;
+    int32_t seed = -1, terminal = -1, preferred = -1;
     bool fits = true;
     std::vector<std::pair<int32_t, double>> area;  // per label among the pieces
     for (int32_t f = p.first; f < p.end && fits; ++f) {
       const int32_t l = r.labels[f];
-      fits = l >= 0 && (r.seedOf[f] < 0 || r.seedOf[f] == l) && (r.seedOf[f] < 0 || seed < 0 || seed == l);
-      if (r.seedOf[f] >= 0) seed = l;
-      for (int c = 0; c < 3 && fits; ++c) {
-        const int32_t tl = terminalLabel[m.corner(f, c)];
-        fits = tl == -1 || (tl >= 0 && (terminal < 0 || terminal == tl));
-        if (tl >= 0) terminal = tl;
-      }
+      fits = l >= 0 && (witness[f] < 0 || witness[f] == l) && (witness[f] < 0 || seed < 0 || seed == l);
+      if (witness[f] >= 0) seed = l;
+      if (seeds[f] >= 0) preferred = preferred == -1 || preferred == l ? l : -2;
+      const int32_t tl = terminalLabel[f];
+      fits = fits && (tl == -1 || (tl >= 0 && (terminal < 0 || terminal == tl)));
+      if (tl >= 0) terminal = tl;
       const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
       auto it = std::find_if(area.begin(), area.end(), [&](const auto& e) { return e.first == l; });
       if (it == area.end()) area.emplace_back(l, 0.0), it = area.end() - 1;
       it->second += norm(cross(b - a, c - a));
     }
     if (!fits || (seed >= 0 && terminal >= 0 && seed != terminal)) continue;
-    int32_t target = seed >= 0 ? seed : terminal;
+    int32_t target = seed >= 0 ? seed : terminal >= 0 ? terminal : preferred;
     if (target < 0)
       target = std::max_element(area.begin(), area.end(), [](const auto& x, const auto& y) { return x.second < y.second; })->first;
     if (std::none_of(area.begin(), area.end(), [&](const auto& e) { return e.first == target; })) continue;
@@ -455,19 +549,20 @@ void roundBorders(DecomposeResult& r, std::vector<Pieces>& pieces) {
   std::vector<int32_t> component;
   bool settled = false;
   for (int step = 0; step < 64 && !settled; ++step) {
-    settled = !apartFromSeed(next, labels, r.seedOf, component, apart);
+    settled = !apartFromSeed(next, labels, witness, component, apart);
     if (settled) break;
-    std::vector<uint8_t> done(labels.size(), 0);
-    for (size_t f0 = 0; f0 < labels.size(); ++f0) {
-      if (!apart[f0] || done[f0]) continue;
+    std::vector<std::pair<int32_t, int32_t>> cutOff;  // (component, face) of the faces apart
+    for (int32_t f = 0; f < static_cast<int32_t>(labels.size()); ++f)
+      if (apart[f]) cutOff.emplace_back(component[f], f);
+    std::sort(cutOff.begin(), cutOff.end());
+    for (size_t i = 0; i < cutOff.size();) {
       std::vector<int32_t> piece;
-      for (size_t f = 0; f < labels.size(); ++f)  // (pieces are rare and small)
-        if (component[f] == component[f0]) piece.push_back(static_cast<int32_t>(f));
-      bool inMixed = true;
+      for (const int32_t c = cutOff[i].first; i < cutOff.size() && cutOff[i].first == c; ++i) piece.push_back(cutOff[i].second);
+      const int32_t f0 = piece[0];
+      bool inMixed = true;  // and holding no face of a witness
       std::vector<std::pair<int32_t, int32_t>> beside;  // labels across its edges, and how often
       for (int32_t f : piece) {
-        done[f] = 1;
-        inMixed = inMixed && !pieces[levelOf[f]].uniform;
+        inMixed = inMixed && !pieces[levelOf[f]].uniform && witness[f] < 0;
         auto hadLabel = [&](int32_t l) {  // a part that had a piece of f's triangle
           for (int32_t h = pieces[levelOf[f]].first; h < pieces[levelOf[f]].end; ++h)
             if (r.labels[h] == l) return true;
@@ -500,6 +595,15 @@ void roundBorders(DecomposeResult& r, std::vector<Pieces>& pieces) {
     bool uniform = true;
     for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];
     pieces[t].uniform = uniform;
+  }
+  // The next level's witnesses: each part's seed where it kept all of it (the
+  // thinnest), else the witness it was checked with here.
+  std::vector<uint8_t> broken(witness.size(), 0);
+  for (size_t f = 0; f < labels.size(); ++f)
+    if (seeds[f] >= 0 && labels[f] != seeds[f]) broken[seeds[f]] = 1;
+  for (size_t f = 0; f < labels.size(); ++f) {
+    const int32_t l = labels[f];
+    r.seedOf[f] = l >= 0 && broken[l] ? witness[f] : seeds[f];
   }
   r.labels = std::move(labels);
 }
@@ -555,9 +659,9 @@ bool coarsenToLevel(const CoarserLevel& level, bool round, DecomposeResult& r, s
   }
   DecomposeResult s;
   std::vector<int32_t> next;
-  bool built = false;
-  for (int round = 0; round < 64 && !built; ++round)
-    built = buildCoarser(welded, level.origin, r, pieces, holders, keep, s, next, why);
+  bool built = false, stuck = false;  // each round keeps more triangles split, or is stuck
+  for (int round = 0; round < 256 && !built && !stuck; ++round)
+    built = buildCoarser(welded, level.origin, r, pieces, holders, keep, s, next, stuck, why);
   if (!built) return false;
   takeMesh(r, std::move(s));
   ancestor = std::move(next);
