@@ -141,12 +141,12 @@ int32_t cornerFor(const Mesh& m, const Mesh& welded, const std::vector<Pieces>& 
 // class is kept), for a terminal the way that stays inside its part.
 // Backtracks are then taken out. Empty if a step has no such way, with the
 // loop's vertices whose triangles must stay split for it in `trouble`;
-// `images` gets each vertex's image.
+// `step` gets, per vertex of the result, the step of the loop it comes from.
 std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vector<Pieces>& pieces,
                                const std::vector<std::vector<int32_t>>& holders, const Coarser& c, const Mesh& coarse,
-                               const std::vector<int32_t>& loop, bool insideOnePart, std::vector<int32_t>& images,
+                               const std::vector<int32_t>& loop, bool insideOnePart, std::vector<int32_t>& step,
                                std::vector<int32_t>& trouble) {
-  images.assign(loop.size(), -1);
+  std::vector<int32_t> images(loop.size(), -1);
   for (size_t k = 0; k < loop.size(); ++k)
     images[k] = c.id[loop[k]] >= 0 ? c.id[loop[k]] : cornerFor(m, welded, pieces, holders[loop[k]], loop[k]);
   // The level triangle of the refined face holding edge (u, v), given back.
@@ -167,14 +167,14 @@ std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vec
     return it != c.edgeLabels.end() && it->second.first == it->second.second;
   };
   auto length = [&](int32_t a, int32_t b) { return norm(coarse.position(a) - coarse.position(b)); };
-  std::vector<int32_t> walk;
+  std::vector<std::pair<int32_t, int32_t>> walk;  // (vertex, step)
   const size_t n = loop.size();
   for (size_t k = 0; k < n; ++k) {
     const int32_t u = loop[k], v = loop[(k + 1) % n];
     const int32_t a = images[k], b = images[(k + 1) % n];
     trouble = {u, v};
     if (a < 0 || b < 0) return {};
-    walk.push_back(a);
+    walk.emplace_back(a, static_cast<int32_t>(k));
     if (a == b) continue;
     if (c.edgeLabels.count(edgeKey(a, b)) != 0 && (!insideOnePart || inside(a, b))) continue;  // along an edge of the coarser mesh
     const int32_t t = triangleOf(u, v);
@@ -195,34 +195,41 @@ std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vec
     }
     const int best = cost[0] <= cost[1] ? 0 : 1;
     if (cost[best] >= 1e30) return {};  // a terminal would run along a border
-    walk.insert(walk.end(), way[best].begin(), way[best].end());
+    for (int32_t w : way[best]) walk.emplace_back(w, static_cast<int32_t>(k));
   }
-  std::vector<int32_t> out;  // consecutive repeats and backtracks (x, y, x) taken out
-  for (int32_t v : walk) {
-    if (!out.empty() && out.back() == v) continue;
-    if (out.size() >= 2 && out[out.size() - 2] == v) {
-      out.pop_back();
+  std::vector<std::pair<int32_t, int32_t>> kept;  // consecutive repeats and backtracks (x, y, x) taken out
+  for (const auto& w : walk) {
+    if (!kept.empty() && kept.back().first == w.first) continue;
+    if (kept.size() >= 2 && kept[kept.size() - 2].first == w.first) {
+      kept.pop_back();
       continue;
     }
-    out.push_back(v);
+    kept.push_back(w);
   }
   size_t lo = 0;  // ... also across the loop's closing step
-  while (out.size() - lo >= 3 && (out[lo] == out.back() || out[lo + 1] == out.back())) {
-    if (out[lo] == out.back()) out.pop_back();
-    else {
-      out.pop_back();
-      ++lo;
-    }
+  while (kept.size() - lo >= 3 && (kept[lo].first == kept.back().first || kept[lo + 1].first == kept.back().first)) {
+    if (kept[lo].first != kept.back().first) ++lo;
+    kept.pop_back();
   }
-  out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(lo));
+  std::vector<int32_t> out;
+  step.clear();
+  for (size_t k = lo; k < kept.size(); ++k) {
+    out.push_back(kept[k].first);
+    step.push_back(kept[k].second);
+  }
   trouble = loop;
   if (out.size() < 3) return {};
   if (insideOnePart) {  // every edge between two faces of one part, the same for all
     int32_t label = -1;
     for (size_t k = 0; k < out.size(); ++k) {
-      const auto it = c.edgeLabels.find(edgeKey(out[k], out[(k + 1) % out.size()]));
-      if (it == c.edgeLabels.end() || it->second.first != it->second.second) return {};
-      if (label >= 0 && it->second.first != label) return {};
+      const size_t k1 = (k + 1) % out.size();
+      const auto it = c.edgeLabels.find(edgeKey(out[k], out[k1]));
+      if (it == c.edgeLabels.end() || it->second.first != it->second.second ||
+          (label >= 0 && it->second.first != label)) {
+        trouble.clear();  // the steps on either side of that edge
+        for (size_t i : {k, k1}) trouble.insert(trouble.end(), {loop[step[i]], loop[(step[i] + 1) % n]});
+        return {};
+      }
       label = it->second.first;
     }
   }
@@ -312,21 +319,18 @@ bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const 
     std::vector<std::vector<int32_t>> res;
     for (size_t k = 0; k < loops.size(); ++k) {
       const auto& loop = loops[k];
-      std::vector<int32_t> trouble, images;
+      std::vector<int32_t> trouble, step;
       std::vector<int32_t> out =
-          loop.empty() ? loop : carryLoop(m, welded, pieces, holders, c, s.mesh, loop, terminals, images, trouble);
+          loop.empty() ? loop : carryLoop(m, welded, pieces, holders, c, s.mesh, loop, terminals, step, trouble);
       bool fits = loop.empty() || !out.empty();
       if (fits && terminals) {  // terminals share no vertex (§7.7 e): where two meet, the pieces there stay
-        std::vector<int32_t> shared;
-        for (int32_t v : out) {
-          if (terminalAt[v] >= 0 && terminalAt[v] != static_cast<int32_t>(k)) shared.push_back(v);
+        for (size_t i = 0; i < out.size(); ++i) {
+          const int32_t v = out[i];
+          if (terminalAt[v] >= 0 && terminalAt[v] != static_cast<int32_t>(k))  // the step that led there
+            trouble.insert(trouble.end(), {loop[step[i]], loop[(step[i] + 1) % loop.size()]});
           terminalAt[v] = static_cast<int32_t>(k);
         }
-        for (size_t i = 0; i < loop.size(); ++i)
-          if (id[loop[i]] < 0 && std::find(shared.begin(), shared.end(), images[i]) != shared.end())
-            trouble.push_back(loop[i]);
-        fits = shared.empty();
-        if (!fits && trouble.empty()) trouble = loop;
+        fits = trouble.empty();
       }
       if (!fits) {
         ok = false;
