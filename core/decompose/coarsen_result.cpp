@@ -114,24 +114,22 @@ struct Coarser {
   std::unordered_map<uint64_t, std::pair<int32_t, int32_t>> edgeLabels;  // labels of its two faces (one: both the same)
 };
 
-// Where a loop's vertex given up goes: a corner of the level shared by every
-// level triangle the vertex lies in and joined to it by a refined edge (the
-// refined vertices are midpoints of the level's edges, so this is an end of
-// its edge). -1 if there is none.
-int32_t cornerFor(const Mesh& m, const Mesh& welded, const std::vector<Pieces>& pieces,
-                  const std::vector<int32_t>& holders, int32_t v) {
-  for (int32_t t : holders)
-    for (int32_t f = pieces[t].first; f < pieces[t].end; ++f)
-      for (int c = 0; c < 3; ++c) {
-        if (m.corner(f, c) != v) continue;
-        for (int32_t w : {m.corner(f, (c + 1) % 3), m.corner(f, (c + 2) % 3)}) {
-          bool everywhere = w < static_cast<int32_t>(welded.numVertices());
-          for (int32_t u : holders)
-            everywhere = everywhere && (welded.corner(u, 0) == w || welded.corner(u, 1) == w || welded.corner(u, 2) == w);
-          if (everywhere) return w;
-        }
-      }
-  return -1;
+// Where a loop's vertex given up goes: the nearest corner of the level shared
+// by every level triangle the vertex lies in (it lies inside that triangle, or
+// on the edge those triangles share). -1 if there is none.
+int32_t cornerFor(const Mesh& m, const Mesh& welded, const std::vector<int32_t>& holders, int32_t v) {
+  int32_t best = -1;
+  double nearest = 0;
+  if (holders.empty()) return -1;
+  for (int k = 0; k < 3; ++k) {
+    const int32_t w = welded.corner(holders[0], k);
+    bool everywhere = true;
+    for (int32_t u : holders)
+      everywhere = everywhere && (welded.corner(u, 0) == w || welded.corner(u, 1) == w || welded.corner(u, 2) == w);
+    const double d = norm(m.position(w) - m.position(v));
+    if (everywhere && (best < 0 || d < nearest)) best = w, nearest = d;
+  }
+  return best;
 }
 
 // A loop of the refined mesh carried to the coarser one by a homotopy
@@ -148,7 +146,7 @@ std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vec
                                std::vector<int32_t>& trouble) {
   std::vector<int32_t> images(loop.size(), -1);
   for (size_t k = 0; k < loop.size(); ++k)
-    images[k] = c.id[loop[k]] >= 0 ? c.id[loop[k]] : cornerFor(m, welded, pieces, holders[loop[k]], loop[k]);
+    images[k] = c.id[loop[k]] >= 0 ? c.id[loop[k]] : cornerFor(m, welded, holders[loop[k]], loop[k]);
   // The level triangle of the refined face holding edge (u, v), given back.
   auto triangleOf = [&](int32_t u, int32_t v) {
     for (int32_t t : holders[u])
@@ -421,7 +419,9 @@ bool apartFromSeed(const std::vector<std::vector<int32_t>>& next, const std::vec
 // least area there first, while their witness keeps genus >= 1.
 std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Pieces>& pieces) {
   const Mesh& m = r.mesh;
-  std::vector<int32_t> out = r.seedOf;
+  std::vector<int32_t> out(m.numTriangles(), -1);  // a seed face counts only while its part holds it
+  for (size_t f = 0; f < out.size(); ++f)
+    if (r.labels[f] >= 0 && r.seedOf[f] == r.labels[f]) out[f] = r.labels[f];
   PreparedMesh prep;
   Halfedges he;
   if (!prepareForDecomposition(m, prep).ok() || !buildHalfedges(prep.mesh, he).ok()) return out;
@@ -607,7 +607,7 @@ void roundBorders(DecomposeResult& r, std::vector<Pieces>& pieces) {
     if (seeds[f] >= 0 && labels[f] != seeds[f]) broken[seeds[f]] = 1;
   for (size_t f = 0; f < labels.size(); ++f) {
     const int32_t l = labels[f];
-    r.seedOf[f] = l >= 0 && broken[l] ? witness[f] : seeds[f];
+    r.seedOf[f] = l < 0 ? -1 : broken[l] ? witness[f] : seeds[f] == l ? l : -1;  // (a seed face taken by another part is not its)
   }
   r.labels = std::move(labels);
 }
