@@ -140,6 +140,30 @@ TEST(DecomposePipeline, BordersAndLoopsAreMovedOntoTheInputsEdgesWhereTheSeedsAl
   EXPECT_EQ(coarse.terminals.size(), 36u);
 }
 
+// Rounding the borders needs no genus count of the parts, only the witnesses
+// of the seed lemma (docs/algorithm.md §6.6): on coarse grid plates, clean and
+// noisy, the rounded result is what the certificate accepts, not the fallback.
+TEST(DecomposePipeline, RoundedBordersKeepEveryPartATorusOnCoarseGrids) {
+  const struct {
+    int rows, cols;
+    double noise;
+  } plates[] = {{5, 5, 0.05}, {4, 8, 0.0}, {6, 6, 0.1}};
+  for (const auto& p : plates) {
+    SCOPED_TRACE(std::to_string(p.rows) + " x " + std::to_string(p.cols) + ", noise " + std::to_string(p.noise));
+    const Mesh plate = p.noise > 0 ? addNoise(makeGridPlate(p.rows, p.cols, 1, 1), p.noise) : makeGridPlate(p.rows, p.cols, 1, 1);
+    DecomposeResult r;
+    expectTori(plate, p.rows * p.cols, r);
+    for (const std::string& w : r.warnings) {
+      EXPECT_EQ(w.find("not rounded"), std::string::npos) << w;
+      EXPECT_EQ(w.find("kept as it is"), std::string::npos) << w;
+    }
+    std::vector<std::set<int32_t>> labels(plate.numTriangles());
+    for (size_t t = 0; t < r.labels.size(); ++t) labels[r.inputTriangle[t]].insert(r.labels[t]);
+    const auto shared = std::count_if(labels.begin(), labels.end(), [](const std::set<int32_t>& l) { return l.size() > 1; });
+    EXPECT_LT(shared, static_cast<long>(plate.numTriangles() / 4));
+  }
+}
+
 // A field of 70 holes close together, coarse (3 cells per unit, one wall layer):
 // the seeds collide, the mesh is refined where they do, and every part is a torus.
 TEST(DecomposePipeline, AFieldOfSeventyHolesCloseTogetherGivesSeventyTori) {
