@@ -18,11 +18,6 @@ namespace toricut {
 
 namespace {
 
-uint64_t edgeKey(int32_t a, int32_t b) {
-  const uint32_t lo = static_cast<uint32_t>(std::min(a, b)), hi = static_cast<uint32_t>(std::max(a, b));
-  return (static_cast<uint64_t>(lo) << 32) | hi;
-}
-
 struct PositionKey {
   std::array<uint64_t, 3> bits;
   bool operator==(const PositionKey& o) const { return bits == o.bits; }

@@ -50,7 +50,9 @@ TEST(IoWeld, CubeWrittenAsSixSeparateQuadsWeldsToEightVertices) {
   std::sort(edges.begin(), edges.end());
   for (size_t i = 0; i < edges.size(); i += 2) {
     ASSERT_EQ(edges[i], edges[i + 1]);
-    if (i + 2 < edges.size()) EXPECT_NE(edges[i], edges[i + 2]);
+    if (i + 2 < edges.size()) {
+      EXPECT_NE(edges[i], edges[i + 2]);
+    }
   }
 }
 
