@@ -20,8 +20,9 @@ test('ProgressShowsPercentagesAndSaysWhenTheMeshIsRefined', async () => {
   await page.click('[data-id="3torus"]');
   await page.waitForFunction(() => !document.getElementById('result-panel').hidden, null, { timeout: 120_000 });
   await waitIdle(page);
-  const levels = await page.evaluate(() => window.toricutPage.state.result.refinementLevels);
-  assert.ok(levels >= 1, 'the coarse 3-torus is refined');
+  // Refined while the seeds were placed (the refinement may be taken back at the end).
+  const warnings = await page.evaluate(() => window.toricutPage.state.result.warnings);
+  assert.ok(warnings.some((w) => /where the seeds need room/.test(w)), 'the coarse 3-torus is refined: ' + JSON.stringify(warnings));
   const seen = (await page.evaluate(() => window.progressSeen)).filter((s) => !/^(Downloading|Reading|Diagnosing|Decomposing|Starting)/.test(s.text));
   assert.ok(seen.length > 3, JSON.stringify(seen));
   for (const s of seen) {
