@@ -101,39 +101,46 @@ struct Coarser {
   std::unordered_map<uint64_t, std::pair<int32_t, int32_t>> edgeLabels;  // labels of its two faces (one: both the same)
 };
 
-// Where a loop's vertex given up goes: the nearest corner of the level shared
-// by every level triangle the vertex lies in (it lies inside that triangle, or
-// on the edge those triangles share). -1 if there is none.
-int32_t cornerFor(const Mesh& m, const Mesh& welded, const std::vector<int32_t>& holders, int32_t v) {
-  int32_t best = -1;
-  double nearest = 0;
-  if (holders.empty()) return -1;
-  for (int k = 0; k < 3; ++k) {
+// Where a loop's vertex given up may go: the corners of the level shared by
+// every level triangle the vertex lies in (it lies inside that triangle, or on
+// the edge those triangles share), nearest first.
+std::vector<int32_t> cornersFor(const Mesh& m, const Mesh& welded, const std::vector<int32_t>& holders, int32_t v) {
+  std::vector<std::pair<double, int32_t>> found;
+  for (int k = 0; k < 3 && !holders.empty(); ++k) {
     const int32_t w = welded.corner(holders[0], k);
     bool everywhere = true;
     for (int32_t u : holders)
       everywhere = everywhere && (welded.corner(u, 0) == w || welded.corner(u, 1) == w || welded.corner(u, 2) == w);
-    const double d = norm(m.position(w) - m.position(v));
-    if (everywhere && (best < 0 || d < nearest)) best = w, nearest = d;
+    if (everywhere) found.emplace_back(norm(m.position(w) - m.position(v)), w);
   }
-  return best;
+  std::sort(found.begin(), found.end());
+  std::vector<int32_t> out;
+  for (const auto& e : found) out.push_back(e.second);
+  return out;
 }
 
 // A loop of the refined mesh carried to the coarser one by a homotopy
 // (docs/algorithm.md §6.6): each vertex given up moves along its edge to a
-// corner, and each step u -> v, which lies in one level triangle T, becomes
-// the shorter way between their images round T's rim (a disk, so the loop's
-// class is kept), for a terminal the way that stays inside its part.
-// Backtracks are then taken out. Empty if a step has no such way, with the
+// corner, and each step u -> v, which lies in one level triangle T, becomes a
+// way between their images round T's rim (a disk, so the loop's class is
+// kept); for a terminal, only ways inside its part. The corners are chosen
+// for the shortest loop (dynamic programming round the loop, a few corners per
+// vertex). Backtracks are then taken out. Empty if no choice works, with the
 // loop's vertices whose triangles must stay split for it in `trouble`;
 // `step` gets, per vertex of the result, the step of the loop it comes from.
 std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vector<LevelPieces>& pieces,
                                const std::vector<std::vector<int32_t>>& holders, const Coarser& c, const Mesh& coarse,
                                const std::vector<int32_t>& loop, bool insideOnePart, std::vector<int32_t>& step,
                                std::vector<int32_t>& trouble) {
-  std::vector<int32_t> images(loop.size(), -1);
-  for (size_t k = 0; k < loop.size(); ++k)
-    images[k] = c.id[loop[k]] >= 0 ? c.id[loop[k]] : cornerFor(m, welded, holders[loop[k]], loop[k]);
+  const size_t n = loop.size();
+  std::vector<std::vector<int32_t>> images(n);  // per vertex: where it may go
+  for (size_t k = 0; k < n; ++k) {
+    images[k] = c.id[loop[k]] >= 0 ? std::vector<int32_t>{c.id[loop[k]]} : cornersFor(m, welded, holders[loop[k]], loop[k]);
+    if (images[k].empty()) {
+      trouble = {loop[k]};
+      return {};
+    }
+  }
   // The level triangle of the refined face holding edge (u, v), given back.
   auto triangleOf = [&](int32_t u, int32_t v) {
     for (int32_t t : holders[u])
@@ -152,35 +159,82 @@ std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vec
     return it != c.edgeLabels.end() && it->second.first == it->second.second;
   };
   auto length = [&](int32_t a, int32_t b) { return norm(coarse.position(a) - coarse.position(b)); };
-  std::vector<std::pair<int32_t, int32_t>> walk;  // (vertex, step)
-  const size_t n = loop.size();
-  for (size_t k = 0; k < n; ++k) {
-    const int32_t u = loop[k], v = loop[(k + 1) % n];
-    const int32_t a = images[k], b = images[(k + 1) % n];
-    trouble = {u, v};
-    if (a < 0 || b < 0) return {};
-    walk.emplace_back(a, static_cast<int32_t>(k));
-    if (a == b) continue;
-    if (c.edgeLabels.count(edgeKey(a, b)) != 0 && (!insideOnePart || inside(a, b))) continue;  // along an edge of the coarser mesh
-    const int32_t t = triangleOf(u, v);
-    if (t < 0) return {};
-    const std::vector<int32_t>& rim = c.rimOf[t];
+  constexpr double kNoWay = 1e30;
+  // Step k from a to b: its length, and the rim vertices between in `way`.
+  std::vector<int32_t> triangle(n, -2);
+  auto stepWay = [&](size_t k, int32_t a, int32_t b, std::vector<int32_t>* way) {
+    if (a == b) return 0.0;
+    if (c.edgeLabels.count(edgeKey(a, b)) != 0 && (!insideOnePart || inside(a, b)))
+      return length(a, b);  // along an edge of the coarser mesh
+    if (triangle[k] == -2) triangle[k] = triangleOf(loop[k], loop[(k + 1) % n]);
+    if (triangle[k] < 0) return kNoWay;
+    const std::vector<int32_t>& rim = c.rimOf[triangle[k]];
     const auto ia = std::find(rim.begin(), rim.end(), a), ib = std::find(rim.begin(), rim.end(), b);
-    if (ia == rim.end() || ib == rim.end()) return {};
+    if (ia == rim.end() || ib == rim.end()) return kNoWay;
     const size_t r = rim.size(), i = static_cast<size_t>(ia - rim.begin()), j = static_cast<size_t>(ib - rim.begin());
-    std::vector<int32_t> way[2];
     double cost[2] = {0, 0};
-    for (int dir = 0; dir < 2; ++dir) {
-      for (size_t x = i; x != j;) {
+    for (int dir = 0; dir < 2; ++dir)
+      for (size_t x = i; x != j && cost[dir] < kNoWay;) {
         const size_t y = dir == 0 ? (x + 1) % r : (x + r - 1) % r;
-        cost[dir] += length(rim[x], rim[y]) + (insideOnePart && !inside(rim[x], rim[y]) ? 1e30 : 0.0);
-        if (y != j) way[dir].push_back(rim[y]);
+        cost[dir] += insideOnePart && !inside(rim[x], rim[y]) ? kNoWay : length(rim[x], rim[y]);
         x = y;
       }
-    }
     const int best = cost[0] <= cost[1] ? 0 : 1;
-    if (cost[best] >= 1e30) return {};  // a terminal would run along a border
-    for (int32_t w : way[best]) walk.emplace_back(w, static_cast<int32_t>(k));
+    if (way && cost[best] < kNoWay)
+      for (size_t x = i; x != j;) {
+        x = best == 0 ? (x + 1) % r : (x + r - 1) % r;
+        if (x != j) way->push_back(rim[x]);
+      }
+    return std::min(cost[best], kNoWay);
+  };
+  // The corners: for each choice at vertex 0, the cheapest choices round the loop.
+  std::vector<size_t> choice(n, 0);
+  double bestTotal = kNoWay;
+  for (size_t s0 = 0; s0 < images[0].size(); ++s0) {
+    std::vector<std::vector<double>> cost(n);
+    std::vector<std::vector<size_t>> from(n);
+    cost[0].assign(images[0].size(), kNoWay);
+    cost[0][s0] = 0;
+    for (size_t k = 1; k <= n; ++k) {
+      const size_t at = k % n;
+      std::vector<double> next(images[at].size(), kNoWay);
+      std::vector<size_t> via(images[at].size(), 0);
+      for (size_t i = 0; i < images[k - 1].size(); ++i) {
+        if (cost[k - 1][i] >= kNoWay) continue;
+        for (size_t j = 0; j < images[at].size(); ++j) {
+          if (at == 0 && j != s0) continue;
+          const double w = cost[k - 1][i] + stepWay(k - 1, images[k - 1][i], images[at][j], nullptr);
+          if (w < next[j]) next[j] = w, via[j] = i;
+        }
+      }
+      if (k == n) {
+        if (next[s0] < bestTotal) {
+          bestTotal = next[s0];
+          choice[0] = s0;
+          for (size_t q = n - 1, j = via[s0]; q > 0; j = from[q][j], --q) choice[q] = j;
+        }
+      } else {
+        cost[k] = std::move(next);
+        from[k] = std::move(via);
+      }
+    }
+  }
+  if (bestTotal >= kNoWay) {  // the first step with no way, for the nearest corners
+    for (size_t k = 0; k < n; ++k)
+      if (stepWay(k, images[k][0], images[(k + 1) % n][0], nullptr) >= kNoWay) {
+        trouble = {loop[k], loop[(k + 1) % n]};
+        return {};
+      }
+    trouble = loop;
+    return {};
+  }
+  std::vector<std::pair<int32_t, int32_t>> walk;  // (vertex, step)
+  for (size_t k = 0; k < n; ++k) {
+    const int32_t a = images[k][choice[k]], b = images[(k + 1) % n][choice[(k + 1) % n]];
+    walk.emplace_back(a, static_cast<int32_t>(k));
+    std::vector<int32_t> way;
+    stepWay(k, a, b, &way);
+    for (int32_t w : way) walk.emplace_back(w, static_cast<int32_t>(k));
   }
   std::vector<std::pair<int32_t, int32_t>> kept;  // consecutive repeats and backtracks (x, y, x) taken out
   for (const auto& w : walk) {
