@@ -118,50 +118,43 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
   for (int32_t f = 0; f < static_cast<int32_t>(m.numTriangles()); ++f)
     if (out[f] >= 0 && thin[out[f]] && !pieceOf[f]->uniform) out[f] = -1;
   // Shared triangles that hold the witnesses of two parts: the smaller shares
-  // give way where they can, then, where two are still left, the larger one.
-  // Per part, all of its such triangles are tried at once, then each half in
-  // turn (the genus only drops as faces go).
+  // give way where they can. Per part, all of its such triangles are tried at
+  // once, then each half in turn (the genus only drops as faces go).
+  std::vector<std::vector<int32_t>> yield(parts);  // per part: the level's triangles it would give up
+  for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
+    const LevelPieces& p = pieces[t];
+    if (p.uniform) continue;
+    std::vector<std::pair<double, int32_t>> share;  // (area, part) of the witnesses in it
+    for (int32_t f = p.first; f < p.end; ++f) {
+      if (out[f] < 0) continue;
+      const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
+      auto it = std::find_if(share.begin(), share.end(), [&](const auto& e) { return e.second == out[f]; });
+      if (it == share.end()) share.emplace_back(0.0, out[f]), it = share.end() - 1;
+      it->first += norm(cross(b - a, c - a));
+    }
+    std::sort(share.begin(), share.end());
+    for (size_t k = 0; k + 1 < share.size(); ++k) yield[share[k].second].push_back(t);
+  }
   const size_t budget = 64 * m.numTriangles();  // face visits: the counts stay linear in the mesh
   std::vector<uint8_t> trial(m.numTriangles(), 0);
-  for (int pass = 0; pass < 2; ++pass) {
-    std::vector<std::vector<int32_t>> yield(parts);  // per part: the level's triangles it would give up
-    for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
-      const LevelPieces& p = pieces[t];
-      if (p.uniform) continue;
-      std::vector<std::pair<double, int32_t>> share;  // (area, part) of the witnesses in it
-      for (int32_t f = p.first; f < p.end; ++f) {
-        if (out[f] < 0) continue;
-        const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
-        auto it = std::find_if(share.begin(), share.end(), [&](const auto& e) { return e.second == out[f]; });
-        if (it == share.end()) share.emplace_back(0.0, out[f]), it = share.end() - 1;
-        it->first += norm(cross(b - a, c - a));
-      }
-      if (share.size() < 2) continue;
-      std::sort(share.begin(), share.end());
-      if (pass == 0)
-        for (size_t k = 0; k + 1 < share.size(); ++k) yield[share[k].second].push_back(t);
-      else
-        yield[share.back().second].push_back(t);
-    }
-    for (int32_t l = 0; l < parts; ++l) {
-      std::vector<std::pair<size_t, size_t>> ranges{{0, yield[l].size()}};  // of yield[l], to try
-      while (!ranges.empty() && work <= budget) {
-        const auto [lo, hi] = ranges.back();
-        ranges.pop_back();
-        if (lo == hi) continue;
-        for (size_t i = lo; i < hi; ++i)
-          for (int32_t f = pieces[yield[l][i]].first; f < pieces[yield[l][i]].end; ++f) trial[f] = 1;
-        const bool gives = keepsGenus(l, [&](int32_t t) { return trial[t] != 0; });
-        for (size_t i = lo; i < hi; ++i)
-          for (int32_t f = pieces[yield[l][i]].first; f < pieces[yield[l][i]].end; ++f) {
-            trial[f] = 0;
-            if (gives && out[f] == l) out[f] = -1;
-          }
-        if (!gives && hi - lo > 1) {
-          const size_t mid = (lo + hi) / 2;
-          ranges.push_back({mid, hi});
-          ranges.push_back({lo, mid});
+  for (int32_t l = 0; l < parts; ++l) {
+    std::vector<std::pair<size_t, size_t>> ranges{{0, yield[l].size()}};  // of yield[l], to try
+    while (!ranges.empty() && work <= budget) {
+      const auto [lo, hi] = ranges.back();
+      ranges.pop_back();
+      if (lo == hi) continue;
+      for (size_t i = lo; i < hi; ++i)
+        for (int32_t f = pieces[yield[l][i]].first; f < pieces[yield[l][i]].end; ++f) trial[f] = 1;
+      const bool gives = keepsGenus(l, [&](int32_t t) { return trial[t] != 0; });
+      for (size_t i = lo; i < hi; ++i)
+        for (int32_t f = pieces[yield[l][i]].first; f < pieces[yield[l][i]].end; ++f) {
+          trial[f] = 0;
+          if (gives && out[f] == l) out[f] = -1;
         }
+      if (!gives && hi - lo > 1) {
+        const size_t mid = (lo + hi) / 2;
+        ranges.push_back({mid, hi});
+        ranges.push_back({lo, mid});
       }
     }
   }
