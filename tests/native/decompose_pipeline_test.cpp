@@ -38,6 +38,15 @@ void expectTori(const Mesh& input, int genus, const DecomposeOptions& options = 
   expectTori(input, genus, r, options);
 }
 
+// `input` decomposed twice: with its refinement kept, and taken back (the default).
+void decomposeRefinedAndTakenBack(const Mesh& input, int genus, DecomposeResult& refined, DecomposeResult& coarse) {
+  DecomposeOptions keep;
+  keep.keepRefinement = true;
+  expectTori(input, genus, refined, keep);
+  expectTori(input, genus, coarse);
+  ASSERT_GT(refined.refinementLevels, 0);
+}
+
 }  // namespace
 
 TEST(DecomposePipeline, TorusIsOnePart) { expectTori(makeTorus(), 1); }
@@ -83,11 +92,7 @@ TEST(DecomposePipeline, CoarseSixBySixGridIsCertifiedAfterARefinement) {
 TEST(DecomposePipeline, RefinementIsTakenBackWhereNoBorderNeedsIt) {
   const Mesh plate = makeGridPlate(6, 6, 1, 1);
   DecomposeResult coarse, refined;
-  DecomposeOptions keep;
-  keep.keepRefinement = true;
-  expectTori(plate, 36, refined, keep);
-  expectTori(plate, 36, coarse);
-  ASSERT_GT(refined.refinementLevels, 0);
+  ASSERT_NO_FATAL_FAILURE(decomposeRefinedAndTakenBack(plate, 36, refined, coarse));
   EXPECT_LT(coarse.mesh.numTriangles(), refined.mesh.numTriangles());
   const size_t n = plate.numTriangles();
   std::vector<std::set<int32_t>> before(n), after(n);
@@ -118,11 +123,7 @@ TEST(DecomposePipeline, RefinementIsTakenBackWhereNoBorderNeedsIt) {
 TEST(DecomposePipeline, BordersAndLoopsAreMovedOntoTheInputsEdgesWhereTheSeedsAllow) {
   const Mesh plate = makeGridPlate(6, 6, 1, 1);
   DecomposeResult coarse, refined;
-  DecomposeOptions keep;
-  keep.keepRefinement = true;
-  expectTori(plate, 36, refined, keep);
-  expectTori(plate, 36, coarse);
-  ASSERT_GT(refined.refinementLevels, 0);
+  ASSERT_NO_FATAL_FAILURE(decomposeRefinedAndTakenBack(plate, 36, refined, coarse));
   auto shared = [&](const DecomposeResult& r) {  // input triangles holding pieces of two parts
     std::vector<std::set<int32_t>> labels(plate.numTriangles());
     for (size_t t = 0; t < r.labels.size(); ++t) labels[r.inputTriangle[t]].insert(r.labels[t]);
