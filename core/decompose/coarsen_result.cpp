@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "decompose/drop_vertices.h"
 #include "decompose/recertify.h"
 #include "decompose/round_borders.h"
 
@@ -56,12 +57,7 @@ std::vector<int32_t> walkRim(const Mesh& refined, const LevelPieces& p, const in
 // angle), never a flat one. False if only flat ears are left.
 bool triangulateRim(const Mesh& mesh, std::vector<int32_t> poly, std::vector<int32_t>& out) {
   auto leastAngleSine = [&](int32_t a, int32_t b, int32_t c) {
-    const Vec3 pa = mesh.position(a), pb = mesh.position(b), pc = mesh.position(c);
-    const double twiceArea = norm(cross(pb - pa, pc - pa));
-    const double ab = norm(pb - pa), bc = norm(pc - pb), ca = norm(pa - pc);
-    const double longest = std::max({ab, bc, ca});
-    // sin of the smallest angle = 2 area / (product of the two longest sides)
-    return longest > 0 ? twiceArea / (longest * std::max(std::min(ab, bc), std::max(std::min(ab, ca), std::min(bc, ca)))) : 0.0;
+    return toricut::leastAngleSine(mesh.position(a), mesh.position(b), mesh.position(c));
   };
   while (poly.size() > 3) {
     const size_t n = poly.size();
@@ -474,6 +470,16 @@ bool coarsened(const std::vector<CoarserLevel>& levels, const DecomposeResult& r
     if (!coarsenToLevel(levels[k], round, s, ancestor, why)) return false;
     if (k > 0)
       for (int32_t& a : ancestor) a = levels[k - 1].parent[a];
+  }
+  DecomposeResult lean = s;  // the vertices nothing needs dropped, if the certificate agrees
+  std::string leanWhy;
+  if (dropUnneededVertices(levels.front().triangles, levels.front().vertices, ancestor, lean) > 0 &&
+      readCuts(lean, leanWhy)) {
+    cert = certifyResult(lean);
+    if (cert.ok) {
+      s = std::move(lean);
+      return true;
+    }
   }
   if (!readCuts(s, why)) return false;
   cert = certifyResult(s);

@@ -3,7 +3,8 @@
 // triangle whose pieces all went to one part is given back whole, its edges
 // split only where a neighbour stays split (the polygon of its corners and
 // those points, triangulated without new vertices); input triangles a border
-// or a loop passes through stay refined. The result is certified again
+// or a loop passes through keep only the refined vertices on it
+// (decompose/drop_vertices.h). The result is certified again
 // (decompose/recertify.h) and taken only if the certificate accepts it.
 #pragma once
 

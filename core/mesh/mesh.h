@@ -33,6 +33,11 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 Vec3 normalized(const Vec3& a);  // returns {0,0,0} for a zero vector
 
+// The sine of triangle (a, b, c)'s least angle, 2 area / (the two longest
+// sides' product), 0 when degenerate: a fatness with no transcendental
+// function, so it is the same natively and in WebAssembly.
+double leastAngleSine(const Vec3& a, const Vec3& b, const Vec3& c);
+
 // A key for the undirected edge between vertices a and b (either order).
 inline uint64_t edgeKey(int32_t a, int32_t b) {
   const uint32_t lo = static_cast<uint32_t>(a < b ? a : b), hi = static_cast<uint32_t>(a < b ? b : a);

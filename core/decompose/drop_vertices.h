@@ -1,0 +1,25 @@
+// Refined vertices that nothing needs, taken out inside each input triangle
+// (docs/algorithm.md §6.6, last step). After the refinement is taken back
+// level by level, an input triangle that a border crosses keeps every vertex
+// its refinement made, and so do its neighbours along the shared edges. Only
+// the vertices on a border or on a loop the result reports are needed: every
+// other one is dropped, and each part's share of the input triangle (a disk)
+// is triangulated again from the vertices left on its rim, without new ones.
+// The parts' face sets keep their topology; the caller certifies the result.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "decompose/decompose.h"
+
+namespace toricut {
+
+// `inputTriangles`, `inputVertices`: the mesh r was refined from, whose
+// vertices are r.mesh's first ones; `ancestor[f]`: the input triangle r's
+// triangle f lies in (r's triangles ordered by it). Returns how many vertices
+// were dropped (r unchanged when none).
+size_t dropUnneededVertices(const std::vector<int32_t>& inputTriangles, int32_t inputVertices,
+                            const std::vector<int32_t>& ancestor, DecomposeResult& r);
+
+}  // namespace toricut
