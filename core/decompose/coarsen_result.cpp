@@ -454,6 +454,94 @@ bool coarsenToLevel(const CoarserLevel& level, bool round, DecomposeResult& r, s
   return true;
 }
 
+// s (taken back to the input's triangles; ancestor[f]: the input triangle of
+// its triangle f) without the refined vertices nothing needs
+// (decompose/drop_vertices.h), in lean. The loops are carried onto the lean
+// mesh as in move 3; a loop that cannot be carried is pinned (its vertices
+// and edges stay) and the vertices are dropped again. False when nothing is
+// dropped or the loops still do not fit after a few rounds.
+bool leanResult(const CoarserLevel& input, const std::vector<int32_t>& ancestor, const DecomposeResult& s,
+                DecomposeResult& lean) {
+  const Mesh& m = s.mesh;
+  const int32_t nt = static_cast<int32_t>(input.triangles.size() / 3);
+  Mesh welded;
+  welded.positions.assign(m.positions.begin(), m.positions.begin() + 3 * static_cast<size_t>(input.vertices));
+  welded.triangles = input.triangles;
+  std::vector<LevelPieces> pieces(nt);
+  std::vector<std::vector<int32_t>> holders(m.numVertices());
+  for (int32_t f = 0; f < static_cast<int32_t>(m.numTriangles()); ++f) {
+    const int32_t t = ancestor[f];
+    if (pieces[t].end == 0) pieces[t].first = f;
+    pieces[t].end = f + 1;
+    for (int k = 0; k < 3; ++k) {
+      std::vector<int32_t>& h = holders[m.corner(f, k)];
+      if (h.empty() || h.back() != t) h.push_back(t);
+    }
+  }
+  std::vector<uint8_t> pinned(m.numVertices(), 0);  // vertices a loop keeps where it could not be carried
+  constexpr int kRounds = 32;
+  for (int round = 0; round < kRounds; ++round) {
+    if (round == kRounds - 1)  // the last round: every loop as it is
+      for (const auto* loops : {&s.terminals, &s.tunnels, &s.handles, &s.otherCycles})
+        for (const std::vector<int32_t>& loop : *loops)
+          for (int32_t v : loop) pinned[v] = 1;
+    lean = s;
+    const DroppedVertices d = dropUnneededVertices(input.triangles, input.vertices, ancestor, pinned, lean);
+    if (d.count == 0) return false;
+    Coarser c;
+    c.id = d.id;
+    c.rimOf = d.rim;
+    for (int32_t t = 0; t < nt; ++t)
+      if (pieces[t].end - pieces[t].first == 1)
+        c.rimOf[t] = {c.id[m.corner(pieces[t].first, 0)], c.id[m.corner(pieces[t].first, 1)], c.id[m.corner(pieces[t].first, 2)]};
+    for (size_t f = 0; f < lean.mesh.numTriangles(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const auto ins = c.edgeLabels.emplace(edgeKey(lean.mesh.corner(f, k), lean.mesh.corner(f, (k + 1) % 3)),
+                                              std::make_pair(lean.labels[f], lean.labels[f]));
+        if (!ins.second) ins.first->second.second = lean.labels[f];
+      }
+    size_t newlyPinned = 0;
+    std::vector<const std::vector<int32_t>*> failed;
+    auto pin = [&](int32_t v) { newlyPinned += !pinned[v], pinned[v] = 1; };
+    std::vector<int32_t> terminalAt(lean.mesh.numVertices(), -1);
+    std::vector<std::pair<int32_t, int32_t>> terminalFrom(lean.mesh.numVertices());  // the step of the terminal there
+    auto carry = [&](const std::vector<std::vector<int32_t>>& loops, bool terminals) {
+      std::vector<std::vector<int32_t>> out;
+      for (size_t k = 0; k < loops.size(); ++k) {
+        std::vector<int32_t> step, trouble, loop;
+        if (!loops[k].empty()) loop = carryLoop(m, welded, pieces, holders, c, lean.mesh, loops[k], terminals, step, trouble);
+        bool ok = loops[k].empty() || !loop.empty();
+        if (!ok)
+          for (int32_t v : trouble) pin(v);
+        for (size_t i = 0; i < loop.size() && terminals; ++i) {  // terminals share no vertex (§7.7 e)
+          const std::pair<int32_t, int32_t> from = {loops[k][step[i]], loops[k][(step[i] + 1) % loops[k].size()]};
+          const int32_t owner = terminalAt[loop[i]];
+          if (owner >= 0 && owner != static_cast<int32_t>(k)) {  // both steps that led there keep their vertices
+            ok = false;
+            for (const int32_t v : {from.first, from.second, terminalFrom[loop[i]].first, terminalFrom[loop[i]].second})
+              pin(v);
+            failed.push_back(&loops[owner]);
+          }
+          terminalAt[loop[i]] = static_cast<int32_t>(k);
+          terminalFrom[loop[i]] = from;
+        }
+        if (!ok) failed.push_back(&loops[k]);
+        out.push_back(std::move(loop));
+      }
+      return out;
+    };
+    lean.terminals = carry(s.terminals, true);
+    lean.tunnels = carry(s.tunnels, false);
+    lean.handles = carry(s.handles, false);
+    lean.otherCycles = carry(s.otherCycles, false);
+    if (failed.empty()) return true;
+    if (newlyPinned == 0)  // no progress at the failed steps: the failed loops keep all of their vertices
+      for (const auto* loop : failed)
+        for (int32_t v : *loop) pin(v);
+  }
+  return false;
+}
+
 // r taken back level by level into s, its borders rounded onto the coarser
 // edges or not, and certified. False (with `why`) when that fails.
 bool coarsened(const std::vector<CoarserLevel>& levels, const DecomposeResult& r, bool round, DecomposeResult& s,
@@ -471,10 +559,9 @@ bool coarsened(const std::vector<CoarserLevel>& levels, const DecomposeResult& r
     if (k > 0)
       for (int32_t& a : ancestor) a = levels[k - 1].parent[a];
   }
-  DecomposeResult lean = s;  // the vertices nothing needs dropped, if the certificate agrees
+  DecomposeResult lean;  // the vertices nothing needs dropped, if the certificate agrees
   std::string leanWhy;
-  if (dropUnneededVertices(levels.front().triangles, levels.front().vertices, ancestor, lean) > 0 &&
-      readCuts(lean, leanWhy)) {
+  if (leanResult(levels.front(), ancestor, s, lean) && readCuts(lean, leanWhy)) {
     cert = certifyResult(lean);
     if (cert.ok) {
       s = std::move(lean);

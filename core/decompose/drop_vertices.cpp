@@ -157,20 +157,23 @@ bool groupByInputTriangle(const Mesh& m, const std::vector<int32_t>& ancestor, s
   return true;
 }
 
-// The vertices that must stay: on a loop, and on a border (an edge between two
+// The vertices that must stay: the pinned ones, and on a border (an edge between two
 // parts) but where the border runs on inside an input triangle (a refined
 // vertex strictly inside one, on two border edges): there the chord between
-// the vertices left on either side replaces it. Also the loops' edges.
+// the vertices left on either side replaces it. Also the loops' edges
+// between pinned vertices.
 std::vector<uint8_t> neededVertices(const DecomposeResult& r, const std::vector<int32_t>& inputTriangles,
-                                    int32_t inputVertices, const Grouping& g, std::unordered_set<uint64_t>& loopEdges) {
+                                    int32_t inputVertices, const Grouping& g,
+                                    const std::vector<uint8_t>& pinned, std::unordered_set<uint64_t>& loopEdges) {
   const Mesh& m = r.mesh;
   const size_t nf = m.numTriangles(), nv = m.numVertices();
   std::vector<uint8_t> needed(nv, 0), borderEdges(nv, 0);
+  for (size_t v = 0; v < nv && v < pinned.size(); ++v) needed[v] = pinned[v];
   for (const auto* loops : {&r.terminals, &r.tunnels, &r.handles, &r.otherCycles})
     for (const std::vector<int32_t>& loop : *loops)
       for (size_t k = 0; k < loop.size(); ++k) {
-        needed[loop[k]] = 1;
-        loopEdges.insert(edgeKey(loop[k], loop[(k + 1) % loop.size()]));
+        const int32_t u = loop[k], v = loop[(k + 1) % loop.size()];
+        if (needed[u] && needed[v]) loopEdges.insert(edgeKey(u, v));
       }
   std::vector<std::pair<uint64_t, int32_t>> edgeLabels;
   edgeLabels.reserve(3 * nf);
@@ -231,6 +234,31 @@ bool sharesOf(const DecomposeResult& r, const std::vector<int32_t>& inputTriangl
   return true;
 }
 
+// Whether no two edges of the closed polygon meet but at their shared end.
+bool simplePolygon(const std::vector<Uv>& uv) {
+  constexpr double kFlat = 1e-12;
+  const size_t n = uv.size();
+  auto side = [&](const Uv& a, const Uv& b, const Uv& c) {
+    const double t = turn(a, b, c);
+    return t > kFlat ? 1 : t < -kFlat ? -1 : 0;
+  };
+  auto onSegment = [&](const Uv& a, const Uv& b, const Uv& p) {
+    return std::min(a[0], b[0]) - kFlat <= p[0] && p[0] <= std::max(a[0], b[0]) + kFlat &&
+           std::min(a[1], b[1]) - kFlat <= p[1] && p[1] <= std::max(a[1], b[1]) + kFlat;
+  };
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share an end
+      const Uv &a = uv[i], &b = uv[(i + 1) % n], &c = uv[j], &d = uv[(j + 1) % n];
+      const int s1 = side(a, b, c), s2 = side(a, b, d), s3 = side(c, d, a), s4 = side(c, d, b);
+      if (s1 * s2 < 0 && s3 * s4 < 0) return false;
+      if ((s1 == 0 && onSegment(a, b, c)) || (s2 == 0 && onSegment(a, b, d)) || (s3 == 0 && onSegment(c, d, a)) ||
+          (s4 == 0 && onSegment(c, d, b)))
+        return false;
+    }
+  return true;
+}
+
 // t's shares triangulated from their rims without the dropped vertices; false
 // unless the polygons tile t (area 1 in t's plane coordinates) with no vertex
 // of one on or in another.
@@ -246,7 +274,7 @@ bool retriangulate(const Mesh& m, const int32_t* corners, const std::vector<uint
     for (int32_t v : s.rim)
       if (!dropped[v]) poly.push_back(v), uv.push_back(planeCoordinates(a, b, c, m.position(v)));
     s.triangles.clear();
-    if (poly.size() < 3 || !triangulatePolygon(poly, uv, m, s.triangles)) return false;
+    if (poly.size() < 3 || !simplePolygon(uv) || !triangulatePolygon(poly, uv, m, s.triangles)) return false;
     for (size_t i = 0; i < uv.size(); ++i) area += turn({0, 0}, uv[i], uv[(i + 1) % uv.size()]);
     polys.push_back(std::move(poly));
     uvs.push_back(std::move(uv));
@@ -262,16 +290,18 @@ bool retriangulate(const Mesh& m, const int32_t* corners, const std::vector<uint
 
 }  // namespace
 
-size_t dropUnneededVertices(const std::vector<int32_t>& inputTriangles, int32_t inputVertices,
-                            const std::vector<int32_t>& ancestor, DecomposeResult& r) {
+DroppedVertices dropUnneededVertices(const std::vector<int32_t>& inputTriangles, int32_t inputVertices,
+                                     const std::vector<int32_t>& ancestor, const std::vector<uint8_t>& pinned,
+                                     DecomposeResult& r) {
+  DroppedVertices out;
   const Mesh& m = r.mesh;
   const size_t nf = m.numTriangles(), nv = m.numVertices(), nt = inputTriangles.size() / 3;
   Grouping g;
   if (ancestor.size() != nf || r.labels.size() != nf || nv <= static_cast<size_t>(inputVertices) ||
       !groupByInputTriangle(m, ancestor, nt, g))
-    return 0;
+    return out;
   std::unordered_set<uint64_t> loopEdges;
-  const std::vector<uint8_t> needed = neededVertices(r, inputTriangles, inputVertices, g, loopEdges);
+  const std::vector<uint8_t> needed = neededVertices(r, inputTriangles, inputVertices, g, pinned, loopEdges);
   std::vector<std::vector<Share>> shares(nt);
   std::vector<uint8_t> eligible(nt, 0);
   for (size_t t = 0; t < nt; ++t) eligible[t] = sharesOf(r, inputTriangles, g, t, needed, loopEdges, shares[t]);
@@ -287,11 +317,12 @@ size_t dropUnneededVertices(const std::vector<int32_t>& inputTriangles, int32_t 
     for (size_t t = 0; t < nt; ++t)
       if (eligible[t] && !retriangulate(m, &inputTriangles[3 * t], dropped, shares[t])) eligible[t] = 0, changed = true;
   }
-  const size_t count = static_cast<size_t>(std::count(dropped.begin(), dropped.end(), uint8_t{1}));
-  if (count == 0) return 0;
+  out.count = static_cast<size_t>(std::count(dropped.begin(), dropped.end(), uint8_t{1}));
+  if (out.count == 0) return out;
 
   DecomposeResult s;
-  std::vector<int32_t> id(nv, -1);
+  std::vector<int32_t>& id = out.id;
+  id.assign(nv, -1);
   for (size_t v = 0; v < nv; ++v)
     if (!dropped[v]) {
       id[v] = static_cast<int32_t>(s.mesh.positions.size() / 3);
@@ -317,16 +348,17 @@ size_t dropUnneededVertices(const std::vector<int32_t>& inputTriangles, int32_t 
         emit(sh.triangles[k], sh.triangles[k + 1], sh.triangles[k + 2], sh.label, sh.seed,
              origins ? r.inputTriangle[f0] : -1);
   }
-  for (auto* loops : {&r.terminals, &r.tunnels, &r.handles, &r.otherCycles}) {
-    for (std::vector<int32_t>& loop : *loops)
-      for (int32_t& v : loop) v = id[v];
+  out.rim.assign(nt, {});  // the new rims of the triangles triangulated again
+  for (size_t t = 0; t < nt; ++t) {
+    std::vector<int32_t> faces(static_cast<size_t>(g.first[t + 1] - g.first[t]));
+    for (size_t k = 0; k < faces.size(); ++k) faces[k] = g.first[t] + static_cast<int32_t>(k);
+    std::vector<int32_t> rim;
+    if (eligible[t] && walkShareRim(m, faces, rim))
+      for (int32_t v : rim)
+        if (id[v] >= 0) out.rim[t].push_back(id[v]);
   }
-  s.terminals = std::move(r.terminals);
-  s.tunnels = std::move(r.tunnels);
-  s.handles = std::move(r.handles);
-  s.otherCycles = std::move(r.otherCycles);
   takeMesh(r, std::move(s));
-  return count;
+  return out;
 }
 
 }  // namespace toricut

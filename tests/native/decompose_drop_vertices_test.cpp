@@ -68,7 +68,7 @@ TEST(DropVertices, TwoSplitTrianglesKeepOnlyTheVerticesOfTheirBorder) {
   const std::vector<int32_t> ancestor = r.inputTriangle;
   const double area1 = labelArea(r, 1);
 
-  EXPECT_EQ(dropUnneededVertices(input.triangles, 4, ancestor, r), 3u);  // mid BC, CD, DA
+  EXPECT_EQ(dropUnneededVertices(input.triangles, 4, ancestor, {}, r).count, 3u);  // mid BC, CD, DA
   EXPECT_EQ(r.mesh.numVertices(), 6u);
   EXPECT_EQ(r.mesh.numTriangles(), 5u);  // part 1: one; the rest of ABC: two; ACD and mid AC: two
   EXPECT_GE(vertexAt(r.mesh, 1, 0), 0);
@@ -108,7 +108,10 @@ TEST(DropVertices, ABorderBentInsideATriangleBecomesItsChord) {
   Mesh input;
   DecomposeResult r = bentBorder(input);
   EXPECT_NEAR(labelArea(r, 1), 2.5, 1e-12);
-  EXPECT_EQ(dropUnneededVertices(input.triangles, 3, std::vector<int32_t>(16, 0), r), 10u);
+  const DroppedVertices d = dropUnneededVertices(input.triangles, 3, std::vector<int32_t>(16, 0), {}, r);
+  EXPECT_EQ(d.count, 10u);
+  ASSERT_EQ(d.rim.size(), 1u);
+  EXPECT_EQ(d.rim[0].size(), 5u);  // the triangle's rim: its corners and the border's ends
   EXPECT_EQ(r.mesh.numVertices(), 5u);  // the corners and the border's ends (2,0), (0,2)
   EXPECT_EQ(r.mesh.numTriangles(), 3u);
   expectConforming(r.mesh);
@@ -116,33 +119,44 @@ TEST(DropVertices, ABorderBentInsideATriangleBecomesItsChord) {
   EXPECT_NEAR(labelArea(r, 0), 6.0, 1e-12);
 }
 
-TEST(DropVertices, ALoopAcrossAPartKeepsItsTriangleAsItIs) {
+// Per vertex of r's mesh: whether it lies on one of `loops`.
+std::vector<uint8_t> pinnedBy(const DecomposeResult& r, const std::vector<std::vector<int32_t>>& loops) {
+  std::vector<uint8_t> pinned(r.mesh.numVertices(), 0);
+  for (const auto& loop : loops)
+    for (int32_t v : loop) pinned[v] = 1;
+  return pinned;
+}
+
+TEST(DropVertices, APinnedLoopAcrossAPartKeepsItsTriangleAsItIs) {
   // A loop (as the tunnels and handles the result reports) through (1,2),
-  // (2,1), (1,1): its edge (1,2)-(2,1) runs inside part 0, so nothing in this
-  // triangle may be dropped.
+  // (2,1), (1,1), pinned: its edge (1,2)-(2,1) runs inside part 0, so nothing
+  // in this triangle may be dropped.
   Mesh input;
   DecomposeResult r = bentBorder(input);
   const DecomposeResult before = r;
   r.tunnels = {{vertexAt(r.mesh, 1, 2), vertexAt(r.mesh, 2, 1), vertexAt(r.mesh, 1, 1)}};
-  EXPECT_EQ(dropUnneededVertices(input.triangles, 3, std::vector<int32_t>(16, 0), r), 0u);
+  EXPECT_EQ(dropUnneededVertices(input.triangles, 3, std::vector<int32_t>(16, 0), pinnedBy(r, r.tunnels), r).count, 0u);
   EXPECT_EQ(r.mesh.triangles, before.mesh.triangles);
   EXPECT_EQ(r.labels, before.labels);
 }
 
-TEST(DropVertices, LoopVerticesStayAndAreRenumbered) {
-  // A loop along the border keeps its bends, and its vertex ids follow the
-  // vertices that are left.
+TEST(DropVertices, PinnedVerticesStayAndKeepTheBorderBentThere) {
+  // A loop along the border, pinned: its bends stay, the map gives their new
+  // ids, and the border keeps its shape.
   Mesh input;
   DecomposeResult r = bentBorder(input);
-  const Vec3 bend = r.mesh.position(vertexAt(r.mesh, 2, 1));
-  r.terminals = {{vertexAt(r.mesh, 0, 0), vertexAt(r.mesh, 1, 0), vertexAt(r.mesh, 2, 0), vertexAt(r.mesh, 2, 1),
-                  vertexAt(r.mesh, 1, 1), vertexAt(r.mesh, 0, 2), vertexAt(r.mesh, 0, 1)}};
-  EXPECT_GT(dropUnneededVertices(input.triangles, 3, std::vector<int32_t>(16, 0), r), 0u);
+  const std::vector<std::vector<int32_t>> loop = {{vertexAt(r.mesh, 0, 0), vertexAt(r.mesh, 1, 0), vertexAt(r.mesh, 2, 0),
+                                                   vertexAt(r.mesh, 2, 1), vertexAt(r.mesh, 1, 1), vertexAt(r.mesh, 0, 2),
+                                                   vertexAt(r.mesh, 0, 1)}};
+  const Mesh before = r.mesh;
+  const DroppedVertices d = dropUnneededVertices(input.triangles, 3, std::vector<int32_t>(16, 0), pinnedBy(r, loop), r);
+  EXPECT_GT(d.count, 0u);
   expectConforming(r.mesh);
-  ASSERT_EQ(r.terminals.size(), 1u);
-  ASSERT_EQ(r.terminals[0].size(), 7u);
-  EXPECT_EQ(r.mesh.position(r.terminals[0][3]), bend);
-  EXPECT_NEAR(labelArea(r, 1), 2.5, 1e-12);  // the border keeps its bends where the loop runs
+  for (int32_t v : loop[0]) {
+    ASSERT_GE(d.id[v], 0);
+    EXPECT_EQ(r.mesh.position(d.id[v]), before.position(v));
+  }
+  EXPECT_NEAR(labelArea(r, 1), 2.5, 1e-12);
 }
 
 }  // namespace
