@@ -97,6 +97,19 @@ struct Coarser {
   std::unordered_map<uint64_t, std::pair<int32_t, int32_t>> edgeLabels;  // labels of its two faces (one: both the same)
 };
 
+// Per edge of r's mesh, the labels of its two faces (one face: both the
+// same); the faces dropped before the decomposition (label -2) left out.
+std::unordered_map<uint64_t, std::pair<int32_t, int32_t>> edgeLabelsOf(const DecomposeResult& r) {
+  std::unordered_map<uint64_t, std::pair<int32_t, int32_t>> labels;
+  for (size_t f = 0; f < r.mesh.numTriangles(); ++f)
+    for (int k = 0; k < 3 && r.labels[f] != -2; ++k) {
+      const auto ins = labels.emplace(edgeKey(r.mesh.corner(f, k), r.mesh.corner(f, (k + 1) % 3)),
+                                      std::make_pair(r.labels[f], r.labels[f]));
+      if (!ins.second) ins.first->second.second = r.labels[f];
+    }
+  return labels;
+}
+
 // Where a loop's vertex given up may go: the corners of the level shared by
 // every level triangle the vertex lies in (it lies inside that triangle, or on
 // the edge those triangles share), nearest first.
@@ -272,6 +285,51 @@ std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vec
   return out;
 }
 
+// A loop that does not fit on the coarser mesh, and its vertices of the finer
+// one where it failed.
+struct LoopTrouble {
+  const std::vector<int32_t>* loop;
+  std::vector<int32_t> vertices;
+  bool earlier = false;  // the step of an earlier terminal that a later one met
+};
+
+// r's loops carried by carryLoop onto s.mesh (c: its map from r.mesh) into
+// s's fields. Returns the loops that do not fit: no way at a step (its
+// vertices), or two terminals meeting (§7.7 e: the two steps that led there).
+std::vector<LoopTrouble> carryLoops(const Mesh& welded, const std::vector<LevelPieces>& pieces,
+                                    const std::vector<std::vector<int32_t>>& holders, const Coarser& c,
+                                    const DecomposeResult& r, DecomposeResult& s) {
+  std::vector<LoopTrouble> troubles;
+  std::vector<int32_t> terminalAt(s.mesh.numVertices(), -1);
+  std::vector<std::pair<int32_t, int32_t>> terminalFrom(s.mesh.numVertices());  // the step of the terminal there
+  auto carry = [&](const std::vector<std::vector<int32_t>>& loops, bool terminals) {
+    std::vector<std::vector<int32_t>> out;
+    for (size_t k = 0; k < loops.size(); ++k) {
+      const std::vector<int32_t>& loop = loops[k];
+      std::vector<int32_t> step, trouble, carried;
+      if (!loop.empty()) carried = carryLoop(r.mesh, welded, pieces, holders, c, s.mesh, loop, terminals, step, trouble);
+      if (!loop.empty() && carried.empty()) troubles.push_back({&loop, trouble});
+      for (size_t i = 0; i < carried.size() && terminals; ++i) {
+        const int32_t v = carried[i], owner = terminalAt[v];
+        const std::pair<int32_t, int32_t> from = {loop[step[i]], loop[(step[i] + 1) % loop.size()]};
+        if (owner >= 0 && owner != static_cast<int32_t>(k)) {
+          troubles.push_back({&loop, {from.first, from.second}});
+          troubles.push_back({&loops[owner], {terminalFrom[v].first, terminalFrom[v].second}, true});
+        }
+        terminalAt[v] = static_cast<int32_t>(k);
+        terminalFrom[v] = from;
+      }
+      out.push_back(std::move(carried));
+    }
+    return out;
+  };
+  s.terminals = carry(r.terminals, true);
+  s.tunnels = carry(r.tunnels, false);
+  s.handles = carry(r.handles, false);
+  s.otherCycles = carry(r.otherCycles, false);
+  return troubles;
+}
+
 // One coarser mesh for the input triangles marked `keep` (the others whole, or
 // as their rim polygon), with r's loops carried onto it. False (and the input
 // triangles a loop needs split marked in `keep`) when a loop cannot be carried.
@@ -340,54 +398,23 @@ bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const 
   }
   if (!seeds) s.seedOf.clear();
   if (!ok) return false;
-  for (size_t f = 0; f < s.mesh.numTriangles(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const auto ins = c.edgeLabels.emplace(edgeKey(s.mesh.corner(f, k), s.mesh.corner(f, (k + 1) % 3)),
-                                            std::make_pair(s.labels[f], s.labels[f]));
-      if (!ins.second) ins.first->second.second = s.labels[f];
-    }
+  c.edgeLabels = edgeLabelsOf(s);
   // The loops; where one cannot be carried, the triangles round its vertices
   // given up stay split (round all of its vertices, if it gave up none).
-  std::vector<int32_t> terminalAt(s.mesh.numVertices(), -1);
-  std::vector<const std::vector<int32_t>*> failed;
   size_t marked = 0;  // triangles newly kept split
-  auto carry = [&](const std::vector<std::vector<int32_t>>& loops, bool terminals) {
-    std::vector<std::vector<int32_t>> res;
-    for (size_t k = 0; k < loops.size(); ++k) {
-      const auto& loop = loops[k];
-      std::vector<int32_t> trouble, step;
-      std::vector<int32_t> out =
-          loop.empty() ? loop : carryLoop(m, welded, pieces, holders, c, s.mesh, loop, terminals, step, trouble);
-      bool fits = loop.empty() || !out.empty();
-      if (fits && terminals) {  // terminals share no vertex (§7.7 e): where two meet, the pieces there stay
-        for (size_t i = 0; i < out.size(); ++i) {
-          const int32_t v = out[i];
-          if (terminalAt[v] >= 0 && terminalAt[v] != static_cast<int32_t>(k))  // the step that led there
-            trouble.insert(trouble.end(), {loop[step[i]], loop[(step[i] + 1) % loop.size()]});
-          terminalAt[v] = static_cast<int32_t>(k);
-        }
-        fits = trouble.empty();
-      }
-      if (!fits) {
-        ok = false;
-        failed.push_back(&loop);
-        const bool givenUp = std::any_of(trouble.begin(), trouble.end(), [&](int32_t v) { return id[v] < 0; });
-        for (int32_t v : trouble)
-          if (id[v] < 0 || !givenUp)
-            for (int32_t t : holders[v]) marked += !keep[t], keep[t] = 1;
-      }
-      res.push_back(std::move(out));
-    }
-    return res;
-  };
-  s.terminals = carry(r.terminals, true);
-  s.tunnels = carry(r.tunnels, false);
-  s.handles = carry(r.handles, false);
-  s.otherCycles = carry(r.otherCycles, false);
+  const std::vector<LoopTrouble> troubles = carryLoops(welded, pieces, holders, c, r, s);
+  for (const LoopTrouble& lt : troubles) {
+    if (lt.earlier) continue;  // the later step alone (keeping both kept more split: 6x6 grid 1.54 -> 1.58)
+    const bool givenUp = std::any_of(lt.vertices.begin(), lt.vertices.end(), [&](int32_t v) { return id[v] < 0; });
+    for (int32_t v : lt.vertices)
+      if (id[v] < 0 || !givenUp)
+        for (int32_t t : holders[v]) marked += !keep[t], keep[t] = 1;
+  }
+  ok = troubles.empty();
   if (!ok) why = "a loop runs through triangles given back whole";
   if (!ok && marked == 0)  // nothing more kept at the failed steps: every triangle the failed loops pass
-    for (const auto* loop : failed)
-      for (int32_t v : *loop)
+    for (const LoopTrouble& lt : troubles)
+      for (int32_t v : *lt.loop)
         for (int32_t t : holders[v]) marked += !keep[t], keep[t] = 1;
   stuck = !ok && marked == 0;
   return ok;
@@ -435,8 +462,10 @@ bool coarsenToLevel(const CoarserLevel& level, bool round, DecomposeResult& r, s
     const int32_t corner[3] = {welded.corner(t, 0), welded.corner(t, 1), welded.corner(t, 2)};
     const bool distinct = corner[0] != corner[1] && corner[1] != corner[2] && corner[2] != corner[0];
     if (p.end - p.first > 1 && p.uniform && distinct) rims[t] = walkRim(m, p, corner);
+    if (p.end - p.first > 1 && p.uniform && !distinct) rims[t].assign(corner, corner + 3);  // a face that repeats a
+    // vertex (dropped before the decomposition, docs/algorithm.md §1.2): given back as it was
     keep[t] = p.end - p.first > 1 && rims[t].empty();
-    for (int32_t f = p.first; f < p.end; ++f)
+    for (int32_t f = p.first; f < p.end && distinct; ++f)  // a loop never runs through such a face
       for (int c = 0; c < 3; ++c) {
         std::vector<int32_t>& h = holders[m.corner(f, c)];
         if (h.empty() || h.back() != t) h.push_back(t);
@@ -473,7 +502,8 @@ bool leanResult(const CoarserLevel& input, const std::vector<int32_t>& ancestor,
     const int32_t t = ancestor[f];
     if (pieces[t].end == 0) pieces[t].first = f;
     pieces[t].end = f + 1;
-    for (int k = 0; k < 3; ++k) {
+    const int32_t* c = &input.triangles[3 * static_cast<size_t>(t)];
+    for (int k = 0; k < 3 && c[0] != c[1] && c[1] != c[2] && c[2] != c[0]; ++k) {  // as in coarsenToLevel
       std::vector<int32_t>& h = holders[m.corner(f, k)];
       if (h.empty() || h.back() != t) h.push_back(t);
     }
@@ -494,50 +524,16 @@ bool leanResult(const CoarserLevel& input, const std::vector<int32_t>& ancestor,
     for (int32_t t = 0; t < nt; ++t)
       if (pieces[t].end - pieces[t].first == 1)
         c.rimOf[t] = {c.id[m.corner(pieces[t].first, 0)], c.id[m.corner(pieces[t].first, 1)], c.id[m.corner(pieces[t].first, 2)]};
-    for (size_t f = 0; f < lean.mesh.numTriangles(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const auto ins = c.edgeLabels.emplace(edgeKey(lean.mesh.corner(f, k), lean.mesh.corner(f, (k + 1) % 3)),
-                                              std::make_pair(lean.labels[f], lean.labels[f]));
-        if (!ins.second) ins.first->second.second = lean.labels[f];
-      }
+    c.edgeLabels = edgeLabelsOf(lean);
     size_t newlyPinned = 0;
-    std::vector<const std::vector<int32_t>*> failed;
     auto pin = [&](int32_t v) { newlyPinned += !pinned[v], pinned[v] = 1; };
-    std::vector<int32_t> terminalAt(lean.mesh.numVertices(), -1);
-    std::vector<std::pair<int32_t, int32_t>> terminalFrom(lean.mesh.numVertices());  // the step of the terminal there
-    auto carry = [&](const std::vector<std::vector<int32_t>>& loops, bool terminals) {
-      std::vector<std::vector<int32_t>> out;
-      for (size_t k = 0; k < loops.size(); ++k) {
-        std::vector<int32_t> step, trouble, loop;
-        if (!loops[k].empty()) loop = carryLoop(m, welded, pieces, holders, c, lean.mesh, loops[k], terminals, step, trouble);
-        bool ok = loops[k].empty() || !loop.empty();
-        if (!ok)
-          for (int32_t v : trouble) pin(v);
-        for (size_t i = 0; i < loop.size() && terminals; ++i) {  // terminals share no vertex (§7.7 e)
-          const std::pair<int32_t, int32_t> from = {loops[k][step[i]], loops[k][(step[i] + 1) % loops[k].size()]};
-          const int32_t owner = terminalAt[loop[i]];
-          if (owner >= 0 && owner != static_cast<int32_t>(k)) {  // both steps that led there keep their vertices
-            ok = false;
-            for (const int32_t v : {from.first, from.second, terminalFrom[loop[i]].first, terminalFrom[loop[i]].second})
-              pin(v);
-            failed.push_back(&loops[owner]);
-          }
-          terminalAt[loop[i]] = static_cast<int32_t>(k);
-          terminalFrom[loop[i]] = from;
-        }
-        if (!ok) failed.push_back(&loops[k]);
-        out.push_back(std::move(loop));
-      }
-      return out;
-    };
-    lean.terminals = carry(s.terminals, true);
-    lean.tunnels = carry(s.tunnels, false);
-    lean.handles = carry(s.handles, false);
-    lean.otherCycles = carry(s.otherCycles, false);
-    if (failed.empty()) return true;
+    const std::vector<LoopTrouble> troubles = carryLoops(welded, pieces, holders, c, s, lean);
+    for (const LoopTrouble& lt : troubles)
+      for (int32_t v : lt.vertices) pin(v);
+    if (troubles.empty()) return true;
     if (newlyPinned == 0)  // no progress at the failed steps: the failed loops keep all of their vertices
-      for (const auto* loop : failed)
-        for (int32_t v : *loop) pin(v);
+      for (const LoopTrouble& lt : troubles)
+        for (int32_t v : *lt.loop) pin(v);
   }
   return false;
 }

@@ -165,6 +165,37 @@ TEST(DecomposePipeline, RoundedBordersKeepEveryPartATorusOnCoarseGrids) {
   }
 }
 
+// Faces that repeat a vertex are dropped before the decomposition (label -2,
+// docs/algorithm.md §1.2) but refined with their neighbours; taking the
+// refinement back gives each one back as it was, so it holds no refined
+// vertex on its edges and its neighbours stay whole (as in CAD exports, where
+// such faces sit all over the mesh).
+TEST(DecomposePipeline, AFaceThatRepeatsAVertexComesBackAsOneTriangle) {
+  Mesh plate = makeGridPlate(4, 8, 1, 1);
+  const size_t real = plate.numTriangles();
+  std::vector<size_t> repeats;
+  for (size_t t = 0; t < real; t += 5) {
+    repeats.push_back(plate.numTriangles());
+    plate.triangles.insert(plate.triangles.end(), {plate.corner(t, 0), plate.corner(t, 0), plate.corner(t, 1)});
+  }
+  DecomposeResult r;
+  ASSERT_TRUE(decompose(plate, {}, r).ok());
+  EXPECT_TRUE(r.certificate.ok);
+  ASSERT_EQ(r.numParts, 32);
+  EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(),
+                          [](const std::string& w) { return w.find("refinement taken back") != std::string::npos; }))
+      << "the plate must have been refined for this test to mean anything: " << (r.warnings.empty() ? "" : r.warnings.back());
+  for (int32_t l = 0; l < r.numParts; ++l) EXPECT_EQ(countPart(r.mesh, r.labels, l).genus, 1) << "part " << l;
+  std::map<int32_t, int> pieces;
+  for (size_t f = 0; f < r.mesh.numTriangles(); ++f) ++pieces[r.inputTriangle.empty() ? static_cast<int32_t>(f) : r.inputTriangle[f]];
+  for (size_t t : repeats) {
+    EXPECT_EQ(pieces[static_cast<int32_t>(t)], 1) << "input triangle " << t;
+  }
+  size_t split = 0;  // the real triangles: whole but where a border or a loop needs them split
+  for (size_t t = 0; t < real; ++t) split += pieces[static_cast<int32_t>(t)] > 1;
+  EXPECT_LT(split, real / 4);
+}
+
 // A field of 70 holes close together, coarse (3 cells per unit, one wall layer):
 // the seeds collide, the mesh is refined where they do, and every part is a torus.
 TEST(DecomposePipeline, AFieldOfSeventyHolesCloseTogetherGivesSeventyTori) {
