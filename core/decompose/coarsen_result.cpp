@@ -486,9 +486,10 @@ bool coarsenToLevel(const CoarserLevel& level, bool round, DecomposeResult& r, s
 // s (taken back to the input's triangles; ancestor[f]: the input triangle of
 // its triangle f) without the refined vertices nothing needs
 // (decompose/drop_vertices.h), in lean. The loops are carried onto the lean
-// mesh as in move 3; a loop that cannot be carried is pinned (its vertices
-// and edges stay) and the vertices are dropped again. False when nothing is
-// dropped or the loops still do not fit after a few rounds.
+// mesh as in move 3; where a loop cannot be carried, the vertices of the
+// steps that failed are pinned (they and the loop's edges between them stay)
+// and the vertices are dropped again; after 48 rounds a failing loop is pinned
+// whole, in the last round every loop. False when nothing is dropped.
 bool leanResult(const CoarserLevel& input, const std::vector<int32_t>& ancestor, const DecomposeResult& s,
                 DecomposeResult& lean) {
   const Mesh& m = s.mesh;
@@ -509,7 +510,7 @@ bool leanResult(const CoarserLevel& input, const std::vector<int32_t>& ancestor,
     }
   }
   std::vector<uint8_t> pinned(m.numVertices(), 0);  // vertices a loop keeps where it could not be carried
-  constexpr int kRounds = 32;
+  constexpr int kRounds = 64;
   for (int round = 0; round < kRounds; ++round) {
     if (round == kRounds - 1)  // the last round: every loop as it is
       for (const auto* loops : {&s.terminals, &s.tunnels, &s.handles, &s.otherCycles})
@@ -528,8 +529,8 @@ bool leanResult(const CoarserLevel& input, const std::vector<int32_t>& ancestor,
     size_t newlyPinned = 0;
     auto pin = [&](int32_t v) { newlyPinned += !pinned[v], pinned[v] = 1; };
     const std::vector<LoopTrouble> troubles = carryLoops(welded, pieces, holders, c, s, lean);
-    for (const LoopTrouble& lt : troubles)
-      for (int32_t v : lt.vertices) pin(v);
+    for (const LoopTrouble& lt : troubles)  // the vertices where it failed; late, all of the loop's
+      for (int32_t v : round < kRounds * 3 / 4 ? lt.vertices : *lt.loop) pin(v);
     if (troubles.empty()) return true;
     if (newlyPinned == 0)  // no progress at the failed steps: the failed loops keep all of their vertices
       for (const LoopTrouble& lt : troubles)
