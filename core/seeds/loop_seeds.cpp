@@ -105,10 +105,24 @@ Status SeedBuilder::placeLoopSeeds() {
   };
   using Item = std::pair<double, int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  // Per vertex: the last loop found through it, and when (the mode, and the
+  // rip-ups before). Within one mode and between rip-ups the allowed region
+  // only shrinks, so a loop still valid is still a shortest one through its
+  // root, and a root without a loop still has none: a new sampling reuses them.
+  std::vector<Cycle> loopAt(nv);
+  std::vector<int32_t> loopAtEpoch(nv, -1);
+  int32_t ripEpoch = 0;
   auto refresh = [&](int32_t s) {
     builtAt[s] = -1;
-    loop[s] = loops_.through(roots[s], allowed, everything_, zero_, std::numeric_limits<double>::infinity(),
-                             mode == 2 ? &restEdge : nullptr);
+    const int32_t r = roots[s], epoch = 3 * ripEpoch + mode;
+    if (loopAtEpoch[r] == epoch && (loopAt[r].empty() || loopValid(loopAt[r]))) {
+      loop[s] = loopAt[r];
+    } else {
+      loop[s] = loops_.through(r, allowed, everything_, zero_, std::numeric_limits<double>::infinity(),
+                               mode == 2 ? &restEdge : nullptr);
+      loopAt[r] = loop[s];
+      loopAtEpoch[r] = epoch;
+    }
     if (!loop[s].empty()) queue.emplace(cycleLength(mesh_, loop[s]), s);
   };
   // Roots spread evenly over the free vertices, and at least one in every
@@ -164,6 +178,10 @@ Status SeedBuilder::placeLoopSeeds() {
     }
   };
   constexpr size_t kSqueezedKept = 8;
+  // Seeds found to cost the rest more than one handle, with the rest's version
+  // then: the same seed (often built round the same loop from another root) is
+  // rejected again without counting, until the rest changes.
+  std::unordered_map<std::vector<int32_t>, uint64_t, LoopHash> rejectedAt;
   std::vector<Squeezed> squeezed;  // sorted, best first
   struct State {
     std::vector<int32_t> owner;
@@ -204,6 +222,7 @@ Status SeedBuilder::placeLoopSeeds() {
       squeezed.clear();
       builtByLoop.clear();
       if (ripped) {
+        ++ripEpoch;
         mode = 0;
         seedsAtSampling = -1;
         continue;
@@ -249,7 +268,9 @@ Status SeedBuilder::placeLoopSeeds() {
       }
     }
     if (best < 0) continue;
-    if (apartFromSeeds(bestSeed) || restGenusAfterIs(bestSeed, g - out_.count() - 1)) {
+    const auto known = rejectedAt.find(bestSeed);
+    const bool rejectedBefore = known != rejectedAt.end() && known->second == restVersion_;
+    if (apartFromSeeds(bestSeed) || (!rejectedBefore && restGenusAfterIs(bestSeed, g - out_.count() - 1))) {
       place(out_.count(), bestSeed);
       takeLoop(loop[best]);
       out_.loops.push_back(loop[best]);
@@ -258,10 +279,11 @@ Status SeedBuilder::placeLoopSeeds() {
     } else {
       ++out_.rejected;  // the seed would pinch the rest (costing it a handle): dropped
       ++out_.tookMore;
+      rejectedAt[bestSeed] = restVersion_;
       const size_t touching = seedsTouching(bestSeed).size();
       Squeezed candidate{bestSeed, loop[best], touching};
-      const bool known = std::any_of(squeezed.begin(), squeezed.end(), [&](const Squeezed& q) { return q.seed == bestSeed; });
-      if (!known && (squeezed.size() < kSqueezedKept || candidate < squeezed.back())) {
+      const bool listed = std::any_of(squeezed.begin(), squeezed.end(), [&](const Squeezed& q) { return q.seed == bestSeed; });
+      if (!listed && (squeezed.size() < kSqueezedKept || candidate < squeezed.back())) {
         squeezed.insert(std::upper_bound(squeezed.begin(), squeezed.end(), candidate), std::move(candidate));
         if (squeezed.size() > kSqueezedKept) squeezed.pop_back();
       }
