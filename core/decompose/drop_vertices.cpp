@@ -62,6 +62,10 @@ bool walkShareRim(const Mesh& m, const std::vector<int32_t>& fs, std::vector<int
   return v == rim.front() && rim.size() == next.size();
 }
 
+// Below this, a turn in plane coordinates (the input triangle has area 1 in
+// them) counts as none: the points are collinear.
+constexpr double kFlat = 1e-12;
+
 double turn(const Uv& a, const Uv& b, const Uv& c) {
   return (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
 }
@@ -72,7 +76,6 @@ double turn(const Uv& a, const Uv& b, const Uv& c) {
 // never one with another vertex on it. False when no such ear is left.
 bool triangulatePolygon(std::vector<int32_t> poly, const std::vector<Uv>& uv, const Mesh& m,
                         std::vector<int32_t>& out) {
-  constexpr double kFlat = 1e-12;
   double area = 0;
   for (size_t i = 0; i < poly.size(); ++i) {
     const Uv& p = uv[i];
@@ -109,7 +112,6 @@ bool triangulatePolygon(std::vector<int32_t> poly, const std::vector<Uv>& uv, co
 
 // Whether p lies inside polygon poly or on its rim (up to kFlat).
 bool inOrOn(const std::vector<Uv>& poly, const Uv& p) {
-  constexpr double kFlat = 1e-12;
   int winding = 0;
   for (size_t i = 0; i < poly.size(); ++i) {
     const Uv& a = poly[i];
@@ -236,7 +238,6 @@ bool sharesOf(const DecomposeResult& r, const std::vector<int32_t>& inputTriangl
 
 // Whether no two edges of the closed polygon meet but at their shared end.
 bool simplePolygon(const std::vector<Uv>& uv) {
-  constexpr double kFlat = 1e-12;
   const size_t n = uv.size();
   auto side = [&](const Uv& a, const Uv& b, const Uv& c) {
     const double t = turn(a, b, c);

@@ -2,36 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cstring>
-#include <unordered_set>
+
+#include "mesh/position_set.h"
 
 namespace toricut {
-
-namespace {
-
-struct PositionKey {
-  std::array<uint64_t, 3> bits;
-  bool operator==(const PositionKey& o) const { return bits == o.bits; }
-};
-
-struct PositionHash {
-  size_t operator()(const PositionKey& k) const {
-    uint64_t h = 1469598103934665603ull;
-    for (uint64_t w : k.bits) h = (h ^ w) * 1099511628211ull ^ (w >> 31);
-    return static_cast<size_t>(h);
-  }
-};
-
-PositionKey keyOf(const Vec3& p) {
-  PositionKey k;
-  for (int i = 0; i < 3; ++i) {
-    const double x = p[i] == 0 ? 0.0 : p[i];  // -0 and +0 weld together
-    std::memcpy(&k.bits[i], &x, sizeof(double));
-  }
-  return k;
-}
-
-}  // namespace
 
 RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
   RefinedMesh out;
@@ -80,9 +54,9 @@ RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
     }
   }
   // Midpoints, in edge order.
-  std::unordered_set<PositionKey, PositionHash> taken;
+  PositionSet taken;
   taken.reserve(mesh.numVertices() + keys.size() / 2);
-  for (size_t v = 0; v < mesh.numVertices(); ++v) taken.insert(keyOf(mesh.position(static_cast<int32_t>(v))));
+  for (size_t v = 0; v < mesh.numVertices(); ++v) taken.insert(mesh.position(static_cast<int32_t>(v)));
   std::vector<int32_t> midpoint(firstKey.size(), -1);
   int32_t next = static_cast<int32_t>(mesh.numVertices());
   for (size_t e = 0; e < firstKey.size(); ++e) {
@@ -100,7 +74,7 @@ RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
     const Vec3 a = mesh.position(k.lo), b = mesh.position(k.hi);
     Vec3 p = 0.5 * (a + b);
     // Slide a colliding midpoint to 1/2 + k/4096 of its edge (k = 1, -1, 2, -2, ...).
-    for (int j = 1; !taken.insert(keyOf(p)).second && j <= 4000; ++j) {
+    for (int j = 1; !taken.insert(p) && j <= 4000; ++j) {
       const double s = 0.5 + (j % 2 ? 1 : -1) * ((j + 1) / 2) / 4096.0;
       p = a + s * (b - a);
     }

@@ -7,37 +7,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <new>
-#include <unordered_set>
 #include <utility>
+
+#include "mesh/position_set.h"
 
 namespace toricut {
 
 namespace {
-
-struct PositionKey {
-  std::array<uint64_t, 3> bits;
-  bool operator==(const PositionKey& o) const { return bits == o.bits; }
-};
-struct PositionHash {
-  size_t operator()(const PositionKey& k) const {
-    uint64_t h = 1469598103934665603ull;
-    for (uint64_t b : k.bits) h = (h ^ b) * 1099511628211ull;
-    return static_cast<size_t>(h ^ (h >> 29));
-  }
-};
-PositionKey positionKey(const Vec3& p) {
-  PositionKey k;
-  for (int i = 0; i < 3; ++i) {
-    double x = p[i];
-    if (x == 0) x = 0.0;  // -0 and +0 weld (the certificate's exact weld)
-    std::memcpy(&k.bits[i], &x, sizeof x);
-  }
-  return k;
-}
 
 // The combinatorics the stage needs, built from the triangles alone (the
 // welded mesh may carry dropped faces and non-manifold spots: those are simply
@@ -632,9 +611,9 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
   out.labels.clear();
   out.parent.clear();
   out.splitEdges.clear();
-  std::unordered_set<PositionKey, PositionHash> taken;
+  PositionSet taken;
   taken.reserve(static_cast<size_t>(nv) * 2);
-  for (int32_t v = 0; v < nv; ++v) taken.insert(positionKey(m.position(v)));
+  for (int32_t v = 0; v < nv; ++v) taken.insert(m.position(v));
   std::map<uint64_t, int32_t> split;
   auto crossing = [&](int32_t a, int32_t b, int32_t p) -> int32_t {
     const uint64_t key = edgeKey(a, b);
@@ -646,11 +625,11 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     s = std::min(0.999, std::max(0.001, s));
     const Vec3 pl = m.position(lo), ph = m.position(hi);
     Vec3 x = pl + s * (ph - pl);
-    for (int tries = 0; taken.count(positionKey(x)) && tries < 64; ++tries) {
+    for (int tries = 0; taken.contains(x) && tries < 64; ++tries) {
       s = std::min(0.999, s + 1e-9 * (tries + 1));
       x = pl + s * (ph - pl);
     }
-    taken.insert(positionKey(x));
+    taken.insert(x);
     const int32_t id = static_cast<int32_t>(out.mesh.positions.size() / 3);
     out.mesh.positions.insert(out.mesh.positions.end(), x.begin(), x.end());
     split.emplace(key, id);
