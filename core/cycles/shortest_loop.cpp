@@ -30,6 +30,17 @@ ShortestLoopFinder::ShortestLoopFinder(const Mesh& mesh, const Halfedges& he, co
 Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>& allowed, const Gf2Span& span,
                                   const Bits& target, double maxLength,
                                   const std::function<bool(int32_t)>* edgeAllowed) {
+  return search(r, allowed, span, target, maxLength, edgeAllowed);
+}
+
+Cycle ShortestLoopFinder::through(int32_t r, const std::vector<uint8_t>& allowed, const Gf2Span& span,
+                                  const Bits& target, double maxLength) {
+  return search(r, [&](int32_t v) { return allowed[v] != 0; }, span, target, maxLength, nullptr);
+}
+
+template <class Allowed>
+Cycle ShortestLoopFinder::search(int32_t r, const Allowed& allowed, const Gf2Span& span, const Bits& target,
+                                 double maxLength, const std::function<bool(int32_t)>* edgeAllowed) {
   if (r < 0 || r >= static_cast<int32_t>(mesh_.numVertices()) || !allowed(r)) return {};
   const uint32_t s = ++stamp_;
   using Item = std::pair<double, int32_t>;

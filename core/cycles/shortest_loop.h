@@ -28,6 +28,9 @@ class ShortestLoopFinder {
   // `edgeAllowed`, when given, filters the edges too.
   Cycle through(int32_t r, const std::function<bool(int32_t)>& allowed, const Gf2Span& span, const Bits& target,
                 double maxLength, const std::function<bool(int32_t)>* edgeAllowed = nullptr);
+  // The same over the vertices v with allowed[v] != 0 (no call per vertex reached).
+  Cycle through(int32_t r, const std::vector<uint8_t>& allowed, const Gf2Span& span, const Bits& target,
+                double maxLength);
 
   // Starting from loop c: the shortest loop in c's class + span through one of
   // its allowed vertices, then through the far side of each new loop, while it
@@ -36,6 +39,10 @@ class ShortestLoopFinder {
   Cycle shorten(const Cycle& c, const std::function<bool(int32_t)>& allowed, const Gf2Span& span, int rounds = 3);
 
  private:
+  template <class Allowed>
+  Cycle search(int32_t r, const Allowed& allowed, const Gf2Span& span, const Bits& target, double maxLength,
+               const std::function<bool(int32_t)>* edgeAllowed);
+
   const Mesh& mesh_;
   const Halfedges& he_;
   const HomologyCoords& coords_;

@@ -118,8 +118,10 @@ Status SeedBuilder::placeLoopSeeds() {
     if (loopAtEpoch[r] == epoch && (loopAt[r].empty() || loopValid(loopAt[r]))) {
       loop[s] = loopAt[r];
     } else {
-      loop[s] = loops_.through(r, allowed, everything_, zero_, std::numeric_limits<double>::infinity(),
-                               mode == 2 ? &restEdge : nullptr);
+      const double any = std::numeric_limits<double>::infinity();
+      loop[s] = mode == 0   ? loops_.through(r, apart_, everything_, zero_, any)
+                : mode == 1 ? loops_.through(r, allowed_, everything_, zero_, any)
+                            : loops_.through(r, allowed, everything_, zero_, any, &restEdge);
       loopAt[r] = loop[s];
       loopAtEpoch[r] = epoch;
     }
