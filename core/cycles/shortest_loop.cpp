@@ -162,8 +162,9 @@ Cycle ShortestLoopFinder::search(int32_t r, const Allowed& allowed, const Gf2Spa
   return {};
 }
 
-Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::function<bool(int32_t)>& allowed, const Gf2Span& span,
+Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::vector<uint8_t>& allowedMask, const Gf2Span& span,
                                   int rounds) {
+  auto allowed = [&](int32_t v) { return allowedMask[v] != 0; };
   Cycle best = c;
   double bestLength = cycleLength(mesh_, c);
   const Bits target = coords_.coords(c);
@@ -177,7 +178,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::function<bool(int32
   const size_t tries = std::min<size_t>(4, allowedOnC.size());
   for (size_t t = 0; t < tries; ++t) {
     const int32_t root = allowedOnC[t * allowedOnC.size() / tries];
-    Cycle next = through(root, allowed, span, target, bestLength * (1 + 1e-9));
+    Cycle next = search(root, allowed, span, target, bestLength * (1 + 1e-9), nullptr);
     if (next.empty()) continue;
     const double nextLength = cycleLength(mesh_, next);
     if (found && !(nextLength < bestLength)) continue;
@@ -203,7 +204,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::function<bool(int32
       walked += norm(mesh_.position(best[n]) - mesh_.position(best[k]));
       k = n;
     } while (walked < 0.5 * bestLength && k != at);
-    Cycle next = through(best[k], allowed, span, target, bestLength * (1 + 1e-9));
+    Cycle next = search(best[k], allowed, span, target, bestLength * (1 + 1e-9), nullptr);
     if (next.empty()) break;
     const double nextLength = cycleLength(mesh_, next);
     if (!(nextLength < bestLength * (1 - 1e-9))) break;

@@ -33,10 +33,10 @@ class ShortestLoopFinder {
                 double maxLength);
 
   // Starting from loop c: the shortest loop in c's class + span through one of
-  // its allowed vertices, then through the far side of each new loop, while it
-  // gets shorter (at most `rounds` re-roots). Returns c itself if nothing
-  // shorter (or nothing allowed) is found.
-  Cycle shorten(const Cycle& c, const std::function<bool(int32_t)>& allowed, const Gf2Span& span, int rounds = 3);
+  // its allowed vertices (allowed[v] != 0), then through the far side of each
+  // new loop, while it gets shorter (at most `rounds` re-roots). Returns c
+  // itself if nothing shorter (or nothing allowed) is found.
+  Cycle shorten(const Cycle& c, const std::vector<uint8_t>& allowed, const Gf2Span& span, int rounds = 3);
 
  private:
   template <class Allowed>

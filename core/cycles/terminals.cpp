@@ -40,11 +40,13 @@ class RealSpan {
   std::vector<size_t> piv_;
 };
 
-// Vertices within `radius` hops (through real vertices) of the marked ones.
-void growHops(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
-              const Cycle& seeds, int radius, std::vector<int32_t>& hop) {
-  std::vector<int32_t> frontier;
+// Vertices within `radius` hops (through real vertices) of the marked ones:
+// their hop counts lowered, and those whose count changed returned.
+std::vector<int32_t> growHops(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
+                              const Cycle& seeds, int radius, std::vector<int32_t>& hop) {
+  std::vector<int32_t> frontier, changed;
   for (int32_t v : seeds) {
+    if (hop[v] != 0) changed.push_back(v);
     hop[v] = 0;
     frontier.push_back(v);
   }
@@ -56,9 +58,11 @@ void growHops(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>&
         if (virtualVertex[w] || hop[w] <= r) return;
         hop[w] = r;
         next.push_back(w);
+        changed.push_back(w);
       });
     frontier.swap(next);
   }
+  return changed;
 }
 
 struct Candidate {
@@ -189,6 +193,9 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
   Gf2Span z2;
   RealSpan columns;
   std::vector<int32_t> hop(nv, 1 << 30);
+  // Per vertex: real, and kSeparation hops or more from every chosen loop.
+  std::vector<uint8_t> far(nv);
+  for (int32_t v = 0; v < nv; ++v) far[v] = !virtualVertex[v];
   auto admissible = [&](const Candidate& c, bool needColumn) {
     for (int32_t v : c.cycle)
       if (hop[v] < kSeparation) return false;
@@ -198,7 +205,7 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
   auto accept = [&](const Candidate& c) {
     z2.add(coords.coords(c.cycle));
     columns.add(c.column);
-    growHops(mesh, he, virtualVertex, c.cycle, kSeparation - 1, hop);
+    for (int32_t v : growHops(mesh, he, virtualVertex, c.cycle, kSeparation - 1, hop)) far[v] = 0;
     terminals.push_back(c.cycle);
     if (c.tunnel) ++stats.pureTunnels;
   };
@@ -220,7 +227,7 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
   // Each is straightened first (as the complement's loops below): Algorithm 1's
   // loops follow principal directions and may wander off their hole's rim.
   ShortestLoopFinder shortener(mesh, he, coords);
-  auto far = [&](int32_t v) { return !virtualVertex[v] && hop[v] >= kSeparation; };
+
   for (const Candidate& c : cands) {
     if (static_cast<int32_t>(terminals.size()) >= genus) break;
     Cycle straight = shortener.shorten(c.cycle, far, z2);
