@@ -68,6 +68,7 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
   }
   graphs_->primal = Csr(boost::edges_are_sorted, sorted.begin(), sorted.end(), mesh.numVertices());
 
+  graphs_->dualArcEdge.reserve(ne);
   for (int32_t e = 0; e < ne; ++e)
     if (he.twin[he.edgeHalfedge[e]] >= 0) graphs_->dualArcEdge.push_back(e);
 }
@@ -85,29 +86,31 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   double maxW = 0;
   for (int32_t e = 0; e < ne; ++e) maxW = std::max(maxW, weight[e]);
   const double spokeW = 1e6 * (maxW > 0 ? maxW : 1.0);
-  std::vector<double> arcW(g.primalArcEdge.size());
-  for (size_t i = 0; i < arcW.size(); ++i) {
-    const int32_t e = g.primalArcEdge[i];
-    const bool spoke = virtual_[edgeTail(mesh_, he_, e)] || virtual_[edgeHead(mesh_, he_, e)];
-    arcW[i] = spoke ? spokeW : std::max(weight[e], 1e-300);
-  }
-  std::vector<size_t> pred(nv);
-  dist_.assign(nv, std::numeric_limits<double>::infinity());
-  auto primalIndex = boost::get(boost::edge_index, g.primal);
-  auto vertexIndex = boost::get(boost::vertex_index, g.primal);
-  boost::dijkstra_shortest_paths(
-      g.primal, static_cast<size_t>(root),
-      boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), vertexIndex))
-          .distance_map(boost::make_iterator_property_map(dist_.begin(), vertexIndex))
-          .weight_map(boost::make_iterator_property_map(arcW.begin(), primalIndex)));
   parentVertex_.assign(nv, -1);
   parentEdge_.assign(nv, -1);
   std::vector<uint8_t> inTree(ne, 0);
-  for (int32_t v = 0; v < nv; ++v) {
-    if (v == root || static_cast<int32_t>(pred[v]) == v) continue;  // root or unreachable
-    parentVertex_[v] = static_cast<int32_t>(pred[v]);
-    parentEdge_[v] = findEdge(mesh_, he_, v, parentVertex_[v]);
-    inTree[parentEdge_[v]] = 1;
+  {  // the arc weights and predecessors are freed before the cotree's arrays are made
+    std::vector<double> arcW(g.primalArcEdge.size());
+    for (size_t i = 0; i < arcW.size(); ++i) {
+      const int32_t e = g.primalArcEdge[i];
+      const bool spoke = virtual_[edgeTail(mesh_, he_, e)] || virtual_[edgeHead(mesh_, he_, e)];
+      arcW[i] = spoke ? spokeW : std::max(weight[e], 1e-300);
+    }
+    std::vector<size_t> pred(nv);
+    dist_.assign(nv, std::numeric_limits<double>::infinity());
+    auto primalIndex = boost::get(boost::edge_index, g.primal);
+    auto vertexIndex = boost::get(boost::vertex_index, g.primal);
+    boost::dijkstra_shortest_paths(
+        g.primal, static_cast<size_t>(root),
+        boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), vertexIndex))
+            .distance_map(boost::make_iterator_property_map(dist_.begin(), vertexIndex))
+            .weight_map(boost::make_iterator_property_map(arcW.begin(), primalIndex)));
+    for (int32_t v = 0; v < nv; ++v) {
+      if (v == root || static_cast<int32_t>(pred[v]) == v) continue;  // root or unreachable
+      parentVertex_[v] = static_cast<int32_t>(pred[v]);
+      parentEdge_[v] = findEdge(mesh_, he_, v, parentVertex_[v]);
+      inTree[parentEdge_[v]] = 1;
+    }
   }
 
   // 2. Dual maximum spanning tree of the non-tree edges under sigma (Kruskal on

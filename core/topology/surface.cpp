@@ -30,6 +30,12 @@ Status buildSurface(const PreparedMesh& prepared, int32_t component, Surface& ou
   if (!s.ok()) return s;
   out.vertexOrigin.resize(out.mesh.numVertices(), -1);
   out.faceOrigin.resize(out.mesh.numTriangles(), -1);
+  // Grown one element at a time: their spare capacity (up to half) goes back
+  // before the stages that need the most memory.
+  out.mesh.positions.shrink_to_fit();
+  out.mesh.triangles.shrink_to_fit();
+  out.vertexOrigin.shrink_to_fit();
+  out.faceOrigin.shrink_to_fit();
   return Status::success();
 }
 
