@@ -18,6 +18,8 @@
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/multiprecision/cpp_int.hpp>
+#include <boost/range/adaptor/transformed.hpp>
+#include <boost/range/irange.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -313,18 +315,17 @@ struct SurfaceIndex::Impl {
 
 SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   impl_->mesh = &mesh;
-  std::vector<Impl::Value> values;
-  values.reserve(mesh.numTriangles());
-  for (size_t f = 0; f < mesh.numTriangles(); ++f) {
+  // Each triangle's box, made as the packing reads it (no array of all of them beside the tree).
+  auto boxOf = [&mesh](int32_t f) {
     Box b;
     for (int i = 0; i < 3; ++i) {
       const Vec3 p = mesh.position(mesh.corner(f, i));
       for (int c = 0; c < 3; ++c) b.lo[c] = std::min(b.lo[c], p[c]), b.hi[c] = std::max(b.hi[c], p[c]);
     }
-    values.push_back({Impl::Box3(Impl::Point(b.lo[0], b.lo[1], b.lo[2]), Impl::Point(b.hi[0], b.hi[1], b.hi[2])),
-                      static_cast<int32_t>(f)});
-  }
-  impl_->tree = decltype(impl_->tree)(values.begin(), values.end());  // bulk-loaded (packing)
+    return Impl::Value(Impl::Box3(Impl::Point(b.lo[0], b.lo[1], b.lo[2]), Impl::Point(b.hi[0], b.hi[1], b.hi[2])), f);
+  };
+  const auto faces = boost::irange<int32_t>(0, static_cast<int32_t>(mesh.numTriangles()));
+  impl_->tree = decltype(impl_->tree)(faces | boost::adaptors::transformed(boxOf));  // bulk-loaded (packing)
 }
 SurfaceIndex::~SurfaceIndex() = default;
 SurfaceIndex::SurfaceIndex(SurfaceIndex&&) noexcept = default;
