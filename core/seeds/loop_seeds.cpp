@@ -44,9 +44,10 @@ Status SeedBuilder::placeLoopSeeds() {
   // rest, their band the rest's faces there (a thin handle of the rest between
   // two seeds has no other vertex).
   int mode = 0;  // 0 apart, 1 touching, 2 along borders
+  // The vertices a loop may pass in modes 0 and 1, as a mask (none in mode 2).
+  auto modeMask = [&]() -> const std::vector<uint8_t>* { return mode == 0 ? &apart_ : mode == 1 ? &allowed_ : nullptr; };
   const std::function<bool(int32_t)> allowed = [&](int32_t v) {
-    if (mode == 0) return apart_[v] != 0;
-    if (mode == 1) return allowed_[v] != 0;
+    if (const std::vector<uint8_t>* mask = modeMask()) return (*mask)[v] != 0;
     bool ok = !forbiddenNear_[v], some = false;
     forEachOutgoing(he_, v, [&](int32_t h) { some = some || owner_[faceOf(h)] < 0; });
     return ok && some;
@@ -119,9 +120,9 @@ Status SeedBuilder::placeLoopSeeds() {
       loop[s] = loopAt[r];
     } else {
       const double any = std::numeric_limits<double>::infinity();
-      loop[s] = mode == 0   ? loops_.through(r, apart_, everything_, zero_, any)
-                : mode == 1 ? loops_.through(r, allowed_, everything_, zero_, any)
-                            : loops_.through(r, allowed, everything_, zero_, any, &restEdge);
+      const std::vector<uint8_t>* mask = modeMask();
+      loop[s] = mask ? loops_.through(r, *mask, everything_, zero_, any)
+                     : loops_.through(r, allowed, everything_, zero_, any, &restEdge);
       loopAt[r] = loop[s];
       loopAtEpoch[r] = epoch;
     }
