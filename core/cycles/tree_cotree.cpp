@@ -6,20 +6,24 @@
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
 namespace toricut {
 
 namespace {
-// Directed CSR graph with both arcs of every edge (Dijkstra). The dual is only
-// the list of interior edges (Kruskal sorts it, see run()).
-using Csr = boost::compressed_sparse_row_graph<boost::directedS>;
+// Directed CSR graph with both arcs of every edge (Dijkstra), 32-bit vertex and
+// arc indices (half the memory of Boost's size_t default). The dual is only the
+// list of interior edges (Kruskal sorts it, see run()).
+using Csr = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
+                                               boost::no_property, uint32_t, uint32_t>;
 }  // namespace
 
 struct TreeCotree::Graphs {
   Csr primal;
   std::vector<int32_t> primalArcEdge;  // CSR arc index -> mesh edge
   std::vector<int32_t> dualArcEdge;    // the interior edges (one dual arc each), increasing
+  std::vector<uint8_t> spoke;          // per mesh edge: at a cone's apex (a virtual vertex)
 };
 
 int32_t findEdge(const Mesh& mesh, const Halfedges& he, int32_t a, int32_t b) {
@@ -55,10 +59,10 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
     ++start[static_cast<size_t>(edgeHead(mesh, he, e)) + 1];
   }
   for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<std::pair<size_t, size_t>> sorted(2 * static_cast<size_t>(ne));
+  std::vector<std::pair<uint32_t, uint32_t>> sorted(2 * static_cast<size_t>(ne));
   graphs_->primalArcEdge.resize(sorted.size());
   for (int32_t e = 0; e < ne; ++e) {
-    const size_t a = edgeTail(mesh, he, e), b = edgeHead(mesh, he, e);
+    const uint32_t a = edgeTail(mesh, he, e), b = edgeHead(mesh, he, e);
     const size_t ab = start[a]++;
     sorted[ab] = {a, b};
     graphs_->primalArcEdge[ab] = e;
@@ -66,8 +70,11 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
     sorted[ba] = {b, a};
     graphs_->primalArcEdge[ba] = e;
   }
-  graphs_->primal = Csr(boost::edges_are_sorted, sorted.begin(), sorted.end(), mesh.numVertices());
+  graphs_->primal = Csr(boost::edges_are_sorted, sorted.begin(), sorted.end(), static_cast<uint32_t>(nv),
+                        static_cast<uint32_t>(sorted.size()));  // the arc count: storage reserved exactly
 
+  graphs_->spoke.resize(ne);
+  for (int32_t e = 0; e < ne; ++e) graphs_->spoke[e] = virtual_[edgeTail(mesh, he, e)] || virtual_[edgeHead(mesh, he, e)];
   graphs_->dualArcEdge.reserve(ne);
   for (int32_t e = 0; e < ne; ++e)
     if (he.twin[he.edgeHalfedge[e]] >= 0) graphs_->dualArcEdge.push_back(e);
@@ -89,22 +96,20 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   parentVertex_.assign(nv, -1);
   parentEdge_.assign(nv, -1);
   std::vector<uint8_t> inTree(ne, 0);
-  {  // the arc weights and predecessors are freed before the cotree's arrays are made
-    std::vector<double> arcW(g.primalArcEdge.size());
-    for (size_t i = 0; i < arcW.size(); ++i) {
-      const int32_t e = g.primalArcEdge[i];
-      const bool spoke = virtual_[edgeTail(mesh_, he_, e)] || virtual_[edgeHead(mesh_, he_, e)];
-      arcW[i] = spoke ? spokeW : std::max(weight[e], 1e-300);
-    }
-    std::vector<size_t> pred(nv);
+  {  // the predecessors are freed before the cotree's arrays are made
+    // Arc weights read through the arc's edge as Dijkstra asks (no array per arc).
+    auto arcWeight = [&](const boost::graph_traits<Csr>::edge_descriptor& arc) {
+      const int32_t e = g.primalArcEdge[arc.idx];
+      return g.spoke[e] ? spokeW : std::max(weight[e], 1e-300);
+    };
+    std::vector<uint32_t> pred(nv);
     dist_.assign(nv, std::numeric_limits<double>::infinity());
-    auto primalIndex = boost::get(boost::edge_index, g.primal);
     auto vertexIndex = boost::get(boost::vertex_index, g.primal);
     boost::dijkstra_shortest_paths(
-        g.primal, static_cast<size_t>(root),
+        g.primal, static_cast<uint32_t>(root),
         boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), vertexIndex))
             .distance_map(boost::make_iterator_property_map(dist_.begin(), vertexIndex))
-            .weight_map(boost::make_iterator_property_map(arcW.begin(), primalIndex)));
+            .weight_map(boost::make_function_property_map<boost::graph_traits<Csr>::edge_descriptor>(arcWeight)));
     for (int32_t v = 0; v < nv; ++v) {
       if (v == root || static_cast<int32_t>(pred[v]) == v) continue;  // root or unreachable
       parentVertex_[v] = static_cast<int32_t>(pred[v]);
@@ -119,16 +124,18 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   //    in the tree is no generator whether the cotree takes it or not. The
   //    arcs are sorted once by (key, edge id), a total order, so ties are
   //    broken the same way on every platform; union-find over the faces
-  //    replaces Boost's edge heap (docs/benchmark.md, "Profile").
-  std::vector<double> sigma(ne, 0);
+  //    replaces Boost's edge heap (docs/benchmark.md, "Profile"). The queue,
+  //    the run's largest array, holds only the non-tree interior edges, and
+  //    sigma is not kept per edge (it is recomputed for the 2g generators).
+  auto sigma = [&](int32_t e) { return dist_[edgeTail(mesh_, he_, e)] + weight[e] + dist_[edgeHead(mesh_, he_, e)]; };
+  size_t nonTree = 0;
+  for (const int32_t e : g.dualArcEdge) nonTree += !inTree[e];
   std::vector<std::pair<double, int32_t>> order;  // (key, edge)
-  order.reserve(g.dualArcEdge.size());
+  order.reserve(nonTree);
   for (const int32_t e : g.dualArcEdge) {
-    const int32_t a = edgeTail(mesh_, he_, e), b = edgeHead(mesh_, he_, e);
-    sigma[e] = dist_[a] + weight[e] + dist_[b];
     if (inTree[e]) continue;
-    double key = -sigma[e];
-    if (virtual_[a] || virtual_[b]) key = -1e300;
+    double key = -sigma(e);
+    if (g.spoke[e]) key = -1e300;
     else if (!forcedGenerator.empty() && forcedGenerator[e]) key = 1e299;
     order.emplace_back(key, e);
   }
@@ -155,7 +162,8 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   for (int32_t e : g.dualArcEdge)
     if (!inTree[e] && !inCotree[e]) generators.push_back(e);
   std::sort(generators.begin(), generators.end(), [&](int32_t x, int32_t y) {
-    return sigma[x] != sigma[y] ? sigma[x] < sigma[y] : x < y;
+    const double sx = sigma(x), sy = sigma(y);
+    return sx != sy ? sx < sy : x < y;
   });
   return generators;
 }
