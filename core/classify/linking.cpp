@@ -305,12 +305,31 @@ int64_t roundedLinkingNumber(const Polyline& a, const Polyline& b) {
   return static_cast<int64_t>(std::round(gaussSum(a, b)));
 }
 
+// The R-tree keeps float boxes (half the memory of double ones), each rounded
+// outward, and queries with a box rounded outward: every triangle whose double
+// box meets the query is still a candidate, and the exact test below decides.
+namespace {
+float floatBelow(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float floatAbove(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+}  // namespace
+
 struct SurfaceIndex::Impl {
-  using Point = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
+  using Point = boost::geometry::model::point<float, 3, boost::geometry::cs::cartesian>;
   using Box3 = boost::geometry::model::box<Point>;
   using Value = std::pair<Box3, int32_t>;
   const Mesh* mesh = nullptr;
   boost::geometry::index::rtree<Value, boost::geometry::index::quadratic<16>> tree;
+
+  static Box3 outwardBox(const Vec3& lo, const Vec3& hi) {
+    return {Point(floatBelow(lo[0]), floatBelow(lo[1]), floatBelow(lo[2])),
+            Point(floatAbove(hi[0]), floatAbove(hi[1]), floatAbove(hi[2]))};
+  }
 };
 
 SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
@@ -322,7 +341,7 @@ SurfaceIndex::SurfaceIndex(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
       const Vec3 p = mesh.position(mesh.corner(f, i));
       for (int c = 0; c < 3; ++c) b.lo[c] = std::min(b.lo[c], p[c]), b.hi[c] = std::max(b.hi[c], p[c]);
     }
-    return Impl::Value(Impl::Box3(Impl::Point(b.lo[0], b.lo[1], b.lo[2]), Impl::Point(b.hi[0], b.hi[1], b.hi[2])), f);
+    return Impl::Value(Impl::outwardBox(b.lo, b.hi), f);
   };
   const auto faces = boost::irange<int32_t>(0, static_cast<int32_t>(mesh.numTriangles()));
   impl_->tree = decltype(impl_->tree)(faces | boost::adaptors::transformed(boxOf));  // bulk-loaded (packing)
@@ -333,12 +352,12 @@ SurfaceIndex& SurfaceIndex::operator=(SurfaceIndex&&) noexcept = default;
 
 bool SurfaceIndex::segmentHits(const Vec3& a, const Vec3& b, int32_t ignoreVertex) const {
   const Mesh& mesh = *impl_->mesh;
-  const Impl::Box3 query(Impl::Point(std::min(a[0], b[0]), std::min(a[1], b[1]), std::min(a[2], b[2])),
-                         Impl::Point(std::max(a[0], b[0]), std::max(a[1], b[1]), std::max(a[2], b[2])));
-  std::vector<Impl::Value> candidates;
-  impl_->tree.query(boost::geometry::index::intersects(query), std::back_inserter(candidates));
+  const Impl::Box3 query = Impl::outwardBox(Vec3{std::min(a[0], b[0]), std::min(a[1], b[1]), std::min(a[2], b[2])},
+                                      Vec3{std::max(a[0], b[0]), std::max(a[1], b[1]), std::max(a[2], b[2])});
   const Vec3 dir = b - a;
-  for (const auto& [box, f] : candidates) {
+  // The answer does not depend on the order the candidates come in: the first hit ends the query.
+  for (auto it = impl_->tree.qbegin(boost::geometry::index::intersects(query)); it != impl_->tree.qend(); ++it) {
+    const int32_t f = it->second;
     const int32_t i0 = mesh.corner(f, 0), i1 = mesh.corner(f, 1), i2 = mesh.corner(f, 2);
     if (i0 == ignoreVertex || i1 == ignoreVertex || i2 == ignoreVertex) continue;
     // Moller-Trumbore, conservative: touching within a relative 1e-9 counts as a hit.
