@@ -38,7 +38,7 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 // (small khat). r = d1/d2 (decompose/loop_distance.h) is 1 on the bisector
 // between the two nearest seed loops and 0 on a loop, so the term is scaled by
 // the local spacing of the tunnels, not by the largest distance on the mesh.
-std::vector<double> capacities(const Surface& s, const Curvature& k, const LoopDistances& ld,
+std::vector<double> capacities(const Surface& s, const std::vector<double>& kMin, const LoopDistances& ld,
                                const DecomposeOptions& o) {
   const int32_t ne = s.he.numEdges();
   std::vector<double> len(ne), cap(ne);
@@ -49,14 +49,14 @@ std::vector<double> capacities(const Surface& s, const Curvature& k, const LoopD
   if (!(meanLen > 0)) meanLen = 1;
   // Percentiles of k_min over real vertices: robust to noise, unlike min/max.
   std::vector<double> km;
-  for (size_t v = 0; v < k.kMin.size(); ++v)
-    if (!s.isVirtual[v] && std::isfinite(k.kMin[v])) km.push_back(k.kMin[v]);
+  for (size_t v = 0; v < kMin.size(); ++v)
+    if (!s.isVirtual[v] && std::isfinite(kMin[v])) km.push_back(kMin[v]);
   std::sort(km.begin(), km.end());
   const double p5 = km.empty() ? 0 : km[km.size() * 5 / 100];
   const double p95 = km.empty() ? 0 : km[std::min(km.size() - 1, km.size() * 95 / 100)];
   auto khat = [&](int32_t v) {
-    if (s.isVirtual[v] || !(p95 > p5) || !std::isfinite(k.kMin[v])) return 0.5;
-    return std::clamp((k.kMin[v] - p5) / (p95 - p5), 0.0, 1.0);
+    if (s.isVirtual[v] || !(p95 > p5) || !std::isfinite(kMin[v])) return 0.5;
+    return std::clamp((kMin[v] - p5) / (p95 - p5), 0.0, 1.0);
   };
   // Balance of a vertex between its two nearest seed loops: 1 midway.
   auto balance = [&](int32_t v) {
@@ -152,29 +152,39 @@ struct ComponentSeeds {
   std::vector<SeedSource> source;
 };
 
-Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& options,
-                          const ComponentSeeds& carried, const std::vector<int32_t>& copyOf,
-                          const std::vector<uint8_t>& copyTaken, bool lastLevel,
-                          DecomposedComponent& dc,
-                          DecomposeResult& r, ComponentRun& run, const std::function<void(const char*, double)>& report,
-                          const std::function<std::vector<int32_t>(const Cycle&)>& toWelded) {
-  const std::string name = componentName(ci);
+// What Algorithm 1 leaves for the seeds and the cuts of one component.
+struct ComponentBasis {
+  std::unique_ptr<HomologyCoords> coords;  // Z2 classes of loops (the seeds')
+  std::vector<double> kMin;                // per vertex: eq. (1)'s concavity term
+  std::vector<Cycle> terminals;            // the terminal tunnels (paper §5.1), unless seeds are carried
+  Cycle torusLoop;                         // genus 1: the component's one loop
+};
+
+// Curvature, Algorithm 1's basis and its classification (paper §4), and the
+// terminals (§5.1). Only what the seeds and cuts need comes out: the
+// tree-cotree, the push-offs' R-tree, the principal directions and the basis
+// are freed on return (they make the peak memory of a run, docs/benchmark.md).
+Status componentBasis(const Surface& s, const std::string& name, bool carried, const std::vector<uint8_t>& copyTaken,
+                      const DecomposeOptions& options, DecomposedComponent& dc, DecomposeResult& r,
+                      const std::function<void(const char*, double)>& report,
+                      const std::function<std::vector<int32_t>(const Cycle&)>& toWelded, ComponentBasis& out) {
   auto t0 = Clock::now();
   report("curvature", 0);
-  const Curvature k = computeCurvature(s.mesh, s.he, 1);
+  Curvature k = computeCurvature(s.mesh, s.he, 1);
   r.timings.pre += msSince(t0);
 
   t0 = Clock::now();
   report("cycles", 0.1);
   auto tree = std::make_unique<TreeCotree>(s.mesh, s.he, s.isVirtual);  // one graph for both
-  const HomologyCoords coords(s.mesh, s.he, s.isVirtual, tree.get());
-  if (coords.rank() != 2 * dc.genus)
-    return fail(Code::SplitFailed, name + "tree-cotree found " + std::to_string(coords.rank()) +
+  out.coords = std::make_unique<HomologyCoords>(s.mesh, s.he, s.isVirtual, tree.get());
+  if (out.coords->rank() != 2 * dc.genus)
+    return fail(Code::SplitFailed, name + "tree-cotree found " + std::to_string(out.coords->rank()) +
                                        " generators for genus " + std::to_string(dc.genus));
   CycleOptions co;
   co.maxIterations = options.maxIterations;
   const SurfaceIndex index(s.mesh);  // validates every push-off against the surface
-  const FundamentalCycles fc = computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, coords, index, co, tree.get());
+  const FundamentalCycles fc =
+      computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, *out.coords, index, co, tree.get());
   tree.reset();
   dc.iterations = fc.iterations;
   dc.goodCycles = fc.goodCycles;
@@ -198,39 +208,64 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
     size_t t = 0;
     for (size_t i = 1; i < fc.cycles.size(); ++i)
       if (rank(i) < rank(t)) t = i;
-    if (!fc.cycles.empty()) run.loops.push_back(fc.cycles[t]);
+    if (!fc.cycles.empty()) out.torusLoop = fc.cycles[t];
+  } else if (!carried) {
+    TerminalStats ts;
+    const Status tst = selectTerminals(s.mesh, s.he, s.isVirtual, k, *out.coords, fc, index, dc.genus, out.terminals, ts);
+    dc.terminalsFromBasis = ts.fromBasis;
+    dc.terminalsExtracted = ts.extracted;
+    if (options.trace) {
+      r.trace.push_back(name + "terminals: " + std::to_string(out.terminals.size()) + " of " +
+                        std::to_string(dc.genus) + " (" + std::to_string(ts.fromBasis) + " from the basis, " +
+                        std::to_string(ts.extracted) + " from the complement" +
+                        (tst.ok() ? std::string(")") : "; " + tst.message + ")"));
+      traceLoops(s.mesh, name, "terminal", out.terminals, r.trace);
+    }
+  }
+  out.kMin = std::move(k.kMin);
+  r.timings.cycles += msSince(t0);
+  return Status::success();
+}
+
+// One component of genus >= 1: Algorithm 1's basis, the seeds, the cuts. On
+// success `faceLabel` (per face of s) holds parts 0..g-1 and `loops` one seed
+// loop per part; on a failure for lack of room `carryOwner` (per face of s)
+// and `carrySource` hold the seeds so far, which a refinement keeps.
+Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& options,
+                          const ComponentSeeds& carried, const std::vector<int32_t>& copyOf,
+                          const std::vector<uint8_t>& copyTaken, bool lastLevel,
+                          DecomposedComponent& dc,
+                          DecomposeResult& r, ComponentRun& run, const std::function<void(const char*, double)>& report,
+                          const std::function<std::vector<int32_t>(const Cycle&)>& toWelded) {
+  const std::string name = componentName(ci);
+  ComponentBasis basis;
+  Status st = componentBasis(s, name, !carried.owner.empty(), copyTaken, options, dc, r, report, toWelded, basis);
+  if (!st.ok()) return st;
+  if (dc.genus == 1) {
+    if (!basis.torusLoop.empty()) run.loops.push_back(std::move(basis.torusLoop));
     run.faceLabel.assign(s.mesh.numTriangles(), 0);
-    r.timings.cycles += msSince(t0);
     return Status::success();
   }
 
   // Seeds: round the terminal tunnels first (unless carried from the coarser level).
+  auto t0 = Clock::now();
   report("seeds", 0.35);
-  SeedInput si;
-  si.mesh = &s.mesh;
-  si.halfedges = &s.he;
-  si.coords = &coords;
-  si.realFaces = s.realFaces;
-  si.genus = dc.genus;
-  si.copyOf = copyOf;
-  si.copyTaken = copyTaken;
-  si.initialOwner = carried.owner;
-  si.initialSource = carried.source;
-  if (carried.owner.empty()) {
-    TerminalStats ts;
-    const Status tst = selectTerminals(s.mesh, s.he, s.isVirtual, k, coords, fc, index, dc.genus, si.terminals, ts);
-    dc.terminalsFromBasis = ts.fromBasis;
-    dc.terminalsExtracted = ts.extracted;
-    if (options.trace) {
-      r.trace.push_back(name + "terminals: " + std::to_string(si.terminals.size()) + " of " +
-                        std::to_string(dc.genus) + " (" + std::to_string(ts.fromBasis) + " from the basis, " +
-                        std::to_string(ts.extracted) + " from the complement" +
-                        (tst.ok() ? std::string(")") : "; " + tst.message + ")"));
-      traceLoops(s.mesh, name, "terminal", si.terminals, r.trace);
-    }
-  }
   SeedSet seeds;
-  Status st = placeSeeds(si, seeds);
+  {  // the seed input's copies of the per-vertex arrays end with this block
+    SeedInput si;
+    si.mesh = &s.mesh;
+    si.halfedges = &s.he;
+    si.coords = basis.coords.get();
+    si.realFaces = s.realFaces;
+    si.genus = dc.genus;
+    si.copyOf = copyOf;
+    si.copyTaken = copyTaken;
+    si.initialOwner = carried.owner;
+    si.initialSource = carried.source;
+    si.terminals = std::move(basis.terminals);
+    st = placeSeeds(si, seeds);
+  }
+  basis.coords.reset();
   dc.seedsFromTerminals = seeds.fromTerminals();
   dc.seedsFromLoops = seeds.count() - seeds.fromTerminals();
   dc.seedsAfterRipUp = seeds.rippedUp;
@@ -258,7 +293,7 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   PartitionInput pi;
   Mesh real;
   Halfedges rhe;
-  st = realFacePartitionInput(s, capacities(s, k, dist, options), real, rhe, pi);
+  st = realFacePartitionInput(s, capacities(s, basis.kMin, dist, options), real, rhe, pi);
   if (!st.ok()) return fail(st.code, name + st.message);
   pi.owner.assign(seeds.owner.begin(), seeds.owner.begin() + s.realFaces);
   pi.seeds = dc.genus;
@@ -415,7 +450,10 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     const auto tStart = Clock::now();
     r = DecomposeResult{};
     r.options = options;
-    Mesh current = welded;
+    // The mesh of the current level: the input itself until a level refines it
+    // (a copy would be held through the whole run; the result copies it at the end).
+    const Mesh* current = &welded;
+    Mesh refinedMesh;
     Carried carried;          // seeds per triangle of `current`, kept across refinement
     std::vector<int> rounds;  // per component: refinements so far
     std::vector<CoarserLevel> levels;  // the meshes refined, coarsest first (taken back at the end)
@@ -429,7 +467,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       attempt.options = options;
       attempt.timings = r.timings;
       LevelOutcome outcome;
-      st = decomposeLevel(current, options, attempt, progress, rounds, carried, outcome);
+      st = decomposeLevel(*current, options, attempt, progress, rounds, carried, outcome);
       if (st.ok() || !outcome.needRefine) {
         auto warnings = r.warnings;  // earlier levels' refinement notes first, then this level's
         warnings.insert(warnings.end(), attempt.warnings.begin(), attempt.warnings.end());
@@ -448,13 +486,14 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
         ++rounds[ci];
         which += (which.empty() ? "" : ", ") + std::to_string(ci);
       }
-      RefinedMesh refined = refineLocally(current, outcome.red);
-      levels.push_back({current.triangles, static_cast<int32_t>(current.numVertices()), origin, refined.parent});
+      RefinedMesh refined = refineLocally(*current, outcome.red);
+      levels.push_back({current->triangles, static_cast<int32_t>(current->numVertices()), origin, refined.parent});
       r.warnings.push_back("refined " + std::to_string(refined.red) + " triangles 1->4 and bisected " +
                            std::to_string(refined.green) + " (level " + std::to_string(level + 1) +
                            ", component " + which + "), where the seeds need room: " + outcome.refineReason);
-      current = std::move(refined.mesh);
-      std::vector<int32_t> finerOrigin(current.numTriangles()), finerOwner(current.numTriangles());
+      refinedMesh = std::move(refined.mesh);
+      current = &refinedMesh;
+      std::vector<int32_t> finerOrigin(current->numTriangles()), finerOwner(current->numTriangles());
       for (size_t t = 0; t < finerOrigin.size(); ++t) {
         finerOrigin[t] = origin[refined.parent[t]];
         finerOwner[t] = carried.owner[refined.parent[t]];
@@ -462,7 +501,7 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       origin = std::move(finerOrigin);
       carried.owner = std::move(finerOwner);
     }
-    r.mesh = std::move(current);
+    r.mesh = current == &welded ? welded : std::move(refinedMesh);
     r.inputTriangle = std::move(origin);
     if (!st.ok()) {
       r.timings.total = msSince(tStart);
