@@ -193,6 +193,7 @@ std::string decomposeJson(const uint8_t* data, size_t size, const std::string& f
     // The decision `info` gives (topology/prepare.h), before any work.
     PreparedMesh prepared;
     st = prepareForDecomposition(mesh, prepared);
+    keepReportOnly(prepared);  // only its report is printed: decompose() prepares its own
     if (!st.ok()) return errorJson(st);
     DecomposeResult result;
     st = decompose(mesh, request.options, result, progress);

@@ -100,6 +100,7 @@ int runDecompose(int argc, char** argv) {
   // The decision `info` gives (topology/prepare.h), before any work.
   PreparedMesh prepared;
   st = prepareForDecomposition(mesh, prepared);
+  keepReportOnly(prepared);  // only its report is printed: decompose() prepares its own
   DecomposeResult r;
   if (st.ok()) st = decompose(mesh, req.options, r);
   for (const std::string& line : r.trace) std::fprintf(stderr, "%s\n", line.c_str());

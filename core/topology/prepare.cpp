@@ -227,4 +227,11 @@ Status prepare(const Mesh& welded, PreparedMesh& out) {
   }
 }
 
+void keepReportOnly(PreparedMesh& p) {
+  p.mesh = Mesh();  // move-assigned from empty ones: `= {}` would keep the capacity
+  p.inputTriangle = std::vector<int32_t>();
+  p.vertexOrigin = std::vector<int32_t>();
+  p.componentOf = std::vector<int32_t>();
+}
+
 }  // namespace toricut

@@ -53,4 +53,9 @@ Status prepare(const Mesh& welded, PreparedMesh& out);
 // Genus-0 components of a mesh with genus >= 1 are kept (decompose labels them -1).
 Status prepareForDecomposition(const Mesh& welded, PreparedMesh& out);
 
+// Frees the arrays of `p` (its mesh and per-triangle and per-vertex maps) and
+// keeps its report (counts, components, warnings): for callers that only print
+// a preparation while decompose() makes its own (its memory is not held twice).
+void keepReportOnly(PreparedMesh& p);
+
 }  // namespace toricut
