@@ -502,19 +502,37 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
 
 std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& offs, double* maxRoundingError,
                                                 const std::vector<uint8_t>* needed) {
+  std::vector<const PushOffs*> ptrs(offs.size());
+  for (size_t i = 0; i < offs.size(); ++i) ptrs[i] = &offs[i];
+  return linkingMatrix(ptrs, maxRoundingError, needed);
+}
+
+std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<const PushOffs*>& offs, double* maxRoundingError,
+                                                const std::vector<uint8_t>* needed) {
   const size_t k = offs.size();
   std::vector<std::vector<int32_t>> L(k, std::vector<int32_t>(k, 0));
   if (maxRoundingError) *maxRoundingError = 0;
   std::vector<Box> outBox(k), inBox(k);
   for (size_t i = 0; i < k; ++i) {
-    outBox[i] = boxOf(offs[i].outward);
-    inBox[i] = boxOf(offs[i].inward);
+    outBox[i] = boxOf(offs[i]->outward);
+    inBox[i] = boxOf(offs[i]->inward);
   }
   // Each pair: the crossing count in two fixed projections (each polyline is
   // projected and sorted once per projection), accepted when both agree; else,
   // and for tiny pairs, the exact Gauss sum, whose distance to an integer is the
   // rounding diagnostic (with a fresh-direction crossing count when it is far).
+  // One projection's polylines are held at a time: the first one's counts wait
+  // in L for the second's.
   constexpr size_t kDirectPairs = 256;
+  enum : uint8_t { kSkip, kCrossings, kGauss };
+  std::vector<uint8_t> route(k * k, kSkip);
+  for (size_t i = 0; i < k; ++i)
+    for (size_t j = 0; j < k; ++j) {
+      if (needed && !(*needed)[i] && !(*needed)[j]) continue;
+      const Polyline &a = offs[i]->outward, &b = offs[j]->inward;
+      if (a.size() < 2 || b.size() < 2 || disjoint(outBox[i], inBox[j])) continue;
+      route[i * k + j] = a.size() * b.size() > kDirectPairs ? kCrossings : kGauss;
+    }
   Box all;
   for (size_t i = 0; i < k; ++i)
     for (const Box& bx : {outBox[i], inBox[i]})
@@ -522,28 +540,24 @@ std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& off
   std::mt19937 rng(20130721u);
   const Frame frames[2] = {makeFrame(randomDirection(rng), boxCenter(all)),
                            makeFrame(randomDirection(rng), boxCenter(all))};
-  std::vector<ProjectedPolyline> projOut[2], projIn[2];
   for (int f = 0; f < 2; ++f) {
-    projOut[f].resize(k);
-    projIn[f].resize(k);
+    std::vector<ProjectedPolyline> projOut(k), projIn(k);
     for (size_t i = 0; i < k; ++i) {
-      projOut[f][i] = projectPolyline(offs[i].outward, frames[f]);
-      projIn[f][i] = projectPolyline(offs[i].inward, frames[f]);
+      projOut[i] = projectPolyline(offs[i]->outward, frames[f]);
+      projIn[i] = projectPolyline(offs[i]->inward, frames[f]);
     }
+    for (size_t i = 0; i < k; ++i)
+      for (size_t j = 0; j < k; ++j) {
+        if (route[i * k + j] != kCrossings) continue;
+        long long x = 0;
+        if (!countCrossings(projOut[i], projIn[j], x) || (f == 1 && x != L[i][j])) route[i * k + j] = kGauss;
+        else L[i][j] = static_cast<int32_t>(x);
+      }
   }
   for (size_t i = 0; i < k; ++i)
     for (size_t j = 0; j < k; ++j) {
-      if (needed && !(*needed)[i] && !(*needed)[j]) continue;
-      const Polyline &a = offs[i].outward, &b = offs[j].inward;
-      if (a.size() < 2 || b.size() < 2 || disjoint(outBox[i], inBox[j])) continue;
-      if (a.size() * b.size() > kDirectPairs) {
-        long long x = 0, y = 0;
-        if (countCrossings(projOut[0][i], projIn[0][j], x) && countCrossings(projOut[1][i], projIn[1][j], y) &&
-            x == y) {
-          L[i][j] = static_cast<int32_t>(x);
-          continue;
-        }
-      }
+      if (route[i * k + j] != kGauss) continue;
+      const Polyline &a = offs[i]->outward, &b = offs[j]->inward;
       const double lk = gaussSum(a, b);
       const double rounded = std::round(lk);
       double err = std::fabs(lk - rounded);

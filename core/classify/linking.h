@@ -100,6 +100,10 @@ std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedge
 // (what classifyCycles reads for them); the other entries are left 0.
 std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<PushOffs>& offs, double* maxRoundingError = nullptr,
                                                 const std::vector<uint8_t>* needed = nullptr);
+// The same over push-offs held elsewhere (no copies).
+std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<const PushOffs*>& offs,
+                                                double* maxRoundingError = nullptr,
+                                                const std::vector<uint8_t>* needed = nullptr);
 
 enum class CycleKind { Tunnel, Handle, Neither };
 // Tunnel: zero row; handle: zero column; else neither (cycles must form a basis).

@@ -88,13 +88,13 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
   // Push-offs per cycle: the memorised good cycles recur in every iteration's
   // basis, and a push-off depends on the vertex list alone.
   std::map<Cycle, PushOffs> pushed;
-  auto pushOffsOf = [&](const std::vector<Cycle>& cycles) {
-    std::vector<PushOffs> offs;
+  auto pushOffsOf = [&](const std::vector<Cycle>& cycles) {  // pointers into `pushed` (its nodes stay put)
+    std::vector<const PushOffs*> offs;
     offs.reserve(cycles.size());
     for (const Cycle& c : cycles) {
       auto it = pushed.find(c);
       if (it == pushed.end()) it = pushed.emplace(c, pushOff(mesh, he, curvature.normal, c, index)).first;
-      offs.push_back(it->second);
+      offs.push_back(&it->second);
     }
     return offs;
   };
@@ -164,7 +164,7 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
   }
   out.cycles = std::move(good);
   // The push-offs are kept: terminal selection links its candidates against them.
-  out.pushOffs = pushOffsOf(out.cycles);
+  for (const PushOffs* p : pushOffsOf(out.cycles)) out.pushOffs.push_back(*p);
   out.linking = linkingMatrix(out.pushOffs, &out.maxRoundingError);
   out.kinds = classifyCycles(out.linking);
   for (size_t i = 0; i < out.cycles.size(); ++i) {
