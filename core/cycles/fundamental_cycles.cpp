@@ -75,16 +75,10 @@ double cycleAlignment(const Mesh& mesh, const Halfedges& he, const Curvature& k,
 FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he,
                                            const std::vector<uint8_t>& virtualVertex, const Curvature& curvature,
                                            const HomologyCoords& coords, const SurfaceIndex& index,
-                                           const CycleOptions& options, TreeCotree* shared) {
+                                           const CycleOptions& options, std::unique_ptr<TreeCotree> tree) {
   FundamentalCycles out;
   const int32_t rank = coords.rank();
   if (rank == 0) return out;
-  const std::vector<double> wMin = directionWeights(mesh, he, curvature, curvature.dMin, options.delta);
-  const std::vector<double> wMax = directionWeights(mesh, he, curvature, curvature.dMax, options.delta);
-  double meanW = 0;
-  for (double x : wMin) meanW += x;
-  meanW /= std::max<size_t>(1, wMin.size());
-
   // Push-offs per cycle: the memorised good cycles recur in every iteration's
   // basis, and a push-off depends on the vertex list alone.
   std::map<Cycle, PushOffs> pushed;
@@ -99,50 +93,59 @@ FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he
     return offs;
   };
 
-  std::unique_ptr<TreeCotree> own;  // the caller's TreeCotree of this surface, when given (HomologyCoords ran it too)
-  if (!shared) own = std::make_unique<TreeCotree>(mesh, he, virtualVertex);
-  TreeCotree& tc = shared ? *shared : *own;
-  const int32_t root = firstRealVertex(mesh, he, virtualVertex);
-  std::vector<Cycle> good;
+  std::vector<Cycle> good, last;
   Gf2Span span;
-  std::vector<Cycle> last;
-  for (int it = 0; it < std::max(1, options.maxIterations); ++it) {
-    out.iterations = it + 1;
-    // Paper: alternate min / max curvature weights; memorised good cycles get
-    // (near) zero weight so the tree reproduces them.
-    std::vector<double> w = (it % 2 == 0) ? wMin : wMax;
-    for (const Cycle& c : good)
-      for (int32_t e : cycleEdges(mesh, he, c))
-        if (e >= 0) w[e] = 1e-9 * meanW;
-    const std::vector<int32_t> gens = tc.run(w, root);
-    last.clear();
-    for (int32_t e : gens) last.push_back(tc.generatorCycle(e));
-    // Only a cycle that may join the good set needs its kind: one outside the
-    // span so far, aligned well enough with d_min (as a tunnel) or d_max (as a
-    // handle). The memorised good cycles recur in every basis and are in the
-    // span, so their pairs with each other are skipped (docs/benchmark.md,
-    // "Profile").
-    const size_t k = last.size();
-    std::vector<double> sMin(k), sMax(k);
-    std::vector<uint8_t> needed(k, 0);
-    for (size_t i = 0; i < k; ++i) {
-      sMin[i] = cycleAlignment(mesh, he, curvature, curvature.dMin, last[i]);
-      sMax[i] = cycleAlignment(mesh, he, curvature, curvature.dMax, last[i]);
-      needed[i] = (sMin[i] <= options.goodAlignment || sMax[i] <= options.goodAlignment) &&
-                  span.independent(coords.coords(last[i]));
+  {  // the rounds' weights and tree-cotree are freed before the tightening
+    std::vector<double> wMin = directionWeights(mesh, he, curvature, curvature.dMin, options.delta);
+    std::vector<double> wMax = directionWeights(mesh, he, curvature, curvature.dMax, options.delta);
+    double meanW = 0;
+    for (double x : wMin) meanW += x;
+    meanW /= std::max<size_t>(1, wMin.size());
+    if (!tree) tree = std::make_unique<TreeCotree>(mesh, he, virtualVertex);
+    TreeCotree& tc = *tree;
+    const int32_t root = firstRealVertex(mesh, he, virtualVertex);
+    for (int it = 0; it < std::max(1, options.maxIterations); ++it) {
+      out.iterations = it + 1;
+      // Paper: alternate min / max curvature weights; memorised good cycles get
+      // (near) zero weight so the tree reproduces them.
+      // The weights are changed in place for the run and restored after it (no copy per round).
+      std::vector<double>& w = (it % 2 == 0) ? wMin : wMax;
+      std::vector<std::pair<int32_t, double>> saved;
+      for (const Cycle& c : good)
+        for (int32_t e : cycleEdges(mesh, he, c))
+          if (e >= 0) saved.emplace_back(e, w[e]), w[e] = 1e-9 * meanW;
+      const std::vector<int32_t> gens = tc.run(w, root);
+      for (auto r = saved.rbegin(); r != saved.rend(); ++r) w[r->first] = r->second;
+      last.clear();
+      for (int32_t e : gens) last.push_back(tc.generatorCycle(e));
+      // Only a cycle that may join the good set needs its kind: one outside the
+      // span so far, aligned well enough with d_min (as a tunnel) or d_max (as a
+      // handle). The memorised good cycles recur in every basis and are in the
+      // span, so their pairs with each other are skipped (docs/benchmark.md,
+      // "Profile").
+      const size_t k = last.size();
+      std::vector<double> sMin(k), sMax(k);
+      std::vector<uint8_t> needed(k, 0);
+      for (size_t i = 0; i < k; ++i) {
+        sMin[i] = cycleAlignment(mesh, he, curvature, curvature.dMin, last[i]);
+        sMax[i] = cycleAlignment(mesh, he, curvature, curvature.dMax, last[i]);
+        needed[i] = (sMin[i] <= options.goodAlignment || sMax[i] <= options.goodAlignment) &&
+                    span.independent(coords.coords(last[i]));
+      }
+      const auto L = linkingMatrix(pushOffsOf(last), nullptr, &needed);
+      const auto kinds = classifyCycles(L);
+      std::vector<std::pair<double, int32_t>> order;
+      for (int32_t i = 0; i < static_cast<int32_t>(k); ++i) {
+        if (!needed[i] || kinds[i] == CycleKind::Neither) continue;
+        const double s = kinds[i] == CycleKind::Tunnel ? sMin[i] : sMax[i];
+        if (s <= options.goodAlignment) order.push_back({s, i});
+      }
+      std::sort(order.begin(), order.end());
+      for (const auto& [s, i] : order)
+        if (span.add(coords.coords(last[i]))) good.push_back(last[i]);
+      if (span.size() == rank) break;
     }
-    const auto L = linkingMatrix(pushOffsOf(last), nullptr, &needed);
-    const auto kinds = classifyCycles(L);
-    std::vector<std::pair<double, int32_t>> order;
-    for (int32_t i = 0; i < static_cast<int32_t>(k); ++i) {
-      if (!needed[i] || kinds[i] == CycleKind::Neither) continue;
-      const double s = kinds[i] == CycleKind::Tunnel ? sMin[i] : sMax[i];
-      if (s <= options.goodAlignment) order.push_back({s, i});
-    }
-    std::sort(order.begin(), order.end());
-    for (const auto& [s, i] : order)
-      if (span.add(coords.coords(last[i]))) good.push_back(last[i]);
-    if (span.size() == rank) break;
+    tree.reset();
   }
   out.goodCycles = static_cast<int>(good.size());
   // Completion from the last basis, shortest first (always possible: it spans H1).

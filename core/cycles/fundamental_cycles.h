@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "classify/linking.h"
@@ -45,10 +46,12 @@ std::vector<double> directionWeights(const Mesh& mesh, const Halfedges& he, cons
 double cycleAlignment(const Mesh& mesh, const Halfedges& he, const Curvature& curvature,
                       const std::vector<Vec3>& direction, const Cycle& c);
 
+// Algorithm 1 (paper §4.2). `tree`, when given, is a TreeCotree of the same
+// surface (e.g. the one HomologyCoords ran); it is freed once the rounds are done.
 FundamentalCycles computeFundamentalCycles(const Mesh& mesh, const Halfedges& he,
                                            const std::vector<uint8_t>& virtualVertex, const Curvature& curvature,
                                            const HomologyCoords& coords, const SurfaceIndex& index,
-                                           const CycleOptions& options, TreeCotree* tc = nullptr);
+                                           const CycleOptions& options, std::unique_ptr<TreeCotree> tree = nullptr);
 
 double cycleLength(const Mesh& mesh, const Cycle& c);
 

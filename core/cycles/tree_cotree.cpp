@@ -141,7 +141,8 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   }
   std::sort(order.begin(), order.end());
   const int32_t nf = static_cast<int32_t>(mesh_.numTriangles());
-  std::vector<int32_t> up(nf), size(nf, 1);  // union-find over faces
+  std::vector<int32_t> up(nf);  // union-find over faces, by rank (a rank stays below 32: a byte holds it)
+  std::vector<uint8_t> rank(nf, 0);
   for (int32_t f = 0; f < nf; ++f) up[f] = f;
   auto find = [&](int32_t x) {
     while (up[x] != x) x = up[x] = up[up[x]];
@@ -152,9 +153,9 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
     const int32_t h = he_.edgeHalfedge[e];
     int32_t x = find(faceOf(h)), y = find(faceOf(he_.twin[h]));
     if (x == y) continue;
-    if (size[x] < size[y]) std::swap(x, y);
+    if (rank[x] < rank[y]) std::swap(x, y);
     up[y] = x;
-    size[x] += size[y];
+    rank[x] += rank[x] == rank[y];
     inCotree[e] = 1;
   }
 

@@ -184,8 +184,7 @@ Status componentBasis(const Surface& s, const std::string& name, bool carried, c
   co.maxIterations = options.maxIterations;
   const SurfaceIndex index(s.mesh);  // validates every push-off against the surface
   const FundamentalCycles fc =
-      computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, *out.coords, index, co, tree.get());
-  tree.reset();
+      computeFundamentalCycles(s.mesh, s.he, s.isVirtual, k, *out.coords, index, co, std::move(tree));
   dc.iterations = fc.iterations;
   dc.goodCycles = fc.goodCycles;
   for (size_t i = 0; i < fc.cycles.size(); ++i) {
