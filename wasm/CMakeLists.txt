@@ -20,6 +20,9 @@ target_link_options(toricut_wasm PRIVATE
   -sEXPORT_NAME=createToricutCore
   -sALLOW_MEMORY_GROWTH=1
   -sMAXIMUM_MEMORY=4GB
+  # The heap never shrinks: grow it by 5 % of its size at a time, not 20 %, so
+  # it ends near the run's peak (docs/benchmark.md "Memory").
+  -sMEMORY_GROWTH_GEOMETRIC_STEP=0.05
   -sDYNAMIC_EXECUTION=0        # no eval / new Function: the page runs under a strict CSP
   -sFILESYSTEM=0
   $<$<CONFIG:Release>:-O3>)

@@ -129,7 +129,7 @@ std::string decompose(const val& bytes, const std::string& fileName, const std::
     toricut::ReadCache cache;
     if (last.valid) cache = {&last.bytes, &last.fileName, last.weldTolerance, &last.mesh, &last.info};
     return toricut::decomposeJson(data.data(), data.size(), fileName, optionsJson, progress, false,
-                                  last.valid ? &cache : nullptr);
+                                  last.valid ? &cache : nullptr, [&data] { std::vector<uint8_t>().swap(data); });
   } catch (const std::bad_alloc&) {
     return errorJson(toricut::Code::OutOfMemory, "decompose: out of memory");
   } catch (const std::exception& e) {

@@ -32,12 +32,13 @@ std::string infoJsonOfMesh(const Mesh& welded, const ReadInfo& info);
 
 // A reading of a file kept for a later call on the same file (the WASM binding
 // keeps the page's last `read`): `bytes`, `fileName` and `weldTolerance` say what
-// was read, `mesh` and `info` are readMesh's result. Owned by the caller.
+// was read, `mesh` and `info` are readMesh's result. Owned by the caller, and
+// used up by decomposeJson (its bytes freed, its mesh moved out).
 struct ReadCache {
-  const std::vector<uint8_t>* bytes = nullptr;
+  std::vector<uint8_t>* bytes = nullptr;
   const std::string* fileName = nullptr;
   double weldTolerance = 0;
-  const Mesh* mesh = nullptr;
+  Mesh* mesh = nullptr;
   const ReadInfo* info = nullptr;
 };
 
@@ -45,8 +46,12 @@ struct ReadCache {
 // {"alpha":1,"beta":0.5,"disjoint":false,"weldTolerance":0}. With `cache`, when
 // it holds exactly these bytes, file name and weld tolerance, its mesh is used
 // instead of reading the bytes again (the same result: readMesh is deterministic).
+// `release`, when given, is called once the mesh is read, before the
+// decomposition: a caller that owns `data` frees it there, so the file's bytes
+// are not held through the run.
 std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,
                           const std::string& optionsJson, const ProgressFn& progress = {},
-                          bool allowExternalFiles = false, const ReadCache* cache = nullptr);
+                          bool allowExternalFiles = false, ReadCache* cache = nullptr,
+                          const std::function<void()>& release = {});
 
 }  // namespace toricut

@@ -167,7 +167,7 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
 
 std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,
                           const std::string& optionsJson, const ProgressFn& progress, bool allowExternalFiles,
-                          const ReadCache* cache) {
+                          ReadCache* cache, const std::function<void()>& release) {
   try {
     DecomposeRequest request;
     Status st = parseDecomposeOptions(optionsJson, request);
@@ -183,12 +183,16 @@ std::string decomposeJson(const uint8_t* data, size_t size, const std::string& f
                         cache->weldTolerance == ro.weldTolerance && !allowExternalFiles &&
                         (size == 0 || std::equal(data, data + size, cache->bytes->begin()));
     if (cached) {
-      mesh = *cache->mesh;
+      mesh = std::move(*cache->mesh);
       info = *cache->info;
     } else {
       st = readMesh(data, size, fileName, ro, mesh, info);
       if (!st.ok()) return errorJson(st);
     }
+    // The file's bytes (the caller's and the cache's) and the cache's mesh are not needed past this point.
+    if (cache && cache->bytes) std::vector<uint8_t>().swap(*cache->bytes);
+    if (cache && cache->mesh) *cache->mesh = Mesh();
+    if (release) release();
     if (progress) progress("read", 1);
     // The decision `info` gives (topology/prepare.h), before any work.
     PreparedMesh prepared;
