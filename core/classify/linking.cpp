@@ -22,6 +22,7 @@
 #include <boost/range/irange.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -309,13 +310,18 @@ int64_t roundedLinkingNumber(const Polyline& a, const Polyline& b) {
 // outward, and queries with a box rounded outward: every triangle whose double
 // box meets the query is still a candidate, and the exact test below decides.
 namespace {
+// x rounded to a float not above (below) it: one step of |f| * FLT_EPSILON (and
+// FLT_MIN at zero) from the nearest float f is at least one ulp, and a double
+// beyond the float range gets the largest float.
 float floatBelow(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  if (!(static_cast<double>(f) > x)) return f;
+  return std::isinf(f) ? FLT_MAX : f - std::fabs(f) * FLT_EPSILON - FLT_MIN;
 }
 float floatAbove(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  if (!(static_cast<double>(f) < x)) return f;
+  return std::isinf(f) ? -FLT_MAX : f + std::fabs(f) * FLT_EPSILON + FLT_MIN;
 }
 }  // namespace
 
