@@ -46,8 +46,7 @@ std::vector<int32_t> cycleEdges(const Mesh& mesh, const Halfedges& he, const Cyc
 }
 
 TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex)
-    : mesh_(mesh), he_(he), virtual_(virtualVertex), graphs_(std::make_unique<Graphs>()) {
-  if (virtual_.size() < mesh.numVertices()) virtual_.resize(mesh.numVertices(), 0);
+    : mesh_(mesh), he_(he), graphs_(std::make_unique<Graphs>()) {
   const int32_t ne = he.numEdges();
   // Both arcs of every edge, (tail, head) then (head, tail), ordered by source
   // with a stable counting sort (sorted construction keeps arc order = input
@@ -74,7 +73,8 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
                         static_cast<uint32_t>(sorted.size()));  // the arc count: storage reserved exactly
 
   graphs_->spoke.resize(ne);
-  for (int32_t e = 0; e < ne; ++e) graphs_->spoke[e] = virtual_[edgeTail(mesh, he, e)] || virtual_[edgeHead(mesh, he, e)];
+  auto isVirtual = [&](int32_t v) { return static_cast<size_t>(v) < virtualVertex.size() && virtualVertex[v]; };
+  for (int32_t e = 0; e < ne; ++e) graphs_->spoke[e] = isVirtual(edgeTail(mesh, he, e)) || isVirtual(edgeHead(mesh, he, e));
   graphs_->dualArcEdge.reserve(ne);
   for (int32_t e = 0; e < ne; ++e)
     if (he.twin[he.edgeHalfedge[e]] >= 0) graphs_->dualArcEdge.push_back(e);

@@ -43,7 +43,6 @@ class TreeCotree {
   struct Graphs;  // the Boost CSR primal graph and the interior edges, built once (kept out of this header)
   const Mesh& mesh_;
   const Halfedges& he_;
-  std::vector<uint8_t> virtual_;
   std::unique_ptr<Graphs> graphs_;
   std::vector<double> dist_;
   std::vector<int32_t> parentEdge_, parentVertex_;
