@@ -12,8 +12,11 @@ namespace toricut {
 
 namespace seeds_detail {
 
-// Cost factor of a strip face that shares a vertex with another seed.
-constexpr double kOnSeed = 1000.0;
+// Cost factor of a strip face that shares a vertex with another seed: high
+// enough that a strip rarely pinches the rest, low enough that it does not go
+// the long way round (docs/history.md, "The strips' price": 30, 100, 300 and
+// 1000 measured on the corpus, 100 best on every sum).
+constexpr double kOnSeed = 100.0;
 
 // The band of loop a (every face at one of its vertices), its two sides, and a
 // shortest dual path from the left side to the right through free faces.
