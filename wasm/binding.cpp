@@ -63,9 +63,9 @@ val errorObject(toricut::Code code, const std::string& message) {
 bool copyBytes(const val& bytes, std::vector<uint8_t>& out) {
   val uint8Array = val::global("Uint8Array");
   val view = val::undefined();
-  if (bytes.instanceof(uint8Array)) {
+  if (bytes.instanceof (uint8Array)) {
     view = bytes;
-  } else if (bytes.instanceof(val::global("ArrayBuffer"))) {
+  } else if (bytes.instanceof (val::global("ArrayBuffer"))) {
     view = uint8Array.new_(bytes);
   } else if (val::global("ArrayBuffer").call<bool>("isView", bytes)) {
     view = uint8Array.new_(bytes["buffer"], bytes["byteOffset"], bytes["byteLength"]);
@@ -219,11 +219,13 @@ val read(const val& bytes, const std::string& fileName, const std::string& optio
     result.set("format", info.format);
     if (diagnose) result.set("info", toricut::infoJsonOfMesh(mesh, info));
     if (!attributes.normals.empty()) {
-      result.set("normals", val(emscripten::typed_memory_view(attributes.normals.size(), attributes.normals.data()))
-                                .call<val>("slice"));
+      result.set(
+          "normals",
+          val(emscripten::typed_memory_view(attributes.normals.size(), attributes.normals.data())).call<val>("slice"));
     }
     if (!attributes.uvs.empty()) {
-      result.set("uvs", val(emscripten::typed_memory_view(attributes.uvs.size(), attributes.uvs.data())).call<val>("slice"));
+      result.set("uvs",
+                 val(emscripten::typed_memory_view(attributes.uvs.size(), attributes.uvs.data())).call<val>("slice"));
     }
     return result;
   } catch (const std::bad_alloc&) {

@@ -49,9 +49,8 @@ struct ReadCache {
 // `release`, when given, is called once the mesh is read, before the
 // decomposition: a caller that owns `data` frees it there, so the file's bytes
 // are not held through the run.
-std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,
-                          const std::string& optionsJson, const ProgressFn& progress = {},
-                          bool allowExternalFiles = false, ReadCache* cache = nullptr,
+std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName, const std::string& optionsJson,
+                          const ProgressFn& progress = {}, bool allowExternalFiles = false, ReadCache* cache = nullptr,
                           const std::function<void()>& release = {});
 
 }  // namespace toricut

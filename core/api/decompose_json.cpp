@@ -14,7 +14,8 @@ using nlohmann::json;
 
 std::string errorJson(const Status& s) {
   // Messages may quote raw file bytes: replace invalid UTF-8 instead of throwing.
-  return json{{"ok", false}, {"code", codeName(s.code)}, {"message", s.message}}.dump(-1, ' ', false, json::error_handler_t::replace);
+  return json{{"ok", false}, {"code", codeName(s.code)}, {"message", s.message}}.dump(-1, ' ', false,
+                                                                                      json::error_handler_t::replace);
 }
 
 Status parseDecomposeOptions(const std::string& text, DecomposeRequest& out) {
@@ -85,25 +86,40 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
     j["code"] = codeName(status.code);
     j["message"] = status.message;
   }
-  j["input"] = {{"format", info.format}, {"fileVertices", info.fileVertices}, {"fileFaces", info.fileFaces},
-                {"triangles", info.triangles}, {"mergedVertices", info.mergedVertices}};
+  j["input"] = {{"format", info.format},
+                {"fileVertices", info.fileVertices},
+                {"fileFaces", info.fileFaces},
+                {"triangles", info.triangles},
+                {"mergedVertices", info.mergedVertices}};
   j["genus"] = r.genus;
   j["numParts"] = r.numParts;
   j["labels"] = r.labels;
   json parts = json::array();
   for (const DecomposedPart& p : r.parts)
-    parts.push_back({{"label", p.label}, {"component", p.component}, {"faces", p.faces}, {"area", p.area},
-                     {"genus", p.genus}, {"boundaryLoops", p.boundaryLoops}});
+    parts.push_back({{"label", p.label},
+                     {"component", p.component},
+                     {"faces", p.faces},
+                     {"area", p.area},
+                     {"genus", p.genus},
+                     {"boundaryLoops", p.boundaryLoops}});
   j["parts"] = std::move(parts);
   json comps = json::array();
   for (const DecomposedComponent& c : r.components)
-    comps.push_back({{"genus", c.genus}, {"faces", c.faces}, {"boundaryLoops", c.boundaryLoops},
-                     {"firstLabel", c.firstLabel}, {"pureTunnels", c.pureTunnels}, {"pureHandles", c.pureHandles},
-                     {"neither", c.neither}, {"iterations", c.iterations}, {"goodCycles", c.goodCycles},
-                     {"terminalsFromBasis", c.terminalsFromBasis}, {"terminalsExtracted", c.terminalsExtracted},
-                     {"seedSource",
-                      {{"terminals", c.seedsFromTerminals}, {"loops", c.seedsFromLoops}, {"afterRipUp", c.seedsAfterRipUp}}},
-                     {"maxFlows", c.maxFlows}});
+    comps.push_back(
+        {{"genus", c.genus},
+         {"faces", c.faces},
+         {"boundaryLoops", c.boundaryLoops},
+         {"firstLabel", c.firstLabel},
+         {"pureTunnels", c.pureTunnels},
+         {"pureHandles", c.pureHandles},
+         {"neither", c.neither},
+         {"iterations", c.iterations},
+         {"goodCycles", c.goodCycles},
+         {"terminalsFromBasis", c.terminalsFromBasis},
+         {"terminalsExtracted", c.terminalsExtracted},
+         {"seedSource",
+          {{"terminals", c.seedsFromTerminals}, {"loops", c.seedsFromLoops}, {"afterRipUp", c.seedsAfterRipUp}}},
+         {"maxFlows", c.maxFlows}});
   // decompose() numbers components as prepare() does on the input (by smallest
   // input triangle; refinement keeps that order), so entry i is component i.
   if (prepared && prepared->components.size() == comps.size())
@@ -111,19 +127,22 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
       comps[i]["repaired"] = json::parse(repairsToJsonText(prepared->components[i].repaired));
   j["components"] = std::move(comps);
   if (prepared)
-    j["repaired"] = {{"degenerateFaces", prepared->droppedDegenerate},
-                     {"duplicateFaces", prepared->droppedDuplicate},
-                     {"twoSidedFaces", prepared->droppedTwoSided},
-                     {"detachedDroppedFaces", prepared->droppedDetached},
-                     {"splitVertices", prepared->splitVertices},
-                     {"flippedFaces", prepared->flippedFaces}};
+    j["repaired"] = {
+        {"degenerateFaces", prepared->droppedDegenerate}, {"duplicateFaces", prepared->droppedDuplicate},
+        {"twoSidedFaces", prepared->droppedTwoSided},     {"detachedDroppedFaces", prepared->droppedDetached},
+        {"splitVertices", prepared->splitVertices},       {"flippedFaces", prepared->flippedFaces}};
   // Border placement (core/verify/border_measures.h, docs/algorithm.md §6.8).
   const BorderMeasures bm = measureBorders(r.mesh, r.labels, r.terminals);
-  j["measures"] = {{"bboxDiagonal", boundingBoxDiagonal(r.mesh)}, {"cutLength", cutLength(r.mesh, r.cuts, r.cutClosed)},
-                   {"balance", bm.balance}, {"largestPartAreaRatio", bm.largestPartAreaRatio},
-                   {"creaseFraction", bm.creaseFraction}, {"turnMean", bm.turnMeanDegrees},
-                   {"turnP95", bm.turnP95Degrees}, {"turnMax", bm.turnMaxDegrees},
-                   {"turnSharpFraction", bm.sharpTurnFraction}, {"turnVertices", bm.turnVertices}};
+  j["measures"] = {{"bboxDiagonal", boundingBoxDiagonal(r.mesh)},
+                   {"cutLength", cutLength(r.mesh, r.cuts, r.cutClosed)},
+                   {"balance", bm.balance},
+                   {"largestPartAreaRatio", bm.largestPartAreaRatio},
+                   {"creaseFraction", bm.creaseFraction},
+                   {"turnMean", bm.turnMeanDegrees},
+                   {"turnP95", bm.turnP95Degrees},
+                   {"turnMax", bm.turnMaxDegrees},
+                   {"turnSharpFraction", bm.sharpTurnFraction},
+                   {"turnVertices", bm.turnVertices}};
   j["cuts"] = points(r.mesh, r.cuts);
   j["cutVertices"] = r.cuts;
   j["cutsClosed"] = r.cutClosed;
@@ -138,18 +157,34 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   const Certificate& c = r.certificate;
   json cparts = json::array();
   for (const CertificatePart& p : c.partList)
-    cparts.push_back({{"label", p.label}, {"component", p.component}, {"faces", p.faces}, {"euler", p.euler},
-                      {"boundaryLoops", p.boundaryLoops}, {"genus", p.genus}, {"connected", p.connected}});
-  j["certificate"] = {{"ok", c.ok}, {"inputGenus", c.inputGenus}, {"parts", c.parts}, {"cutsClosed", c.cutsClosed},
-                      {"cyclesIndependent", c.cyclesIndependent}, {"cycleRank", c.cycleRank},
+    cparts.push_back({{"label", p.label},
+                      {"component", p.component},
+                      {"faces", p.faces},
+                      {"euler", p.euler},
+                      {"boundaryLoops", p.boundaryLoops},
+                      {"genus", p.genus},
+                      {"connected", p.connected}});
+  j["certificate"] = {{"ok", c.ok},
+                      {"inputGenus", c.inputGenus},
+                      {"parts", c.parts},
+                      {"cutsClosed", c.cutsClosed},
+                      {"cyclesIndependent", c.cyclesIndependent},
+                      {"cycleRank", c.cycleRank},
                       {"terminalsOk", c.terminalsOk},
-                      {"failures", c.failures}, {"partList", std::move(cparts)}};
-  j["timings"] = {{"pre", r.timings.pre}, {"cycles", r.timings.cycles}, {"decomp", r.timings.decomp},
-                  {"verify", r.timings.verify}, {"total", r.timings.total}};
-  j["options"] = {{"alpha", request.options.alpha}, {"beta", request.options.beta},
-                  {"disjoint", request.options.disjoint}, {"weldTolerance", request.weldTolerance},
+                      {"failures", c.failures},
+                      {"partList", std::move(cparts)}};
+  j["timings"] = {{"pre", r.timings.pre},
+                  {"cycles", r.timings.cycles},
+                  {"decomp", r.timings.decomp},
+                  {"verify", r.timings.verify},
+                  {"total", r.timings.total}};
+  j["options"] = {{"alpha", request.options.alpha},
+                  {"beta", request.options.beta},
+                  {"disjoint", request.options.disjoint},
+                  {"weldTolerance", request.weldTolerance},
                   {"maxIterations", request.options.maxIterations},
-                  {"maxRefinements", request.options.maxRefinements}, {"trace", request.options.trace},
+                  {"maxRefinements", request.options.maxRefinements},
+                  {"trace", request.options.trace},
                   {"smoothBorders", request.options.smoothBorders}};
   const bool refined = r.refinementLevels > 0 || r.smoothedBorders > 0;
   j["refined"] = refined;
@@ -165,9 +200,9 @@ std::string resultToJson(const Status& status, const DecomposeResult& r, const R
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName,
-                          const std::string& optionsJson, const ProgressFn& progress, bool allowExternalFiles,
-                          ReadCache* cache, const std::function<void()>& release) {
+std::string decomposeJson(const uint8_t* data, size_t size, const std::string& fileName, const std::string& optionsJson,
+                          const ProgressFn& progress, bool allowExternalFiles, ReadCache* cache,
+                          const std::function<void()>& release) {
   try {
     DecomposeRequest request;
     Status st = parseDecomposeOptions(optionsJson, request);

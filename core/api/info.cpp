@@ -25,7 +25,8 @@ Status parseInfoOptions(const std::string& text, ReadOptions& options) {
   for (const auto& [key, value] : j.items()) {
     if (key == "weldTolerance" && value.is_number()) {
       const double t = value.get<double>();
-      if (!(t >= 0) || !std::isfinite(t)) return fail(Code::InvalidArgument, "weldTolerance must be a finite number >= 0");
+      if (!(t >= 0) || !std::isfinite(t))
+        return fail(Code::InvalidArgument, "weldTolerance must be a finite number >= 0");
       options.weldTolerance = t;
     } else {
       return fail(Code::InvalidArgument, "unknown option or wrong type: \"" + key + "\"");
@@ -75,9 +76,8 @@ std::string infoJsonOfMesh(const Mesh& welded, const ReadInfo& info) {
 std::string infoJsonFromFile(const std::string& path, const std::string& optionsJson) {
   ReadOptions options;
   options.allowExternalFiles = true;
-  return infoWith(optionsJson, options, [&](const ReadOptions& o, Mesh& mesh, ReadInfo& info) {
-    return readMeshFile(path, o, mesh, info);
-  });
+  return infoWith(optionsJson, options,
+                  [&](const ReadOptions& o, Mesh& mesh, ReadInfo& info) { return readMeshFile(path, o, mesh, info); });
 }
 
 }  // namespace toricut

@@ -255,8 +255,8 @@ int bareissRank(std::vector<std::vector<Int>> a, bool* overflow) {
 double segmentPairLinking(const Vec3& p1, const Vec3& p2, const Vec3& p3, const Vec3& p4) {
   const Vec3 r13 = p3 - p1, r14 = p4 - p1, r23 = p3 - p2, r24 = p4 - p2;
   const Vec3 n1 = unitCross(r13, r14), n2 = unitCross(r14, r24), n3 = unitCross(r24, r23), n4 = unitCross(r23, r13);
-  const double omega = clampedAsin(dot(n1, n2)) + clampedAsin(dot(n2, n3)) + clampedAsin(dot(n3, n4)) +
-                       clampedAsin(dot(n4, n1));
+  const double omega =
+      clampedAsin(dot(n1, n2)) + clampedAsin(dot(n2, n3)) + clampedAsin(dot(n3, n4)) + clampedAsin(dot(n4, n1));
   const double s = dot(cross(p4 - p3, p2 - p1), r13);
   if (s == 0) return 0;
   return (s > 0 ? omega : -omega) / (4 * kPi);
@@ -293,7 +293,8 @@ int64_t roundedLinkingNumber(const Polyline& a, const Polyline& b) {
   constexpr size_t kDirectPairs = 256;
   if (a.size() * b.size() > kDirectPairs) {
     Box both = ba;
-    for (int c = 0; c < 3; ++c) both.lo[c] = std::min(both.lo[c], bb.lo[c]), both.hi[c] = std::max(both.hi[c], bb.hi[c]);
+    for (int c = 0; c < 3; ++c)
+      both.lo[c] = std::min(both.lo[c], bb.lo[c]), both.hi[c] = std::max(both.hi[c], bb.hi[c]);
     std::mt19937 rng(20130721u);
     long long x[2] = {0, 0};
     bool clean = true;
@@ -359,7 +360,7 @@ SurfaceIndex& SurfaceIndex::operator=(SurfaceIndex&&) noexcept = default;
 bool SurfaceIndex::segmentHits(const Vec3& a, const Vec3& b, int32_t ignoreVertex) const {
   const Mesh& mesh = *impl_->mesh;
   const Impl::Box3 query = Impl::outwardBox(Vec3{std::min(a[0], b[0]), std::min(a[1], b[1]), std::min(a[2], b[2])},
-                                      Vec3{std::max(a[0], b[0]), std::max(a[1], b[1]), std::max(a[2], b[2])});
+                                            Vec3{std::max(a[0], b[0]), std::max(a[1], b[1]), std::max(a[2], b[2])});
   const Vec3 dir = b - a;
   // The answer does not depend on the order the candidates come in: the first hit ends the query.
   for (auto it = impl_->tree.qbegin(boost::geometry::index::intersects(query)); it != impl_->tree.qend(); ++it) {
@@ -414,8 +415,8 @@ PushOffs pushOffImpl(const Mesh& mesh, const Halfedges& he, const std::vector<Ve
         const Vec3 a = mesh.position(mesh.corner(f, 0)), b = mesh.position(mesh.corner(f, 1)),
                    c = mesh.position(mesh.corner(f, 2));
         // Both edges of this face at v (the incoming one covers a boundary fan's last edge).
-        for (double l : {norm(mesh.position(headVertex(mesh, h)) - p),
-                         norm(mesh.position(tailVertex(mesh, prevHalfedge(h))) - p)})
+        for (double l :
+             {norm(mesh.position(headVertex(mesh, h)) - p), norm(mesh.position(tailVertex(mesh, prevHalfedge(h))) - p)})
           if (l > 0) minEdge = std::min(minEdge, l);
         const Vec3 nf = normalized(cross(b - a, c - a));
         if (norm(nf) == 0) return;  // a zero-area face has no plane to be on the side of
@@ -432,9 +433,9 @@ PushOffs pushOffImpl(const Mesh& mesh, const Halfedges& he, const std::vector<Ve
     // ray leaves cleanly.
     if (folded && bestFace >= 0) {
       nv = bestNormal;
-      const Vec3 centroid = (1.0 / 3.0) * (mesh.position(mesh.corner(bestFace, 0)) +
-                                           mesh.position(mesh.corner(bestFace, 1)) +
-                                           mesh.position(mesh.corner(bestFace, 2)));
+      const Vec3 centroid =
+          (1.0 / 3.0) * (mesh.position(mesh.corner(bestFace, 0)) + mesh.position(mesh.corner(bestFace, 1)) +
+                         mesh.position(mesh.corner(bestFace, 2)));
       base[k] = centroid + 0.1 * (p - centroid);
     }
     dir[k] = nv;
@@ -483,16 +484,13 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
   return pushOffImpl(mesh, he, normals, cycle, nullptr);
 }
 
-std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
-                                                const std::vector<Vec3>& normals,
+std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
                                                 const std::vector<std::vector<int32_t>>& cycles,
-                                                double* maxRoundingError,
-                                                std::vector<int32_t>* unresolvedPushOffs) {
+                                                double* maxRoundingError, std::vector<int32_t>* unresolvedPushOffs) {
   return linkingMatrix(mesh, he, normals, cycles, SurfaceIndex(mesh), maxRoundingError, unresolvedPushOffs);
 }
 
-std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
-                                                const std::vector<Vec3>& normals,
+std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
                                                 const std::vector<std::vector<int32_t>>& cycles,
                                                 const SurfaceIndex& index, double* maxRoundingError,
                                                 std::vector<int32_t>* unresolvedPushOffs) {

@@ -82,14 +82,12 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
 // Gauss sums (crossing counts are exact integers and contribute 0).
 // `unresolvedPushOffs` (optional) receives, per cycle, the number of vertices
 // whose push-off could not be validated (their row and column are suspect).
-std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
-                                                const std::vector<Vec3>& normals,
+std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
                                                 const std::vector<std::vector<int32_t>>& cycles,
                                                 double* maxRoundingError = nullptr,
                                                 std::vector<int32_t>* unresolvedPushOffs = nullptr);
 // The same with a prebuilt index (build it once per surface and reuse it).
-std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he,
-                                                const std::vector<Vec3>& normals,
+std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
                                                 const std::vector<std::vector<int32_t>>& cycles,
                                                 const SurfaceIndex& index, double* maxRoundingError = nullptr,
                                                 std::vector<int32_t>* unresolvedPushOffs = nullptr);

@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <dirent.h>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -26,7 +27,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
-#include <dirent.h>
 #include <string>
 #include <vector>
 
@@ -47,7 +47,7 @@ struct BenchCase {
   std::string group;  // quick, table1, tris, genus, big, real, folder
   std::string kind;   // generator kind, or "file"
   std::vector<std::pair<std::string, double>> params;
-  std::string path;   // for kind == "file"
+  std::string path;  // for kind == "file"
   int expectedTriangles = 0;
   int expectedGenus = 0;
   std::string paper;  // the paper's Table 1 figure for the same size, "" if none
@@ -105,8 +105,8 @@ std::vector<BenchCase> builtinCases(const std::string& meshDir) {
   cases.push_back(plateCase("t1-50k-g4", "table1", 1, 4, 50000, "Fig.13a 50,000 g4: 2.738 s"));
   cases.push_back(plateCase("t1-63k-g8", "table1", 1, 8, 63454, "Fig.12c 63,454 g8: 7.118 s"));
   cases.push_back(plateCase("t1-220k-g2", "table1", 1, 2, 220390, "Fig.12b 220,390 g2: 3.476 s"));
-  cases.push_back(plateCase("t1-342k-g64", "table1", 8, 8, 342064,
-                            "Fig.12g 342,064 g64: 100.607 s (cycles 32.2, decomp 67.4)"));
+  cases.push_back(
+      plateCase("t1-342k-g64", "table1", 8, 8, 342064, "Fig.12g 342,064 g64: 100.607 s (cycles 32.2, decomp 67.4)"));
   // Scaling in #triangles: the same 8-hole plate.
   for (int k : {50, 100, 200, 400, 800})
     cases.push_back(plateCase("tris-" + std::to_string(k) + "k-g8", "tris", 1, 8, k * 1000, ""));
@@ -334,9 +334,14 @@ DecomposeTimings medianTimings(const std::vector<RunResult>& runs) {
 nlohmann::json caseJson(const BenchCase& c) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& kv : c.params) params[kv.first] = kv.second;
-  return {{"name", c.name},       {"group", c.group}, {"kind", c.kind},
-          {"params", params},     {"path", c.path},   {"expectedTriangles", c.expectedTriangles},
-          {"expectedGenus", c.expectedGenus}, {"paper", c.paper}};
+  return {{"name", c.name},
+          {"group", c.group},
+          {"kind", c.kind},
+          {"params", params},
+          {"path", c.path},
+          {"expectedTriangles", c.expectedTriangles},
+          {"expectedGenus", c.expectedGenus},
+          {"paper", c.paper}};
 }
 
 bool selected(const BenchCase& c, const std::vector<std::string>& wanted) {
@@ -364,7 +369,8 @@ int usage() {
                "  LIST: comma-separated case names or groups: quick, table1, tris, genus, big, real,\n"
                "        folder, all (default: table1,tris,genus,real,folder)\n"
                "  --meshes DIR: where cheese.off, turbine.off, refined_elephant.off are\n"
-               "        (default .cache/cgal/data/meshes); --timeout per case (default 1800 s: cheese.off takes ~9 min natively)\n");
+               "        (default .cache/cgal/data/meshes); --timeout per case (default 1800 s: cheese.off takes ~9 min "
+               "natively)\n");
   return 2;
 }
 
@@ -417,7 +423,9 @@ int runBench(int argc, char** argv) {
 
   const bool tableToStdout = jsonOut != "-";
   if (tableToStdout) {
-    std::printf("| case | #tri | g | t_pre | t_cycles | t_decomp | t_verify | t_total | CPU | peak RSS | certified | paper |\n");
+    std::printf(
+        "| case | #tri | g | t_pre | t_cycles | t_decomp | t_verify | t_total | CPU | peak RSS | certified | paper "
+        "|\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
     std::fflush(stdout);
   }
@@ -433,8 +441,12 @@ int runBench(int argc, char** argv) {
     nlohmann::json runList = nlohmann::json::array();
     bool certified = !r.runs.empty();
     for (const RunResult& run : r.runs) {
-      runList.push_back({{"pre", run.t.pre}, {"cycles", run.t.cycles}, {"decomp", run.t.decomp},
-                         {"verify", run.t.verify}, {"total", run.t.total}, {"cpu", run.cpuMs},
+      runList.push_back({{"pre", run.t.pre},
+                         {"cycles", run.t.cycles},
+                         {"decomp", run.t.decomp},
+                         {"verify", run.t.verify},
+                         {"total", run.t.total},
+                         {"cpu", run.cpuMs},
                          {"certified", run.certified}});
       certified = certified && run.certified;
     }

@@ -1,11 +1,11 @@
 // toricut decompose FILE [--json OUT] [--parts-dir DIR] [--glb OUT] [--alpha A]
 //                        [--beta B] [--disjoint] [--weld-tolerance T] [--max-iterations N] [--trace]
 //                        [--smooth-borders]
+#include <sys/stat.h>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <sys/stat.h>
 
 #include "api/decompose_json.h"
 #include "cli/commands.h"
@@ -17,27 +17,28 @@ namespace toricut {
 namespace {
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
-               "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
-               "                          [--max-iterations N] [--max-refinements N] [--include-mesh] [--trace] [--quiet]\n"
-               "                          [--smooth-borders] [--keep-refinement]\n"
-               "  --include-mesh  write the result's mesh into the JSON even when it was not refined\n"
-               "  --max-refinements N  rounds of local refinement allowed where the seeds do not fit (0..4, default 4)\n"
-               "  --keep-refinement  return the mesh as refined for the seeds (refinement is otherwise taken back\n"
-               "                     where no border or terminal needs it)\n"
-               "  --smooth-borders  straighten the borders inside the faces next to them (splits those faces;\n"
-               "                    the JSON then carries the refined mesh); certified again, else left as they were\n"
-               "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
+  std::fprintf(
+      stderr,
+      "usage: toricut decompose FILE [--json OUT|-] [--parts-dir DIR] [--glb OUT]\n"
+      "                          [--alpha A] [--beta B] [--disjoint] [--weld-tolerance T]\n"
+      "                          [--max-iterations N] [--max-refinements N] [--include-mesh] [--trace] [--quiet]\n"
+      "                          [--smooth-borders] [--keep-refinement]\n"
+      "  --include-mesh  write the result's mesh into the JSON even when it was not refined\n"
+      "  --max-refinements N  rounds of local refinement allowed where the seeds do not fit (0..4, default 4)\n"
+      "  --keep-refinement  return the mesh as refined for the seeds (refinement is otherwise taken back\n"
+      "                     where no border or terminal needs it)\n"
+      "  --smooth-borders  straighten the borders inside the faces next to them (splits those faces;\n"
+      "                    the JSON then carries the refined mesh); certified again, else left as they were\n"
+      "  --trace  print the min-cut stage's diagnostics (one line per attempt and round) to stderr\n");
   return 2;
 }
 
 // Paul Tol's "muted" scheme (colour-blind safe), cycled.
 std::vector<std::array<float, 3>> palette(int n) {
   static const std::array<float, 3> kTol[] = {
-      {0.800f, 0.400f, 0.467f}, {0.200f, 0.133f, 0.533f}, {0.867f, 0.800f, 0.467f}, {0.067f, 0.467f, 0.200f},
-      {0.533f, 0.800f, 0.933f}, {0.533f, 0.133f, 0.333f}, {0.267f, 0.667f, 0.600f}, {0.600f, 0.600f, 0.200f},
-      {0.667f, 0.267f, 0.600f}};
+      {0.800f, 0.400f, 0.467f}, {0.200f, 0.133f, 0.533f}, {0.867f, 0.800f, 0.467f},
+      {0.067f, 0.467f, 0.200f}, {0.533f, 0.800f, 0.933f}, {0.533f, 0.133f, 0.333f},
+      {0.267f, 0.667f, 0.600f}, {0.600f, 0.600f, 0.200f}, {0.667f, 0.267f, 0.600f}};
   std::vector<std::array<float, 3>> out;
   for (int i = 0; i < n; ++i) out.push_back(kTol[i % 9]);
   return out;
@@ -157,8 +158,9 @@ int runDecompose(int argc, char** argv) {
     std::printf("%s: %zu triangles, genus %d -> %d parts, certificate: %s\n", file.c_str(), mesh.numTriangles(),
                 r.genus, r.numParts, r.certificate.ok ? "verified" : "FAILED");
     if (r.refinementLevels)
-      std::printf("refined where the seeds needed room (%d round(s)): %zu triangles; labels refer to the refined mesh\n",
-                  r.refinementLevels, r.mesh.numTriangles());
+      std::printf(
+          "refined where the seeds needed room (%d round(s)): %zu triangles; labels refer to the refined mesh\n",
+          r.refinementLevels, r.mesh.numTriangles());
     if (r.smoothedBorders)
       std::printf("%d border(s) straightened inside their faces: %zu triangles; labels refer to the refined mesh\n",
                   r.smoothedBorders, r.mesh.numTriangles());

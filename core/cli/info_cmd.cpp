@@ -30,18 +30,17 @@ void printTable(const std::string& file, const Json& j) {
   std::printf("vertices        %s (%s unreferenced)\n", num(j["vertices"]).c_str(),
               num(j["unreferencedVertices"]).c_str());
   std::printf("edges           %s\n", num(j["edges"]).c_str());
-  std::printf("faces           %s (dropped: %s degenerate, %s duplicate; %s zero-area kept)\n",
-              num(j["faces"]).c_str(), num(j["degenerateFaces"]).c_str(), num(j["duplicateFaces"]).c_str(),
-              num(j["zeroAreaFaces"]).c_str());
+  std::printf("faces           %s (dropped: %s degenerate, %s duplicate; %s zero-area kept)\n", num(j["faces"]).c_str(),
+              num(j["degenerateFaces"]).c_str(), num(j["duplicateFaces"]).c_str(), num(j["zeroAreaFaces"]).c_str());
   std::printf("euler           %s\n", num(j["euler"]).c_str());
   std::printf("boundary        %s loops (%s edges)\n", num(j["boundaryLoops"]).c_str(),
               num(j["boundaryEdges"]).c_str());
   std::printf("non-manifold    %s edges, %s vertices\n", num(j["nonManifoldEdges"]["count"]).c_str(),
               num(j["nonManifoldVertices"]["count"]).c_str());
   const std::string flipped = j["flippedFaces"].is_null() ? std::string("cannot be re-oriented")
-                                                           : num(j["flippedFaces"]) + " faces re-oriented";
+                                                          : num(j["flippedFaces"]) + " faces re-oriented";
   std::printf("orientation     %s, %s (%s)\n",
-              j["orientable"].is_null() ? "orientability undefined (not a manifold)"
+              j["orientable"].is_null()     ? "orientability undefined (not a manifold)"
               : j["orientable"].get<bool>() ? "orientable"
                                             : "NOT orientable",
               j["consistentlyOriented"].get<bool>() ? "consistent" : "inconsistent", flipped.c_str());

@@ -20,9 +20,12 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"info", toricut::runInfo, "info FILE [--json] [--weld-tolerance T]        diagnose a mesh file"},
-    {"generate", toricut::runGenerate, "generate KIND [--PARAM VALUE ...] -o FILE    write a procedural mesh (--list: kinds)"},
-    {"decompose", toricut::runDecompose, "decompose FILE [options]                      cut into genus-1 parts (--help)"},
-    {"bench", toricut::runBench, "bench [--runs N] [--quick] [--cases LIST]        benchmark table (docs/benchmark.md; --help)"},
+    {"generate", toricut::runGenerate,
+     "generate KIND [--PARAM VALUE ...] -o FILE    write a procedural mesh (--list: kinds)"},
+    {"decompose", toricut::runDecompose,
+     "decompose FILE [options]                      cut into genus-1 parts (--help)"},
+    {"bench", toricut::runBench,
+     "bench [--runs N] [--quick] [--cases LIST]        benchmark table (docs/benchmark.md; --help)"},
 };
 
 void printHelp(std::FILE* out) {

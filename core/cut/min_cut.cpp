@@ -94,13 +94,13 @@ void DualMinCut::run(const std::vector<int32_t>& nodes, const std::vector<FlowRo
   std::vector<int64_t> dist(n + 2);
   const auto arcIndex = boost::get(boost::edge_index, g);
   const auto vertexIndex = boost::get(boost::vertex_index, g);
-  out.flow = boost::boykov_kolmogorov_max_flow(
-      g, boost::make_iterator_property_map(cap.begin(), arcIndex),
-      boost::make_iterator_property_map(residual.begin(), arcIndex),
-      boost::make_iterator_property_map(revArc.begin(), arcIndex),
-      boost::make_iterator_property_map(pred.begin(), vertexIndex),
-      boost::make_iterator_property_map(color.begin(), vertexIndex),
-      boost::make_iterator_property_map(dist.begin(), vertexIndex), vertexIndex, s, t);
+  out.flow = boost::boykov_kolmogorov_max_flow(g, boost::make_iterator_property_map(cap.begin(), arcIndex),
+                                               boost::make_iterator_property_map(residual.begin(), arcIndex),
+                                               boost::make_iterator_property_map(revArc.begin(), arcIndex),
+                                               boost::make_iterator_property_map(pred.begin(), vertexIndex),
+                                               boost::make_iterator_property_map(color.begin(), vertexIndex),
+                                               boost::make_iterator_property_map(dist.begin(), vertexIndex),
+                                               vertexIndex, s, t);
   out.finite = out.flow < inf;
 
   // Residual BFS from s: integer residuals, so "> 0" is exact.

@@ -19,8 +19,8 @@ enum class FlowRole : uint8_t { Free = 0, Source = 1, Sink = 2 };
 
 struct MinCutResult {
   int64_t flow = 0;
-  bool finite = true;              // false: every cut crosses an infinite arc (no valid split)
-  std::vector<int32_t> sourceSide; // global face ids reachable from s in the residual graph
+  bool finite = true;               // false: every cut crosses an infinite arc (no valid split)
+  std::vector<int32_t> sourceSide;  // global face ids reachable from s in the residual graph
 };
 
 // Reusable solver: keeps its index maps and arc arrays between solves, so a
@@ -42,9 +42,9 @@ class DualMinCut {
   void run(const std::vector<int32_t>& nodes, const std::vector<FlowRole>& role, MinCutResult& out);
 
   const Halfedges& he_;
-  std::vector<int32_t> localOf_;   // per face: index in `nodes`, -1 otherwise (reset after each solve)
-  std::vector<int32_t> heArc_;     // per halfedge: its arc in the current graph
-  std::vector<int64_t> edgeCap_;   // per arc (face arcs first as built), filled by solve()
+  std::vector<int32_t> localOf_;  // per face: index in `nodes`, -1 otherwise (reset after each solve)
+  std::vector<int32_t> heArc_;    // per halfedge: its arc in the current graph
+  std::vector<int64_t> edgeCap_;  // per arc (face arcs first as built), filled by solve()
   std::vector<int32_t> arcHalfedge_;
 };
 

@@ -19,21 +19,21 @@
 namespace toricut {
 
 struct CycleOptions {
-  int maxIterations = 6;    // the paper uses 5g; a handful suffices (docs/algorithm.md §9.3)
-  double delta = 0.1;       // direction weight floor: w = (l/lbar)(delta + a*theta)
+  int maxIterations = 6;  // the paper uses 5g; a handful suffices (docs/algorithm.md §9.3)
+  double delta = 0.1;     // direction weight floor: w = (l/lbar)(delta + a*theta)
   double goodAlignment = 0.3;
-  bool tighten = true;       // homotopy-preserving shortening of the final loops (docs/algorithm.md §3.8)
+  bool tighten = true;  // homotopy-preserving shortening of the final loops (docs/algorithm.md §3.8)
 };
 
 struct FundamentalCycles {
-  std::vector<Cycle> cycles;                 // 2g loops, a basis of H1
-  std::vector<CycleKind> kinds;              // by linking numbers against this basis
-  std::vector<std::vector<int32_t>> linking; // L[i][j] = lk(c_i+, c_j-)
-  std::vector<PushOffs> pushOffs;            // of `cycles` (what `linking` was computed from)
-  std::vector<double> alignment;             // s(c) against d_min (tunnels) or d_max (others)
+  std::vector<Cycle> cycles;                  // 2g loops, a basis of H1
+  std::vector<CycleKind> kinds;               // by linking numbers against this basis
+  std::vector<std::vector<int32_t>> linking;  // L[i][j] = lk(c_i+, c_j-)
+  std::vector<PushOffs> pushOffs;             // of `cycles` (what `linking` was computed from)
+  std::vector<double> alignment;              // s(c) against d_min (tunnels) or d_max (others)
   int iterations = 0;
-  int goodCycles = 0;                        // how many came from the good set (rest: completion)
-  double maxRoundingError = 0;               // of the linking numbers
+  int goodCycles = 0;           // how many came from the good set (rest: completion)
+  double maxRoundingError = 0;  // of the linking numbers
 };
 
 // Per-edge direction weights (docs/algorithm.md §2.3) for the line field d

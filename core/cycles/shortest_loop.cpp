@@ -35,7 +35,8 @@ Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>&
 
 Cycle ShortestLoopFinder::through(int32_t r, const std::vector<uint8_t>& allowed, const Gf2Span& span,
                                   const Bits& target, double maxLength) {
-  return search(r, [&](int32_t v) { return allowed[v] != 0; }, span, target, maxLength, nullptr);
+  return search(
+      r, [&](int32_t v) { return allowed[v] != 0; }, span, target, maxLength, nullptr);
 }
 
 template <class Allowed>

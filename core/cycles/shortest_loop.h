@@ -47,7 +47,7 @@ class ShortestLoopFinder {
   const Halfedges& he_;
   const HomologyCoords& coords_;
   int32_t words_ = 0;
-  std::vector<double> edgeLength_;       // per edge
+  std::vector<double> edgeLength_;  // per edge
   // Per vertex, together (one cache line touched per vertex a search reaches,
   // not four): distance, the halfedge into v from its parent (-1 at the root),
   // and the stamps of the search that settled and reached it.
@@ -58,7 +58,7 @@ class ShortestLoopFinder {
   };
   std::vector<VertexState> state_;
   uint32_t stamp_ = 0;
-  std::vector<uint64_t> potential_;      // words_ per vertex: class of the tree path from the root
+  std::vector<uint64_t> potential_;  // words_ per vertex: class of the tree path from the root
   // Scratch reused by every call (no per-call allocation): the Dijkstra queue,
   // the closing-edge candidates (both min-heaps), a class and a path.
   std::vector<std::pair<double, int32_t>> queue_, closing_;

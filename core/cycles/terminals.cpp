@@ -72,8 +72,8 @@ struct Candidate {
   std::vector<double> column;  // lk(b_i+, c-) over the basis
 };
 
-Candidate describe(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,
-                   const SurfaceIndex& index, const std::vector<PushOffs>& basisPush, Cycle c) {
+Candidate describe(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals, const SurfaceIndex& index,
+                   const std::vector<PushOffs>& basisPush, Cycle c) {
   Candidate out;
   const PushOffs p = pushOff(mesh, he, normals, c, index);
   bool zeroRow = true;
@@ -263,8 +263,9 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
       for (int32_t v = 0; v < nv; ++v) blocked[v] = hop[v] == 0;
       const bool built = buildComplement(mesh, he, virtualVertex, blocked, comp);
       ok = built && comp.connected && comp.genus == remaining;
-      why = !built ? "its boundary is pinched" : !comp.connected ? "it falls apart" :
-            "its genus is " + std::to_string(comp.genus) + ", not " + std::to_string(remaining);
+      why = !built            ? "its boundary is pinched"
+            : !comp.connected ? "it falls apart"
+                              : "its genus is " + std::to_string(comp.genus) + ", not " + std::to_string(remaining);
     }
     if (!ok)
       return fail(Code::SplitFailed, "no room for terminal " + std::to_string(terminals.size() + 1) + " of " +
@@ -359,12 +360,12 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
         ++stats.extracted;
       }
     if (!accepted)
-      return fail(Code::SplitFailed, "no admissible terminal cycle found in the complement (batch " +
-                                         std::to_string(stats.batches) + ")");
+      return fail(Code::SplitFailed,
+                  "no admissible terminal cycle found in the complement (batch " + std::to_string(stats.batches) + ")");
   }
   if (static_cast<int32_t>(terminals.size()) != genus)
-    return fail(Code::SplitFailed, "found " + std::to_string(terminals.size()) + " disjoint terminals for genus " +
-                                       std::to_string(genus));
+    return fail(Code::SplitFailed,
+                "found " + std::to_string(terminals.size()) + " disjoint terminals for genus " + std::to_string(genus));
   return Status::success();
 }
 
@@ -372,8 +373,7 @@ Status selectAtSeparation(const Mesh& mesh, const Halfedges& he, const std::vect
 
 Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
                        const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
-                       const SurfaceIndex& index, int32_t genus, std::vector<Cycle>& terminals,
-                       TerminalStats& stats) {
+                       const SurfaceIndex& index, int32_t genus, std::vector<Cycle>& terminals, TerminalStats& stats) {
   // Three hops leave a free ring between terminal bands; on coarse meshes two
   // (bands that touch at no face) is the least the min-cut needs.
   Status st;

@@ -18,18 +18,17 @@
 namespace toricut {
 
 struct TerminalStats {
-  int fromBasis = 0;    // taken from Algorithm 1's basis
-  int extracted = 0;    // found in the complement of the chosen ones
+  int fromBasis = 0;  // taken from Algorithm 1's basis
+  int extracted = 0;  // found in the complement of the chosen ones
   int batches = 0;
   int pureTunnels = 0;
-  int separation = 0;   // hops kept between terminal loops (3, or 2 on coarse meshes)
+  int separation = 0;  // hops kept between terminal loops (3, or 2 on coarse meshes)
 };
 
 // Fails (SplitFailed) when no admissible candidate exists: the mesh is too
 // coarse around some handle; the caller refines and retries.
 Status selectTerminals(const Mesh& mesh, const Halfedges& he, const std::vector<uint8_t>& virtualVertex,
                        const Curvature& curvature, const HomologyCoords& coords, const FundamentalCycles& basis,
-                       const SurfaceIndex& index, int32_t genus, std::vector<Cycle>& terminals,
-                       TerminalStats& stats);
+                       const SurfaceIndex& index, int32_t genus, std::vector<Cycle>& terminals, TerminalStats& stats);
 
 }  // namespace toricut

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "topology/face_topology.h"
 #include "cycles/tree_cotree.h"
+#include "topology/face_topology.h"
 
 namespace toricut {
 

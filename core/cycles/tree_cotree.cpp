@@ -74,7 +74,8 @@ TreeCotree::TreeCotree(const Mesh& mesh, const Halfedges& he, const std::vector<
 
   graphs_->spoke.resize(ne);
   auto isVirtual = [&](int32_t v) { return static_cast<size_t>(v) < virtualVertex.size() && virtualVertex[v]; };
-  for (int32_t e = 0; e < ne; ++e) graphs_->spoke[e] = isVirtual(edgeTail(mesh, he, e)) || isVirtual(edgeHead(mesh, he, e));
+  for (int32_t e = 0; e < ne; ++e)
+    graphs_->spoke[e] = isVirtual(edgeTail(mesh, he, e)) || isVirtual(edgeHead(mesh, he, e));
   graphs_->dualArcEdge.reserve(ne);
   for (int32_t e = 0; e < ne; ++e)
     if (he.twin[he.edgeHalfedge[e]] >= 0) graphs_->dualArcEdge.push_back(e);

@@ -18,7 +18,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-
 // The boundary of the union of pieces p from corner 0 in the triangle's
 // orientation: its corners and the refined vertices on its edges (the "rim";
 // empty when the union is not a disk bounded that way).
@@ -26,7 +25,8 @@ std::vector<int32_t> walkRim(const Mesh& refined, const LevelPieces& p, const in
   std::vector<uint64_t> halfedges;  // (tail, head), directed
   for (int32_t t = p.first; t < p.end; ++t)
     for (int c = 0; c < 3; ++c) {
-      const uint32_t a = static_cast<uint32_t>(refined.corner(t, c)), b = static_cast<uint32_t>(refined.corner(t, (c + 1) % 3));
+      const uint32_t a = static_cast<uint32_t>(refined.corner(t, c)),
+                     b = static_cast<uint32_t>(refined.corner(t, (c + 1) % 3));
       halfedges.push_back((uint64_t{a} << 32) | b);
     }
   std::sort(halfedges.begin(), halfedges.end());
@@ -144,7 +144,8 @@ std::vector<int32_t> carryLoop(const Mesh& m, const Mesh& welded, const std::vec
   const size_t n = loop.size();
   std::vector<std::vector<int32_t>> images(n);  // per vertex: where it may go
   for (size_t k = 0; k < n; ++k) {
-    images[k] = c.id[loop[k]] >= 0 ? std::vector<int32_t>{c.id[loop[k]]} : cornersFor(m, welded, holders[loop[k]], loop[k]);
+    images[k] =
+        c.id[loop[k]] >= 0 ? std::vector<int32_t>{c.id[loop[k]]} : cornersFor(m, welded, holders[loop[k]], loop[k]);
     if (images[k].empty()) {
       trouble = {loop[k]};
       return {};
@@ -307,7 +308,8 @@ std::vector<LoopTrouble> carryLoops(const Mesh& welded, const std::vector<LevelP
     for (size_t k = 0; k < loops.size(); ++k) {
       const std::vector<int32_t>& loop = loops[k];
       std::vector<int32_t> step, trouble, carried;
-      if (!loop.empty()) carried = carryLoop(r.mesh, welded, pieces, holders, c, s.mesh, loop, terminals, step, trouble);
+      if (!loop.empty())
+        carried = carryLoop(r.mesh, welded, pieces, holders, c, s.mesh, loop, terminals, step, trouble);
       if (!loop.empty() && carried.empty()) troubles.push_back({&loop, trouble});
       for (size_t i = 0; i < carried.size() && terminals; ++i) {
         const int32_t v = carried[i], owner = terminalAt[v];
@@ -335,9 +337,8 @@ std::vector<LoopTrouble> carryLoops(const Mesh& welded, const std::vector<LevelP
 // triangles a loop needs split marked in `keep`) when a loop cannot be carried.
 bool buildCoarser(const Mesh& welded, const std::vector<int32_t>& origin, const DecomposeResult& r,
                   const std::vector<LevelPieces>& pieces, const std::vector<std::vector<int32_t>>& rims,
-                  const std::vector<std::vector<int32_t>>& holders,
-                  std::vector<uint8_t>& keep, DecomposeResult& s, std::vector<int32_t>& ancestor, bool& stuck,
-                  std::string& why) {
+                  const std::vector<std::vector<int32_t>>& holders, std::vector<uint8_t>& keep, DecomposeResult& s,
+                  std::vector<int32_t>& ancestor, bool& stuck, std::string& why) {
   const Mesh& m = r.mesh;
   const int32_t nt = static_cast<int32_t>(welded.numTriangles());
   const int32_t nvIn = static_cast<int32_t>(welded.numVertices());
@@ -456,7 +457,7 @@ bool coarsenToLevel(const CoarserLevel& level, bool round, DecomposeResult& r, s
   if (round) roundBorders(r, pieces);
   std::vector<uint8_t> keep(nt, 0);
   std::vector<std::vector<int32_t>> holders(m.numVertices());  // per vertex: the level's triangles it lies in
-  std::vector<std::vector<int32_t>> rims(nt);  // per triangle given back: its rim (walkRim)
+  std::vector<std::vector<int32_t>> rims(nt);                  // per triangle given back: its rim (walkRim)
   for (t = 0; t < nt; ++t) {
     const LevelPieces& p = pieces[t];
     const int32_t corner[3] = {welded.corner(t, 0), welded.corner(t, 1), welded.corner(t, 2)};
@@ -524,7 +525,8 @@ bool leanResult(const CoarserLevel& input, const std::vector<int32_t>& ancestor,
     c.rimOf = d.rim;
     for (int32_t t = 0; t < nt; ++t)
       if (pieces[t].end - pieces[t].first == 1)
-        c.rimOf[t] = {c.id[m.corner(pieces[t].first, 0)], c.id[m.corner(pieces[t].first, 1)], c.id[m.corner(pieces[t].first, 2)]};
+        c.rimOf[t] = {c.id[m.corner(pieces[t].first, 0)], c.id[m.corner(pieces[t].first, 1)],
+                      c.id[m.corner(pieces[t].first, 2)]};
     c.edgeLabels = edgeLabelsOf(lean);
     size_t newlyPinned = 0;
     auto pin = [&](int32_t v) { newlyPinned += !pinned[v], pinned[v] = 1; };
@@ -567,7 +569,9 @@ bool coarsened(const std::vector<CoarserLevel>& levels, const DecomposeResult& r
   }
   if (!readCuts(s, why)) return false;
   cert = certifyResult(s);
-  if (!cert.ok) why = "the certificate rejected the coarser result (" + (cert.failures.empty() ? std::string("?") : cert.failures[0]) + ")";
+  if (!cert.ok)
+    why = "the certificate rejected the coarser result (" +
+          (cert.failures.empty() ? std::string("?") : cert.failures[0]) + ")";
   return cert.ok;
 }
 
@@ -591,8 +595,9 @@ void coarsenDecomposition(const std::vector<CoarserLevel>& levels, DecomposeResu
   const size_t input = levels.front().triangles.size() / 3;
   if (r.mesh.numTriangles() == input && r.mesh.numVertices() == static_cast<size_t>(levels.front().vertices))
     r.refinementLevels = 0;
-  r.warnings.push_back("refinement taken back where no border or loop needs it: " + std::to_string(r.mesh.numTriangles()) +
-                       " triangles for " + std::to_string(input) + " input triangles (were " + std::to_string(before) + ")");
+  r.warnings.push_back(
+      "refinement taken back where no border or loop needs it: " + std::to_string(r.mesh.numTriangles()) +
+      " triangles for " + std::to_string(input) + " input triangles (were " + std::to_string(before) + ")");
 }
 
 }  // namespace toricut

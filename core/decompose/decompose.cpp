@@ -18,11 +18,11 @@
 #include "decompose/loop_distance.h"
 #include "decompose/recertify.h"
 #include "decompose/smooth_result.h"
+#include "mesh/subdivide.h"
 #include "partition/partition.h"
 #include "seeds/seeds.h"
-#include "topology/surface.h"
-#include "mesh/subdivide.h"
 #include "topology/prepare.h"
+#include "topology/surface.h"
 
 namespace toricut {
 
@@ -190,9 +190,18 @@ Status componentBasis(const Surface& s, const std::string& name, bool carried, c
   for (size_t i = 0; i < fc.cycles.size(); ++i) {
     auto loop = toWelded(fc.cycles[i]);
     switch (fc.kinds[i]) {
-      case CycleKind::Tunnel: ++dc.pureTunnels; r.tunnels.push_back(std::move(loop)); break;
-      case CycleKind::Handle: ++dc.pureHandles; r.handles.push_back(std::move(loop)); break;
-      case CycleKind::Neither: ++dc.neither; r.otherCycles.push_back(std::move(loop)); break;
+      case CycleKind::Tunnel:
+        ++dc.pureTunnels;
+        r.tunnels.push_back(std::move(loop));
+        break;
+      case CycleKind::Handle:
+        ++dc.pureHandles;
+        r.handles.push_back(std::move(loop));
+        break;
+      case CycleKind::Neither:
+        ++dc.neither;
+        r.otherCycles.push_back(std::move(loop));
+        break;
     }
   }
   report("classify", 0.3);
@@ -201,7 +210,8 @@ Status componentBasis(const Surface& s, const std::string& name, bool carried, c
     // its first cycle when neither is a pure tunnel), one that passes no copy
     // of an input vertex on an earlier loop where there is one (seeds/seeds.h).
     auto rank = [&](size_t i) {
-      const bool off = std::none_of(fc.cycles[i].begin(), fc.cycles[i].end(), [&](int32_t v) { return copyTaken[v] != 0; });
+      const bool off =
+          std::none_of(fc.cycles[i].begin(), fc.cycles[i].end(), [&](int32_t v) { return copyTaken[v] != 0; });
       return 2 * !off + (fc.kinds[i] != CycleKind::Tunnel);
     };
     size_t t = 0;
@@ -210,7 +220,8 @@ Status componentBasis(const Surface& s, const std::string& name, bool carried, c
     if (!fc.cycles.empty()) out.torusLoop = fc.cycles[t];
   } else if (!carried) {
     TerminalStats ts;
-    const Status tst = selectTerminals(s.mesh, s.he, s.isVirtual, k, *out.coords, fc, index, dc.genus, out.terminals, ts);
+    const Status tst =
+        selectTerminals(s.mesh, s.he, s.isVirtual, k, *out.coords, fc, index, dc.genus, out.terminals, ts);
     dc.terminalsFromBasis = ts.fromBasis;
     dc.terminalsExtracted = ts.extracted;
     if (options.trace) {
@@ -230,11 +241,10 @@ Status componentBasis(const Surface& s, const std::string& name, bool carried, c
 // success `faceLabel` (per face of s) holds parts 0..g-1 and `loops` one seed
 // loop per part; on a failure for lack of room `carryOwner` (per face of s)
 // and `carrySource` hold the seeds so far, which a refinement keeps.
-Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& options,
-                          const ComponentSeeds& carried, const std::vector<int32_t>& copyOf,
-                          const std::vector<uint8_t>& copyTaken, bool lastLevel,
-                          DecomposedComponent& dc,
-                          DecomposeResult& r, ComponentRun& run, const std::function<void(const char*, double)>& report,
+Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& options, const ComponentSeeds& carried,
+                          const std::vector<int32_t>& copyOf, const std::vector<uint8_t>& copyTaken, bool lastLevel,
+                          DecomposedComponent& dc, DecomposeResult& r, ComponentRun& run,
+                          const std::function<void(const char*, double)>& report,
                           const std::function<std::vector<int32_t>(const Cycle&)>& toWelded) {
   const std::string name = componentName(ci);
   ComponentBasis basis;
@@ -271,8 +281,8 @@ Status decomposeComponent(const Surface& s, int32_t ci, const DecomposeOptions& 
   r.timings.cycles += msSince(t0);
   if (options.trace)
     r.trace.push_back(name + "seeds: " + std::to_string(seeds.count()) + " of " + std::to_string(dc.genus) + " (" +
-                      std::to_string(dc.seedsFromTerminals) + " round terminals, " +
-                      std::to_string(seeds.rejected) + " candidates rejected, " + std::to_string(seeds.tookMore) +
+                      std::to_string(dc.seedsFromTerminals) + " round terminals, " + std::to_string(seeds.rejected) +
+                      " candidates rejected, " + std::to_string(seeds.tookMore) +
                       " of them clean but costing the rest more than one handle; " + std::to_string(seeds.rippedUp) +
                       " placed after a rip-up)" + (st.ok() ? "" : ": " + st.message));
   if (!st.ok()) {
@@ -453,9 +463,9 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     // (a copy would be held through the whole run; the result copies it at the end).
     const Mesh* current = &welded;
     Mesh refinedMesh;
-    Carried carried;          // seeds per triangle of `current`, kept across refinement
-    std::vector<int> rounds;  // per component: refinements so far
-    std::vector<CoarserLevel> levels;  // the meshes refined, coarsest first (taken back at the end)
+    Carried carried;                                     // seeds per triangle of `current`, kept across refinement
+    std::vector<int> rounds;                             // per component: refinements so far
+    std::vector<CoarserLevel> levels;                    // the meshes refined, coarsest first (taken back at the end)
     std::vector<int32_t> origin(welded.numTriangles());  // per triangle of `current`: its input triangle
     for (size_t t = 0; t < origin.size(); ++t) origin[t] = static_cast<int32_t>(t);
     Status st;
@@ -488,8 +498,8 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
       RefinedMesh refined = refineLocally(*current, outcome.red);
       levels.push_back({current->triangles, static_cast<int32_t>(current->numVertices()), origin, refined.parent});
       r.warnings.push_back("refined " + std::to_string(refined.red) + " triangles 1->4 and bisected " +
-                           std::to_string(refined.green) + " (level " + std::to_string(level + 1) +
-                           ", component " + which + "), where the seeds need room: " + outcome.refineReason);
+                           std::to_string(refined.green) + " (level " + std::to_string(level + 1) + ", component " +
+                           which + "), where the seeds need room: " + outcome.refineReason);
       refinedMesh = std::move(refined.mesh);
       current = &refinedMesh;
       std::vector<int32_t> finerOrigin(current->numTriangles()), finerOwner(current->numTriangles());
@@ -513,13 +523,15 @@ Status decompose(const Mesh& welded, const DecomposeOptions& options, DecomposeR
     for (const CertificatePart& p : r.certificate.partList)
       r.parts.push_back({p.label, p.component, p.faces, p.genus, p.boundaryLoops, p.area});
     r.timings.verify = msSince(tVerify);
-    if (r.certificate.ok && r.refinementLevels > 0 && !options.keepRefinement) coarsenDecomposition(levels, r);  // certified again, or left as it is
+    if (r.certificate.ok && r.refinementLevels > 0 && !options.keepRefinement)
+      coarsenDecomposition(levels, r);                                      // certified again, or left as it is
     if (r.certificate.ok && options.smoothBorders) smoothDecomposition(r);  // certified again, or left as it is
     r.timings.total = msSince(tStart);
     if (progress) progress("verify", 1);
     if (!r.certificate.ok)
-      return fail(Code::VerifyFailed, "the certificate rejected the result: " +
-                                          (r.certificate.failures.empty() ? std::string("?") : r.certificate.failures[0]));
+      return fail(Code::VerifyFailed,
+                  "the certificate rejected the result: " +
+                      (r.certificate.failures.empty() ? std::string("?") : r.certificate.failures[0]));
     return Status::success();
   } catch (const std::bad_alloc&) {
     return fail(Code::OutOfMemory, "out of memory while decomposing");

@@ -23,14 +23,17 @@
 namespace toricut {
 
 struct DecomposeOptions {
-  double alpha = 4.0;    // eq. (1): weight of the balance term, cuts midway between seed loops (docs/algorithm.md §6.4, §6.8)
-  double beta = 0.5;     // eq. (1): weight of the min-curvature term (cuts along concave creases)
-  bool disjoint = false; // cuts may not touch earlier cuts (best effort, Chambers et al.)
-  int maxIterations = 6; // Algorithm 1 iterations (the paper: 5g)
+  double alpha =
+      4.0;  // eq. (1): weight of the balance term, cuts midway between seed loops (docs/algorithm.md §6.4, §6.8)
+  double beta = 0.5;       // eq. (1): weight of the min-curvature term (cuts along concave creases)
+  bool disjoint = false;   // cuts may not touch earlier cuts (best effort, Chambers et al.)
+  int maxIterations = 6;   // Algorithm 1 iterations (the paper: 5g)
   int maxRefinements = 4;  // 1->4 refinements when g seeds do not fit
-  bool trace = false;    // fill DecomposeResult::trace with the seed and min-cut stages' diagnostics
-  bool smoothBorders = false;  // straighten the borders inside the faces next to them (core/smooth, docs/algorithm.md §6.9)
-  bool keepRefinement = false;  // the mesh as refined for the seeds; else taken back where no border needs it (docs/algorithm.md §6.6)
+  bool trace = false;      // fill DecomposeResult::trace with the seed and min-cut stages' diagnostics
+  bool smoothBorders =
+      false;  // straighten the borders inside the faces next to them (core/smooth, docs/algorithm.md §6.9)
+  bool keepRefinement =
+      false;  // the mesh as refined for the seeds; else taken back where no border needs it (docs/algorithm.md §6.6)
 };
 
 struct DecomposeTimings {
@@ -64,9 +67,9 @@ struct DecomposeResult {
   int refinementLevels = 0;
   int32_t smoothedBorders = 0;  // options.smoothBorders: borders straightened inside faces (0: none, or the option off)
   std::vector<int32_t> inputTriangle;  // per triangle of `mesh`: the input triangle it lies in
-  std::vector<int32_t> labels;  // per triangle: part >= 0; -1 genus-0 component; -2 dropped degenerate face
-  std::vector<int32_t> seedOf;  // per triangle: the part whose seed holds it, -1 none (docs/algorithm.md §6.0)
-  int32_t genus = 0;            // total
+  std::vector<int32_t> labels;         // per triangle: part >= 0; -1 genus-0 component; -2 dropped degenerate face
+  std::vector<int32_t> seedOf;         // per triangle: the part whose seed holds it, -1 none (docs/algorithm.md §6.0)
+  int32_t genus = 0;                   // total
   int32_t numParts = 0;
   std::vector<DecomposedPart> parts;
   std::vector<DecomposedComponent> components;

@@ -145,7 +145,8 @@ bool groupByInputTriangle(const Mesh& m, const std::vector<int32_t>& ancestor, s
   const size_t nf = m.numTriangles();
   g.first.assign(nt + 1, 0);
   for (size_t f = 0; f < nf; ++f) {
-    if (ancestor[f] < 0 || static_cast<size_t>(ancestor[f]) >= nt || (f > 0 && ancestor[f] < ancestor[f - 1])) return false;
+    if (ancestor[f] < 0 || static_cast<size_t>(ancestor[f]) >= nt || (f > 0 && ancestor[f] < ancestor[f - 1]))
+      return false;
     g.first[ancestor[f] + 1] = static_cast<int32_t>(f + 1);
   }
   for (size_t t = 1; t <= nt; ++t) g.first[t] = std::max(g.first[t], g.first[t - 1]);
@@ -165,8 +166,8 @@ bool groupByInputTriangle(const Mesh& m, const std::vector<int32_t>& ancestor, s
 // the vertices left on either side replaces it. Also the loops' edges
 // between pinned vertices.
 std::vector<uint8_t> neededVertices(const DecomposeResult& r, const std::vector<int32_t>& inputTriangles,
-                                    int32_t inputVertices, const Grouping& g,
-                                    const std::vector<uint8_t>& pinned, std::unordered_set<uint64_t>& loopEdges) {
+                                    int32_t inputVertices, const Grouping& g, const std::vector<uint8_t>& pinned,
+                                    std::unordered_set<uint64_t>& loopEdges) {
   const Mesh& m = r.mesh;
   const size_t nf = m.numTriangles(), nv = m.numVertices();
   std::vector<uint8_t> needed(nv, 0), borderEdges(nv, 0);

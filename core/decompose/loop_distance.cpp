@@ -15,7 +15,9 @@ LoopDistances twoNearestLoopDistances(const Mesh& mesh, const Halfedges& he, con
   out.d1.assign(nv, inf);
   out.d2.assign(nv, inf);
   out.nearest.assign(nv, -1);
-  auto real = [&](int32_t v) { return v >= 0 && v < nv && !(v < static_cast<int32_t>(isVirtual.size()) && isVirtual[v]); };
+  auto real = [&](int32_t v) {
+    return v >= 0 && v < nv && !(v < static_cast<int32_t>(isVirtual.size()) && isVirtual[v]);
+  };
 
   // Vertex graph of the real edges (CSR).
   std::vector<int32_t> start(nv + 1, 0);

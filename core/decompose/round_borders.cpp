@@ -210,7 +210,9 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces) {
     if (!fits || (seed >= 0 && terminal >= 0 && seed != terminal)) continue;
     int32_t target = seed >= 0 ? seed : terminal >= 0 ? terminal : preferred;
     if (target < 0)
-      target = std::max_element(area.begin(), area.end(), [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+      target = std::max_element(area.begin(), area.end(), [](const auto& x, const auto& y) {
+                 return x.second < y.second;
+               })->first;
     if (std::none_of(area.begin(), area.end(), [&](const auto& e) { return e.first == target; })) continue;
     for (int32_t f = p.first; f < p.end; ++f) labels[f] = target;
     rounded.push_back(t);
@@ -238,9 +240,10 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces) {
     std::sort(cutOff.begin(), cutOff.end());
     for (size_t i = 0; i < cutOff.size();) {
       std::vector<int32_t> piece;
-      for (const int32_t c = cutOff[i].first; i < cutOff.size() && cutOff[i].first == c; ++i) piece.push_back(cutOff[i].second);
+      for (const int32_t c = cutOff[i].first; i < cutOff.size() && cutOff[i].first == c; ++i)
+        piece.push_back(cutOff[i].second);
       const int32_t f0 = piece[0];
-      bool inMixed = true;  // and holding no face of a witness
+      bool inMixed = true;                              // and holding no face of a witness
       std::vector<std::pair<int32_t, int32_t>> beside;  // labels across its edges, and how often
       for (int32_t f : piece) {
         inMixed = inMixed && !pieces[levelOf[f]].uniform && witness[f] < 0;
@@ -257,8 +260,9 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces) {
           }
       }
       if (inMixed && !beside.empty()) {
-        const int32_t to = std::max_element(beside.begin(), beside.end(),
-                                            [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+        const int32_t to = std::max_element(beside.begin(), beside.end(), [](const auto& x, const auto& y) {
+                             return x.second < y.second;
+                           })->first;
         for (int32_t f : piece) labels[f] = to;
         continue;
       }
@@ -284,7 +288,10 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces) {
     if (seeds[f] >= 0 && labels[f] != seeds[f]) broken[seeds[f]] = 1;
   for (size_t f = 0; f < labels.size(); ++f) {
     const int32_t l = labels[f];
-    r.seedOf[f] = l < 0 ? -1 : broken[l] ? witness[f] : seeds[f] == l ? l : -1;  // (a seed face taken by another part is not its)
+    r.seedOf[f] = l < 0           ? -1
+                  : broken[l]     ? witness[f]
+                  : seeds[f] == l ? l
+                                  : -1;  // (a seed face taken by another part is not its)
   }
   r.labels = std::move(labels);
 }

@@ -103,7 +103,9 @@ void smoothDecomposition(DecomposeResult& r) {
     }
     if (out.bordersRejected > 0)
       r.warnings.push_back("smooth borders: " + std::to_string(out.bordersRejected) + " of " +
-                           std::to_string(out.borders) + " borders left along mesh edges (no level set in their band keeps the parts' topology and shortens the border)");
+                           std::to_string(out.borders) +
+                           " borders left along mesh edges (no level set in their band keeps the parts' topology and "
+                           "shortens the border)");
     return;
   }
 }

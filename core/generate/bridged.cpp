@@ -50,7 +50,9 @@ Mesh makeTorusChain(int k, int resolution) {
   std::vector<TorusGrid> tori;
   for (int i = 0; i < k; ++i) {
     const double cx = (i - 0.5 * (k - 1)) * pitch;  // centred: the chain is symmetric about x = 0
-    tori.push_back(appendTorus(b, kR, kRadius, l.nu, l.nv, [cx](const Vec3& p) { return Vec3{p[0] + cx, p[1], p[2]}; }));
+    tori.push_back(appendTorus(b, kR, kRadius, l.nu, l.nv, [cx](const Vec3& p) {
+      return Vec3{p[0] + cx, p[1], p[2]};
+    }));
   }
   const double du = 2 * kPi * (kR + kRadius) / l.nu;
   const int segments = std::max(2, static_cast<int>(std::lround(gap / du)));
@@ -59,9 +61,8 @@ Mesh makeTorusChain(int k, int resolution) {
     const std::vector<int32_t> a = removePatch(b, tori[i], -l.wu / 2, -l.wv / 2, l.wu, l.wv);
     const std::vector<int32_t> c = removePatch(b, tori[i + 1], l.nu / 2 - l.wu / 2, -l.wv / 2, l.wu, l.wv);
     const std::vector<int32_t> m = matchLoop(b, a, c);
-    addTube(b, a, m, segments, [&](int s, int kk) {
-      return lerp(b.points[a[kk]], b.points[m[kk]], static_cast<double>(s) / segments);
-    });
+    addTube(b, a, m, segments,
+            [&](int s, int kk) { return lerp(b.points[a[kk]], b.points[m[kk]], static_cast<double>(s) / segments); });
   }
   return b.finish();
 }
@@ -108,9 +109,8 @@ Mesh makeLinkedRings(int resolution) {
   const std::vector<int32_t> m = matchLoop(b, a, c);
   const double edge = 2 * kPi * R / nu;
   const int segments = std::max(2, static_cast<int>(std::lround(1.0 / edge)));
-  addTube(b, a, m, segments, [&](int s, int k) {
-    return lerp(b.points[a[k]], b.points[m[k]], static_cast<double>(s) / segments);
-  });
+  addTube(b, a, m, segments,
+          [&](int s, int k) { return lerp(b.points[a[k]], b.points[m[k]], static_cast<double>(s) / segments); });
   return b.finish();
 }
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "mesh/mesh.h"
-#include "mesh/subdivide.h"
 #include "mesh/status.h"
+#include "mesh/subdivide.h"
 
 namespace toricut {
 
@@ -44,9 +44,9 @@ Mesh addNoise(const Mesh& mesh, double sigma, uint32_t seed = 1);
 // Uniform 1->4 subdivision, for resolution control: subdivide() of mesh/subdivide.h.
 
 struct GeneratorInfo {
-  std::string kind;   // "torus", "plate", "grid", "chain", "trefoil", "rings", "dumbbell"
-  int genus;          // of the mesh produced with default parameters
-  std::string help;   // one line: parameters
+  std::string kind;  // "torus", "plate", "grid", "chain", "trefoil", "rings", "dumbbell"
+  int genus;         // of the mesh produced with default parameters
+  std::string help;  // one line: parameters
 };
 std::vector<GeneratorInfo> generatorKinds();
 

@@ -49,8 +49,8 @@ static int wrap(int i, int n) { return ((i % n) + n) % n; }
 int32_t TorusGrid::vertex(int i, int j) const { return base + wrap(i, nu) * nv + wrap(j, nv); }
 int32_t TorusGrid::quadFace(int i, int j) const { return firstFace + 2 * (wrap(i, nu) * nv + wrap(j, nv)); }
 
-TorusGrid appendTorus(MeshBuilder& b, double R, double r, int nu, int nv,
-                      const std::function<Vec3(const Vec3&)>& place, bool mirrorX) {
+TorusGrid appendTorus(MeshBuilder& b, double R, double r, int nu, int nv, const std::function<Vec3(const Vec3&)>& place,
+                      bool mirrorX) {
   TorusGrid g;
   g.base = static_cast<int32_t>(b.points.size());
   g.firstFace = static_cast<int32_t>(b.faces.size());
@@ -72,10 +72,8 @@ TorusGrid appendTorus(MeshBuilder& b, double R, double r, int nu, int nv,
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
       const int32_t a = g.vertex(i, j), b1 = g.vertex(i + 1, j), c = g.vertex(i + 1, j + 1), d = g.vertex(i, j + 1);
-      if (mirrorX)
-        b.addQuad(a, d, c, b1);
-      else
-        b.addQuad(a, b1, c, d);
+      if (mirrorX) b.addQuad(a, d, c, b1);
+      else b.addQuad(a, b1, c, d);
     }
   return g;
 }

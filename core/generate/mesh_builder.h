@@ -47,8 +47,8 @@ struct TorusGrid {
 // origin) to its final position and must preserve orientation. With mirrorX
 // the placed point's x is negated afterwards and the faces are reversed, so
 // the result is the exact mirror image and still outward oriented.
-TorusGrid appendTorus(MeshBuilder& b, double R, double r, int nu, int nv,
-                      const std::function<Vec3(const Vec3&)>& place, bool mirrorX = false);
+TorusGrid appendTorus(MeshBuilder& b, double R, double r, int nu, int nv, const std::function<Vec3(const Vec3&)>& place,
+                      bool mirrorX = false);
 
 // Removes the wu x wv quads with lower corner (i0, j0) and returns the patch's
 // boundary loop in the patch's own counter-clockwise order (seen from outside):

@@ -56,7 +56,9 @@ Mesh buildPlate(const CellPlate& plate, int s, int nz, double h) {
         }
       // Walls: walk the cell side in direction d with d x z = outward normal, so
       // quad (P_a,K), (P_a+1,K), (P_a+1,K+1), (P_a,K+1) is ccw seen from outside.
-      struct Side { int dcx, dcy, startI, startJ, stepI, stepJ; };
+      struct Side {
+        int dcx, dcy, startI, startJ, stepI, stepJ;
+      };
       const Side sides[4] = {
           {+1, 0, I0 + s, J0, 0, +1},      // +x side, walk +y
           {-1, 0, I0, J0 + s, 0, -1},      // -x side, walk -y

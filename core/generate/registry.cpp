@@ -22,10 +22,12 @@ double GenerateParams::get(const std::string& name, double fallback) const {
 }
 
 std::vector<GeneratorInfo> generatorKinds() {
-  const std::string common = "; all kinds: noise (0, sigma as a fraction of the mean edge), seed (1), subdivide (0 levels of 1->4)";
+  const std::string common =
+      "; all kinds: noise (0, sigma as a fraction of the mean edge), seed (1), subdivide (0 levels of 1->4)";
   return {
       {"torus", 1, "R (2), r (0.6), nu (48), nv (16); resolution sets nu and nv = resolution/3" + common},
-      {"plate", 3, "holes (3), s (4 cells per unit), nz (2 wall layers), h (0.5 half thickness); resolution sets s" + common},
+      {"plate", 3,
+       "holes (3), s (4 cells per unit), nz (2 wall layers), h (0.5 half thickness); resolution sets s" + common},
       {"grid", 4, "rows (2), cols (2), s (3), nz (1), h (0.5); genus rows*cols; resolution sets s" + common},
       {"chain", 3, "k (3 tori), resolution (32 segments around each torus)" + common},
       {"trefoil", 1, "samples (150), nv (12), tube (0.35); resolution sets samples and nv = resolution/12" + common},
@@ -42,8 +44,9 @@ Status generate(const std::string& kind, const GenerateParams& params, Mesh& out
     auto integer = [&](const std::string& name, double fallback, int lo, int hi) {
       const double v = params.get(name, fallback);
       if (!std::isfinite(v) || v != std::floor(v) || v < lo || v > hi) {
-        if (!bad) badName = name + " = " + std::to_string(v) + " (expected an integer in [" + std::to_string(lo) +
-                            ", " + std::to_string(hi) + "])";
+        if (!bad)
+          badName = name + " = " + std::to_string(v) + " (expected an integer in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "])";
         bad = true;
         return lo;
       }
@@ -52,8 +55,9 @@ Status generate(const std::string& kind, const GenerateParams& params, Mesh& out
     auto real = [&](const std::string& name, double fallback, double lo, double hi) {
       const double v = params.get(name, fallback);
       if (!std::isfinite(v) || v < lo || v > hi) {
-        if (!bad) badName = name + " = " + std::to_string(v) + " (expected a number in [" + std::to_string(lo) + ", " +
-                            std::to_string(hi) + "])";
+        if (!bad)
+          badName = name + " = " + std::to_string(v) + " (expected a number in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "])";
         bad = true;
         return lo;
       }
@@ -109,7 +113,8 @@ Status generate(const std::string& kind, const GenerateParams& params, Mesh& out
     if (bad) return fail(Code::InvalidArgument, kind + ": " + badName);
     if (estimate * growth > kMaxTriangles)
       return fail(Code::TooLarge, kind + ": about " + std::to_string(static_cast<long long>(estimate * growth)) +
-                                      " triangles requested, limit " + std::to_string(static_cast<long long>(kMaxTriangles)));
+                                      " triangles requested, limit " +
+                                      std::to_string(static_cast<long long>(kMaxTriangles)));
     for (int i = 0; i < levels; ++i) mesh = subdivide(mesh);
     if (noise > 0) mesh = addNoise(mesh, noise, static_cast<uint32_t>(seed));
     out = std::move(mesh);

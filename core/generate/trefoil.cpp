@@ -13,8 +13,8 @@
 namespace toricut {
 
 Mesh makeTrefoil(int samples, int nv, double tube) {
-  using generate_detail::MeshBuilder;
   using generate_detail::kPi;
+  using generate_detail::MeshBuilder;
   samples = std::max(samples, 24);  // fewer samples let the tube cut through itself
   nv = std::max(nv, 3);
   const double kTwoPi = 2.0 * kPi;
@@ -22,7 +22,8 @@ Mesh makeTrefoil(int samples, int nv, double tube) {
   for (int i = 0; i < samples; ++i) {
     const double t = kTwoPi * i / samples;
     center[i] = {std::sin(t) + 2 * std::sin(2 * t), std::cos(t) - 2 * std::cos(2 * t), -std::sin(3 * t)};
-    tangent[i] = normalized({std::cos(t) + 4 * std::cos(2 * t), -std::sin(t) + 4 * std::sin(2 * t), -3 * std::cos(3 * t)});
+    tangent[i] =
+        normalized({std::cos(t) + 4 * std::cos(2 * t), -std::sin(t) + 4 * std::sin(2 * t), -3 * std::cos(3 * t)});
   }
   // Initial normal: the coordinate axis least aligned with the tangent, made orthogonal.
   const Vec3& t0 = tangent[0];

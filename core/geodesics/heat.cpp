@@ -42,12 +42,12 @@ int32_t findRoot(std::vector<int32_t>& parent, int32_t x) {
 }  // namespace
 
 struct HeatGeodesics::Impl {
-  Mesh mesh;                        // positions and triangles (copied: distance() is called later)
+  Mesh mesh;                                 // positions and triangles (copied: distance() is called later)
   std::vector<std::array<double, 3>> cotan;  // per face, cot of the angle at corner i (mollified)
-  std::vector<double> faceArea;     // true (embedded) area, for gradients
-  std::vector<int32_t> component;   // per vertex; -1 for vertices with no face
+  std::vector<double> faceArea;              // true (embedded) area, for gradients
+  std::vector<int32_t> component;            // per vertex; -1 for vertices with no face
   int32_t numComponents = 0;
-  Perm perm;                        // AMD: permuted = P A P^T
+  Perm perm;  // AMD: permuted = P A P^T
   Solver heat, poisson;
 };
 
@@ -79,8 +79,7 @@ Status HeatGeodesics::build(const Mesh& mesh, const Halfedges& he, double timeSc
   const double margin = 1e-5 * h;
   double delta = 0;
   for (const auto& l : len)
-    for (int i = 0; i < 3; ++i)
-      delta = std::max(delta, margin - (l[(i + 1) % 3] + l[(i + 2) % 3] - l[i]));
+    for (int i = 0; i < 3; ++i) delta = std::max(delta, margin - (l[(i + 1) % 3] + l[(i + 2) % 3] - l[i]));
 
   // 2. Cotangents from the mollified lengths: cot at corner i = (b^2 + c^2 - a^2) / (4 A),
   // with A from Kahan's stable Heron formula (sorted lengths), never 0 after mollification.
@@ -100,8 +99,7 @@ Status HeatGeodesics::build(const Mesh& mesh, const Halfedges& he, double timeSc
       impl->cotan[f][i] = area > 0 ? (lj * lj + lk * lk - li * li) / (4.0 * area) : 0.0;
     }
     const Vec3 p0 = mesh.position(mesh.corner(f, 0));
-    impl->faceArea[f] =
-        0.5 * norm(cross(mesh.position(mesh.corner(f, 1)) - p0, mesh.position(mesh.corner(f, 2)) - p0));
+    impl->faceArea[f] = 0.5 * norm(cross(mesh.position(mesh.corner(f, 1)) - p0, mesh.position(mesh.corner(f, 2)) - p0));
   }
 
   // 3. Components (union-find over faces) and unused vertices.

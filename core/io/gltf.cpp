@@ -29,11 +29,11 @@
 #include "io/gltf_compression.h"
 #include "io/parsers.h"
 
-
 namespace toricut::io {
 namespace {
 
-constexpr const char* kGltf1Refused = "glTF 1.0 is not supported; convert to 2.0 (for example with the Khronos glTF-Pipeline or Blender)";
+constexpr const char* kGltf1Refused =
+    "glTF 1.0 is not supported; convert to 2.0 (for example with the Khronos glTF-Pipeline or Blender)";
 
 constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr uint32_t kChunkJson = 0x4E4F534A;
@@ -48,28 +48,32 @@ uint32_t readU32(const uint8_t* p) {
 // Checks the GLB container before tinygltf sees it, so a truncated or
 // inconsistent file is reported with the offset instead of being misread.
 Status checkGlb(const uint8_t* data, size_t size, size_t& length, size_t& jsonOffset, size_t& jsonLength) {
-  if (size < 12) return fail(Code::Truncated, "GLB needs a 12-byte header but the file has " + std::to_string(size) + " bytes");
+  if (size < 12)
+    return fail(Code::Truncated, "GLB needs a 12-byte header but the file has " + std::to_string(size) + " bytes");
   if (readU32(data) != kGlbMagic) return fail(Code::BadHeader, "GLB does not start with 'glTF'");
   const uint32_t version = readU32(data + 4);
   if (version == 1) return fail(Code::BadHeader, std::string(kGltf1Refused) + " (GLB container version 1)");
-  if (version != 2) return fail(Code::BadHeader, "GLB version " + std::to_string(version) + " (only glTF 2 is supported)");
+  if (version != 2)
+    return fail(Code::BadHeader, "GLB version " + std::to_string(version) + " (only glTF 2 is supported)");
   length = readU32(data + 8);
   if (length > size)
     return fail(Code::Truncated, "GLB header says " + std::to_string(length) + " bytes but the file ends at byte " +
                                      std::to_string(size));
-  if (length < 20) return fail(Code::Truncated, "GLB ends at byte " + std::to_string(length) + " before its JSON chunk");
+  if (length < 20)
+    return fail(Code::Truncated, "GLB ends at byte " + std::to_string(length) + " before its JSON chunk");
   jsonLength = readU32(data + 12);
   if (readU32(data + 16) != kChunkJson) return fail(Code::BadHeader, "GLB's first chunk (byte 12) is not JSON");
   jsonOffset = 20;
   if (uint64_t(jsonOffset) + jsonLength > length)
-    return fail(Code::Truncated, "GLB JSON chunk claims " + std::to_string(jsonLength) + " bytes from byte 20 but the file ends at byte " +
-                                     std::to_string(length));
+    return fail(Code::Truncated, "GLB JSON chunk claims " + std::to_string(jsonLength) +
+                                     " bytes from byte 20 but the file ends at byte " + std::to_string(length));
   const uint64_t binHeader = jsonOffset + uint64_t(jsonLength);
   if (binHeader + 8 <= length) {
     const uint32_t binLength = readU32(data + binHeader);
     if (readU32(data + binHeader + 4) == kChunkBin && binHeader + 8 + binLength > length)
       return fail(Code::Truncated, "GLB BIN chunk claims " + std::to_string(binLength) + " bytes from byte " +
-                                       std::to_string(binHeader + 8) + " but the file ends at byte " + std::to_string(length));
+                                       std::to_string(binHeader + 8) + " but the file ends at byte " +
+                                       std::to_string(length));
   }
   return Status::success();
 }
@@ -130,8 +134,8 @@ Status checkJsonDocument(const char* json, size_t length, bool allowExternalFile
   for (const char* key : {"accessors", "bufferViews", "buffers", "meshes", "nodes", "scenes"}) {
     auto it = doc.find(key);
     if (it != doc.end() && it->is_object())
-      return fail(Code::BadHeader, std::string(kGltf1Refused) + " (\"" + key +
-                                       "\" is a dictionary, as in glTF 1.0, not an array)");
+      return fail(Code::BadHeader,
+                  std::string(kGltf1Refused) + " (\"" + key + "\" is a dictionary, as in glTF 1.0, not an array)");
   }
   if (auto scene = doc.find("scene"); scene != doc.end() && scene->is_string())
     return fail(Code::BadHeader, std::string(kGltf1Refused) + " (\"scene\" names an id, as in glTF 1.0)");
@@ -147,7 +151,8 @@ Status checkJsonDocument(const char* json, size_t length, bool allowExternalFile
             !primitive["indices"].is_number_unsigned())
           continue;
         const size_t index = primitive["indices"].get<size_t>();
-        if (index < accessors->size() && (*accessors)[index].is_object() && !(*accessors)[index].contains("bufferView")) {
+        if (index < accessors->size() && (*accessors)[index].is_object() &&
+            !(*accessors)[index].contains("bufferView")) {
           primitive.erase("indices");
           changed = true;
         }
@@ -248,13 +253,17 @@ bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, i
 size_t componentSize(int componentType) {
   switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_INT:
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -265,7 +274,8 @@ double readComponent(const uint8_t* p, int componentType, bool normalized) {
       const double v = int8_t(*p);
       return normalized ? std::max(v / 127.0, -1.0) : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? *p / 255.0 : *p;
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
       int16_t v;
       std::memcpy(&v, p, 2);
@@ -298,16 +308,18 @@ double readComponent(const uint8_t* p, int componentType, bool normalized) {
 
 // Byte range [begin, begin + length) of a buffer view, validated (gltf_compression.h).
 Status bufferViewRange(const tinygltf::Model& model, int viewIndex, const std::string& what, const uint8_t*& begin,
-                 size_t& length, size_t& stride) {
+                       size_t& length, size_t& stride) {
   if (viewIndex < 0 || size_t(viewIndex) >= model.bufferViews.size())
-    return fail(Code::BadHeader, what + " refers to bufferView " + std::to_string(viewIndex) + ", which does not exist");
+    return fail(Code::BadHeader,
+                what + " refers to bufferView " + std::to_string(viewIndex) + ", which does not exist");
   const tinygltf::BufferView& view = model.bufferViews[size_t(viewIndex)];
   if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size())
     return fail(Code::BadHeader, "bufferView " + std::to_string(viewIndex) + " refers to a missing buffer");
   const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
   if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-    return fail(Code::Truncated, "bufferView " + std::to_string(viewIndex) + " (bytes " + std::to_string(view.byteOffset) +
-                                     ".." + std::to_string(view.byteOffset + view.byteLength) + ") lies outside buffer " +
+    return fail(Code::Truncated, "bufferView " + std::to_string(viewIndex) + " (bytes " +
+                                     std::to_string(view.byteOffset) + ".." +
+                                     std::to_string(view.byteOffset + view.byteLength) + ") lies outside buffer " +
                                      std::to_string(view.buffer) + " of " + std::to_string(data.size()) + " bytes");
   begin = data.data() + view.byteOffset;
   length = view.byteLength;
@@ -323,14 +335,15 @@ namespace {
 Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expectedType, const std::string& what,
                     size_t maxZeroFilled, std::vector<double>& out, size_t& count) {
   if (accessorIndex < 0 || size_t(accessorIndex) >= model.accessors.size())
-    return fail(Code::BadHeader, what + " refers to accessor " + std::to_string(accessorIndex) + ", which does not exist");
+    return fail(Code::BadHeader,
+                what + " refers to accessor " + std::to_string(accessorIndex) + ", which does not exist");
   const tinygltf::Accessor& accessor = model.accessors[size_t(accessorIndex)];
   const std::string name = what + " (accessor " + std::to_string(accessorIndex) + ")";
-  if (accessor.type != expectedType)
-    return fail(Code::BadHeader, name + " has the wrong element type");
+  if (accessor.type != expectedType) return fail(Code::BadHeader, name + " has the wrong element type");
   const size_t components = expectedType == TINYGLTF_TYPE_VEC3 ? 3 : expectedType == TINYGLTF_TYPE_VEC2 ? 2 : 1;
   const size_t csize = componentSize(accessor.componentType);
-  if (csize == 0) return fail(Code::BadHeader, name + " has an unsupported component type " + std::to_string(accessor.componentType));
+  if (csize == 0)
+    return fail(Code::BadHeader, name + " has an unsupported component type " + std::to_string(accessor.componentType));
   const size_t elementSize = csize * components;
   count = accessor.count;
   if (accessor.bufferView < 0) {
@@ -338,8 +351,8 @@ Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expecte
     // so it is checked against the triangle limit here, before allocating (a
     // 200-byte file claiming 2^31 zero positions asked for 48 GiB).
     if (count > maxZeroFilled)
-      return fail(Code::TooLarge, name + " has no bufferView and " + std::to_string(count) +
-                                      " elements, over the " + std::to_string(maxZeroFilled) + " allowed by maxTriangles");
+      return fail(Code::TooLarge, name + " has no bufferView and " + std::to_string(count) + " elements, over the " +
+                                      std::to_string(maxZeroFilled) + " allowed by maxTriangles");
     out.assign(count * components, 0.0);
   } else {
     const uint8_t* begin;
@@ -366,13 +379,20 @@ Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expecte
     const size_t sparseCount = size_t(std::max(0, accessor.sparse.count));
     const uint8_t *indexBegin, *valueBegin;
     size_t indexLength, valueLength, unusedStride;
-    if (Status s = bufferViewRange(model, accessor.sparse.indices.bufferView, name + " sparse indices", indexBegin, indexLength, unusedStride); !s.ok()) return s;
-    if (Status s = bufferViewRange(model, accessor.sparse.values.bufferView, name + " sparse values", valueBegin, valueLength, unusedStride); !s.ok()) return s;
+    if (Status s = bufferViewRange(model, accessor.sparse.indices.bufferView, name + " sparse indices", indexBegin,
+                                   indexLength, unusedStride);
+        !s.ok())
+      return s;
+    if (Status s = bufferViewRange(model, accessor.sparse.values.bufferView, name + " sparse values", valueBegin,
+                                   valueLength, unusedStride);
+        !s.ok())
+      return s;
     const size_t isize = componentSize(accessor.sparse.indices.componentType);
     if (isize == 0 || accessor.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
       return fail(Code::BadHeader, name + " has sparse indices of an unsupported type");
     const uint64_t indexEnd = uint64_t(std::max(0, accessor.sparse.indices.byteOffset)) + uint64_t(isize) * sparseCount;
-    const uint64_t valueEnd = uint64_t(std::max(0, accessor.sparse.values.byteOffset)) + uint64_t(elementSize) * sparseCount;
+    const uint64_t valueEnd =
+        uint64_t(std::max(0, accessor.sparse.values.byteOffset)) + uint64_t(elementSize) * sparseCount;
     if (indexEnd > indexLength || valueEnd > valueLength)
       return fail(Code::Truncated, name + " sparse data runs past its bufferView");
     for (size_t j = 0; j < sparseCount; ++j) {
@@ -382,7 +402,8 @@ Status readAccessor(const tinygltf::Model& model, int accessorIndex, int expecte
         return fail(Code::IndexOutOfRange, name + " sparse index " + std::to_string(j) + " is out of range");
       const uint8_t* p = valueBegin + accessor.sparse.values.byteOffset + j * elementSize;
       for (size_t k = 0; k < components; ++k)
-        out[size_t(target) * components + k] = readComponent(p + k * csize, accessor.componentType, accessor.normalized);
+        out[size_t(target) * components + k] =
+            readComponent(p + k * csize, accessor.componentType, accessor.normalized);
     }
   }
   return Status::success();
@@ -396,7 +417,8 @@ Eigen::Matrix4d localTransform(const tinygltf::Node& node) {
     return m;
   }
   Eigen::Affine3d t = Eigen::Affine3d::Identity();
-  if (node.translation.size() == 3) t.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.translation.size() == 3)
+    t.translate(Eigen::Vector3d(node.translation[0], node.translation[1], node.translation[2]));
   if (node.rotation.size() == 4) {
     // glTF stores quaternions as (x, y, z, w); Eigen's constructor takes (w, x, y, z).
     Eigen::Quaterniond q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
@@ -428,14 +450,14 @@ struct Collector {
     if (!attributes) return;
     if (allNormals) {
       const Eigen::Matrix3d normalMatrix = world.topLeftCorner<3, 3>().inverse().transpose();
-      allNormals = !draco && appendVertexFloats<3>(primitive, "NORMAL", TINYGLTF_TYPE_VEC3, count, what,
-                                                   attributes->vertexNormals, [&](const double* in, float* f) {
-                                                     const Eigen::Vector3d m = normalMatrix * Eigen::Vector3d(in[0], in[1], in[2]);
-                                                     const double length = m.norm();
-                                                     return length > 0 && toFiniteFloat(m[0] / length, f[0]) &&
-                                                            toFiniteFloat(m[1] / length, f[1]) &&
-                                                            toFiniteFloat(m[2] / length, f[2]);
-                                                   });
+      allNormals = !draco && appendVertexFloats<3>(
+                                 primitive, "NORMAL", TINYGLTF_TYPE_VEC3, count, what, attributes->vertexNormals,
+                                 [&](const double* in, float* f) {
+                                   const Eigen::Vector3d m = normalMatrix * Eigen::Vector3d(in[0], in[1], in[2]);
+                                   const double length = m.norm();
+                                   return length > 0 && toFiniteFloat(m[0] / length, f[0]) &&
+                                          toFiniteFloat(m[1] / length, f[1]) && toFiniteFloat(m[2] / length, f[2]);
+                                 });
       if (!allNormals) attributes->vertexNormals.clear();
     }
     if (allUvs) {
@@ -458,7 +480,8 @@ struct Collector {
     if (attribute == primitive.attributes.end()) return false;
     std::vector<double> values;
     size_t n = 0;
-    if (!readAccessor(model, attribute->second, type, what + " " + name, count, values, n).ok() || n != count) return false;
+    if (!readAccessor(model, attribute->second, type, what + " " + name, count, values, n).ok() || n != count)
+      return false;
     for (size_t v = 0; v < count; ++v) {
       float f[N];
       if (!convert(&values[N * v], f)) return false;
@@ -478,7 +501,8 @@ struct Collector {
       const tinygltf::Primitive& primitive = mesh.primitives[p];
       const std::string what = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(p);
       int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
-      if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+          mode != TINYGLTF_MODE_TRIANGLE_FAN) {
         ++skippedPrimitives;
         continue;
       }
@@ -499,18 +523,22 @@ struct Collector {
       if (draco != primitive.extensions.end()) {
 #ifdef TORICUT_HAVE_DRACO
         // The decoded mesh replaces the accessors (they only give counts and bounds).
-        if (Status s = decodeDraco(model, draco->second, what, options.maxTriangles, xyz, numPositions, indexValues); !s.ok())
+        if (Status s = decodeDraco(model, draco->second, what, options.maxTriangles, xyz, numPositions, indexValues);
+            !s.ok())
           return s;
         numIndices = indexValues.size();
         indexed = true;
         mode = TINYGLTF_MODE_TRIANGLES;  // Draco decodes to a triangle list
         ++dracoPrimitives;
 #else
-        return fail(Code::ParseError, what + " is KHR_draco_mesh_compression-compressed, which this build does not "
-                                             "decode (the native build decodes it with libdraco; the page with three.js)");
+        return fail(Code::ParseError, what +
+                                          " is KHR_draco_mesh_compression-compressed, which this build does not "
+                                          "decode (the native build decodes it with libdraco; the page with three.js)");
 #endif
       } else {
-        if (Status s = readAccessor(model, position->second, TINYGLTF_TYPE_VEC3, what + " POSITION", maxZeroFilled, xyz, numPositions); !s.ok())
+        if (Status s = readAccessor(model, position->second, TINYGLTF_TYPE_VEC3, what + " POSITION", maxZeroFilled, xyz,
+                                    numPositions);
+            !s.ok())
           return s;
         numIndices = numPositions;
       }
@@ -521,12 +549,16 @@ struct Collector {
               ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             return fail(Code::BadHeader, what + " indices must be unsigned byte, short or int");
         }
-        if (Status s = readAccessor(model, primitive.indices, TINYGLTF_TYPE_SCALAR, what + " indices", maxZeroFilled, indexValues, numIndices); !s.ok())
+        if (Status s = readAccessor(model, primitive.indices, TINYGLTF_TYPE_SCALAR, what + " indices", maxZeroFilled,
+                                    indexValues, numIndices);
+            !s.ok())
           return s;
       }
-      const size_t newTriangles = mode == TINYGLTF_MODE_TRIANGLES ? numIndices / 3 : (numIndices >= 3 ? numIndices - 2 : 0);
+      const size_t newTriangles =
+          mode == TINYGLTF_MODE_TRIANGLES ? numIndices / 3 : (numIndices >= 3 ? numIndices - 2 : 0);
       if (soup.numTriangles() + newTriangles > options.maxTriangles)
-        return fail(Code::TooLarge, "glTF has more than maxTriangles = " + std::to_string(options.maxTriangles) + " triangles");
+        return fail(Code::TooLarge,
+                    "glTF has more than maxTriangles = " + std::to_string(options.maxTriangles) + " triangles");
       if (soup.numVertices() + numPositions > size_t(std::numeric_limits<int32_t>::max()))
         return fail(Code::TooLarge, "glTF has more than 2^31-1 vertices");
       if (mode == TINYGLTF_MODE_TRIANGLES && numIndices % 3 != 0)
@@ -548,7 +580,8 @@ struct Collector {
         const double value = indexed ? indexValues[i] : double(i);
         if (!(value < double(numPositions)))
           return fail(Code::IndexOutOfRange, what + " index " + std::to_string(i) + " is " + describeNumber(value) +
-                                                 " but the primitive has " + std::to_string(numPositions) + " vertices");
+                                                 " but the primitive has " + std::to_string(numPositions) +
+                                                 " vertices");
         corner[i] = int32_t(base + size_t(value));
       }
       auto emit = [&](int32_t a, int32_t b, int32_t c) {
@@ -581,9 +614,11 @@ struct Collector {
       const auto [nodeIndex, parent] = stack.back();
       stack.pop_back();
       if (nodeIndex < 0 || size_t(nodeIndex) >= model.nodes.size())
-        return fail(Code::BadHeader, "the scene refers to node " + std::to_string(nodeIndex) + ", which does not exist");
+        return fail(Code::BadHeader,
+                    "the scene refers to node " + std::to_string(nodeIndex) + ", which does not exist");
       if (visited[size_t(nodeIndex)])
-        return fail(Code::BadHeader, "node " + std::to_string(nodeIndex) + " is reached twice: the node hierarchy is not a tree");
+        return fail(Code::BadHeader,
+                    "node " + std::to_string(nodeIndex) + " is reached twice: the node hierarchy is not a tree");
       visited[size_t(nodeIndex)] = 1;
       const tinygltf::Node& node = model.nodes[size_t(nodeIndex)];
       const Eigen::Matrix4d world = parent * localTransform(node);
@@ -604,8 +639,8 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
     if (Status s = checkGlb(data, size, length, jsonOffset, jsonLength); !s.ok()) return s;
   if (Status s = checkJsonDepth(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength); !s.ok()) return s;
   std::string rewritten;
-  if (Status s = checkJsonDocument(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength, options.allowExternalFiles,
-                                   rewritten);
+  if (Status s = checkJsonDocument(reinterpret_cast<const char*>(data) + jsonOffset, jsonLength,
+                                   options.allowExternalFiles, rewritten);
       !s.ok())
     return s;
   // A rewritten JSON replaces the original: the text itself, or the GLB's JSON
@@ -638,7 +673,8 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   bool loaded = false;
   try {
     loaded = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(length), baseDir)
-                    : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data), unsigned(length), baseDir);
+                    : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
+                                                 unsigned(length), baseDir);
   } catch (const std::bad_alloc&) {
     return fail(Code::OutOfMemory, "out of memory while parsing glTF");
   } catch (const std::exception& e) {
@@ -646,7 +682,8 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   }
   if (!loaded) {
     while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
-    const bool missingFile = err.find("File not found") != std::string::npos || err.find("File read error") != std::string::npos;
+    const bool missingFile =
+        err.find("File not found") != std::string::npos || err.find("File read error") != std::string::npos;
     return fail(missingFile ? Code::ExternalResource : Code::ParseError, "glTF: " + err);
   }
   // Supported natively (docs/robustness.md): KHR_draco_mesh_compression with
@@ -674,7 +711,8 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
   Collector collector{model, options, soup, info, attributes};
   Status s;
   if (!model.scenes.empty()) {
-    const size_t scene = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
+    const size_t scene =
+        model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
     s = collector.addScene(model.scenes[scene].nodes);
   } else if (!model.nodes.empty()) {
     // No scene: every node that is nobody's child is a root.
@@ -687,7 +725,8 @@ Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::strin
       if (!isChild[n]) roots.push_back(int(n));
     s = collector.addScene(roots);
   } else {
-    for (size_t m = 0; m < model.meshes.size() && s.ok(); ++m) s = collector.addMesh(int(m), Eigen::Matrix4d::Identity());
+    for (size_t m = 0; m < model.meshes.size() && s.ok(); ++m)
+      s = collector.addMesh(int(m), Eigen::Matrix4d::Identity());
   }
   if (!s.ok()) return s;
   if (attributes) {

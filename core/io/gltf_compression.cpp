@@ -31,8 +31,7 @@ namespace toricut::io {
 // faces in Draco's order as indices into the points -- the same vertex and
 // triangle order the page's DRACOLoader and glTF-Transform give.
 Status decodeDraco(const tinygltf::Model& model, const tinygltf::Value& ext, const std::string& what,
-                   size_t maxTriangles, std::vector<double>& xyz, size_t& numPositions,
-                   std::vector<double>& indices) {
+                   size_t maxTriangles, std::vector<double>& xyz, size_t& numPositions, std::vector<double>& indices) {
   const std::string name = what + " KHR_draco_mesh_compression";
   if (!ext.IsObject() || !ext.Get("bufferView").IsInt() || !ext.Get("attributes").IsObject())
     return fail(Code::BadHeader, name + " needs an integer \"bufferView\" and an \"attributes\" object");
@@ -41,26 +40,27 @@ Status decodeDraco(const tinygltf::Model& model, const tinygltf::Value& ext, con
     return fail(Code::BadHeader, name + " has no POSITION attribute id");
   const uint8_t* begin;
   size_t length, stride;
-  if (Status s = bufferViewRange(model, ext.Get("bufferView").Get<int>(), name, begin, length, stride); !s.ok()) return s;
+  if (Status s = bufferViewRange(model, ext.Get("bufferView").Get<int>(), name, begin, length, stride); !s.ok())
+    return s;
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(begin), length);
   draco::Decoder decoder;
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
   if (!decoded.ok())
-    return fail(Code::ParseError, name + ": the Draco data (bufferView " + std::to_string(ext.Get("bufferView").Get<int>()) +
-                                      ", " + std::to_string(length) + " bytes) does not decode: " +
-                                      decoded.status().error_msg_string());
+    return fail(Code::ParseError, name + ": the Draco data (bufferView " +
+                                      std::to_string(ext.Get("bufferView").Get<int>()) + ", " + std::to_string(length) +
+                                      " bytes) does not decode: " + decoded.status().error_msg_string());
   const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
   const draco::PointAttribute* attribute = mesh->GetAttributeByUniqueId(uint32_t(position.Get<int>()));
   if (!attribute)
-    return fail(Code::BadHeader, name + ": the Draco mesh has no attribute with id " + std::to_string(position.Get<int>()) +
-                                     " (named as POSITION)");
+    return fail(Code::BadHeader, name + ": the Draco mesh has no attribute with id " +
+                                     std::to_string(position.Get<int>()) + " (named as POSITION)");
   if (attribute->num_components() != 3)
     return fail(Code::BadHeader, name + ": the Draco POSITION attribute has " +
                                      std::to_string(int(attribute->num_components())) + " components, not 3");
   if (size_t(mesh->num_faces()) > maxTriangles)
-    return fail(Code::TooLarge, name + " decodes to " + std::to_string(mesh->num_faces()) + " triangles, over maxTriangles = " +
-                                    std::to_string(maxTriangles));
+    return fail(Code::TooLarge, name + " decodes to " + std::to_string(mesh->num_faces()) +
+                                    " triangles, over maxTriangles = " + std::to_string(maxTriangles));
   numPositions = mesh->num_points();
   xyz.resize(3 * numPositions);
   for (draco::PointIndex p(0); p < mesh->num_points(); ++p) {
@@ -113,15 +113,17 @@ Status decodeMeshoptViews(tinygltf::Model& model, size_t maxBytes, int64_t& deco
       return fail(Code::BadHeader, name + " refers to buffer " + std::to_string(buffer) + ", which does not exist");
     const std::vector<unsigned char>& source = model.buffers[size_t(buffer)].data;
     if (uint64_t(offset) > source.size() || uint64_t(length) > source.size() - uint64_t(offset))
-      return fail(Code::Truncated, name + " reads bytes " + std::to_string(offset) + ".." + std::to_string(offset + length) +
-                                       " of buffer " + std::to_string(buffer) + ", which has " +
-                                       std::to_string(source.size()) + " bytes");
+      return fail(Code::Truncated, name + " reads bytes " + std::to_string(offset) + ".." +
+                                       std::to_string(offset + length) + " of buffer " + std::to_string(buffer) +
+                                       ", which has " + std::to_string(source.size()) + " bytes");
     if (mode == "ATTRIBUTES") {
       if (stride == 0 || stride % 4 != 0 || stride > 256)
-        return fail(Code::BadHeader, name + ": ATTRIBUTES byteStride " + std::to_string(stride) + " is not a multiple of 4 in 4..256");
+        return fail(Code::BadHeader,
+                    name + ": ATTRIBUTES byteStride " + std::to_string(stride) + " is not a multiple of 4 in 4..256");
     } else if (mode == "TRIANGLES" || mode == "INDICES") {
       if (stride != 2 && stride != 4) return fail(Code::BadHeader, name + ": " + mode + " byteStride must be 2 or 4");
-      if (mode == "TRIANGLES" && count % 3 != 0) return fail(Code::BadHeader, name + ": TRIANGLES count is not a multiple of 3");
+      if (mode == "TRIANGLES" && count % 3 != 0)
+        return fail(Code::BadHeader, name + ": TRIANGLES count is not a multiple of 3");
       if (filter != "NONE") return fail(Code::BadHeader, name + ": " + mode + " data cannot have a filter");
     } else {
       return fail(Code::BadHeader, name + ": unknown mode '" + mode + "' (ATTRIBUTES, TRIANGLES or INDICES)");
@@ -129,20 +131,24 @@ Status decodeMeshoptViews(tinygltf::Model& model, size_t maxBytes, int64_t& deco
     const uint64_t bytes = uint64_t(stride) * uint64_t(count);
     total += bytes;
     if (bytes > maxBytes || total > maxBytes)
-      return fail(Code::TooLarge, name + " decodes to " + std::to_string(bytes) + " bytes, over maxBytes " + std::to_string(maxBytes));
+      return fail(Code::TooLarge,
+                  name + " decodes to " + std::to_string(bytes) + " bytes, over maxBytes " + std::to_string(maxBytes));
     std::vector<unsigned char> out(static_cast<size_t>(bytes));
     const unsigned char* in = source.data() + offset;
     int rc = 0;
-    if (mode == "ATTRIBUTES") rc = meshopt_decodeVertexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
-    else if (mode == "TRIANGLES") rc = meshopt_decodeIndexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
+    if (mode == "ATTRIBUTES")
+      rc = meshopt_decodeVertexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
+    else if (mode == "TRIANGLES")
+      rc = meshopt_decodeIndexBuffer(out.data(), size_t(count), size_t(stride), in, size_t(length));
     else rc = meshopt_decodeIndexSequence(out.data(), size_t(count), size_t(stride), in, size_t(length));
     if (rc != 0)
-      return fail(Code::ParseError, name + " (" + mode + ", " + std::to_string(count) + " elements of " + std::to_string(stride) +
-                                        " bytes) does not decode" +
+      return fail(Code::ParseError, name + " (" + mode + ", " + std::to_string(count) + " elements of " +
+                                        std::to_string(stride) + " bytes) does not decode" +
                                         (rc == -1 ? ": its codec version is newer than libmeshoptimizer 0.18 decodes"
                                                   : ": the data is malformed"));
     if (filter == "OCTAHEDRAL") {
-      if (stride != 4 && stride != 8) return fail(Code::BadHeader, name + ": OCTAHEDRAL filter needs byteStride 4 or 8");
+      if (stride != 4 && stride != 8)
+        return fail(Code::BadHeader, name + ": OCTAHEDRAL filter needs byteStride 4 or 8");
       meshopt_decodeFilterOct(out.data(), size_t(count), size_t(stride));
     } else if (filter == "QUATERNION") {
       if (stride != 8) return fail(Code::BadHeader, name + ": QUATERNION filter needs byteStride 8");

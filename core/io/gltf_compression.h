@@ -34,8 +34,7 @@ Status bufferViewRange(const tinygltf::Model& model, int viewIndex, const std::s
 // faces in Draco's order as indices into them (3 per triangle, as doubles like
 // the accessor reader's). Fails over `maxTriangles`.
 Status decodeDraco(const tinygltf::Model& model, const tinygltf::Value& ext, const std::string& what,
-                   size_t maxTriangles, std::vector<double>& xyz, size_t& numPositions,
-                   std::vector<double>& indices);
+                   size_t maxTriangles, std::vector<double>& xyz, size_t& numPositions, std::vector<double>& indices);
 #endif
 
 #ifdef TORICUT_HAVE_MESHOPT

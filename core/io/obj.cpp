@@ -17,11 +17,11 @@
 namespace toricut::io {
 namespace {
 
-const char* kObjStatements[] = {"v",      "vt",    "vn",     "vp",   "f",      "l",     "p",        "g",
-                                "o",      "s",     "mg",     "usemtl", "mtllib", "cstype", "deg",   "bmat",
-                                "step",   "curv",  "curv2",  "surf", "parm",   "trim",  "hole",     "scrv",
-                                "sp",     "end",   "con",    "bevel", "c_interp", "d_interp", "lod",  "usemap",
-                                "maplib", "shadow_obj", "trace_obj", "call", "csh", "fo"};
+const char* kObjStatements[] = {"v",      "vt",         "vn",        "vp",     "f",        "l",        "p",    "g",
+                                "o",      "s",          "mg",        "usemtl", "mtllib",   "cstype",   "deg",  "bmat",
+                                "step",   "curv",       "curv2",     "surf",   "parm",     "trim",     "hole", "scrv",
+                                "sp",     "end",        "con",       "bevel",  "c_interp", "d_interp", "lod",  "usemap",
+                                "maplib", "shadow_obj", "trace_obj", "call",   "csh",      "fo"};
 
 bool isObjStatement(std::string_view keyword) {
   for (const char* s : kObjStatements)
@@ -156,7 +156,8 @@ Status parseObj(const uint8_t* data, size_t size, const ReadOptions& options, Me
       double n[3] = {0, 0, 0};
       bool ok = true;
       float f[3] = {0, 0, 0};
-      for (int k = 0; k < 3; ++k) ok = ok && tokens.next(token) && parseDouble(token, n[k]) && toFiniteFloat(n[k], f[k]);
+      for (int k = 0; k < 3; ++k)
+        ok = ok && tokens.next(token) && parseDouble(token, n[k]) && toFiniteFloat(n[k], f[k]);
       normalValues.insert(normalValues.end(), f, f + 3);
       normalOk.push_back(ok);
       ++normals;
@@ -174,20 +175,19 @@ Status parseObj(const uint8_t* data, size_t size, const ReadOptions& options, Me
                       lineRef(lines.lineNumber()) + ": face corner '" + std::string(token) + "' is not an index");
         int64_t resolved;
         if (index == 0) {
-          return fail(Code::IndexOutOfRange,
-                      lineRef(lines.lineNumber()) + ": face index 0 (OBJ indices start at 1)");
+          return fail(Code::IndexOutOfRange, lineRef(lines.lineNumber()) + ": face index 0 (OBJ indices start at 1)");
         } else if (index > 0) {
           resolved = index - 1;
           if (resolved >= totalVertices)
-            return fail(Code::IndexOutOfRange, lineRef(lines.lineNumber()) + ": face index " +
-                                                   std::to_string(index) + " but the file has only " +
-                                                   std::to_string(totalVertices) + " vertices");
+            return fail(Code::IndexOutOfRange, lineRef(lines.lineNumber()) + ": face index " + std::to_string(index) +
+                                                   " but the file has only " + std::to_string(totalVertices) +
+                                                   " vertices");
         } else {
           resolved = vertices + index;  // -1 = the latest vertex so far
           if (resolved < 0)
             return fail(Code::IndexOutOfRange, lineRef(lines.lineNumber()) + ": relative face index " +
-                                                   std::to_string(index) + " but only " +
-                                                   std::to_string(vertices) + " vertices precede it");
+                                                   std::to_string(index) + " but only " + std::to_string(vertices) +
+                                                   " vertices precede it");
         }
         polygon.push_back(int32_t(resolved));
       }

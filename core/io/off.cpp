@@ -15,7 +15,7 @@ namespace toricut::io {
 namespace {
 
 struct OffHeader {
-  bool homogeneous = false;  // 4OFF: x y z w
+  bool homogeneous = false;       // 4OFF: x y z w
   bool dimensionFollows = false;  // nOFF: the dimension is the next number
   bool binary = false;
 };
@@ -90,7 +90,8 @@ Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Me
   }
   size_t k = 0;
   if (header.dimensionFollows) {
-    if (numbers[k] != 3) return fail(Code::BadHeader, "nOFF dimension " + std::to_string(numbers[k]) + " (only 3 is supported)");
+    if (numbers[k] != 3)
+      return fail(Code::BadHeader, "nOFF dimension " + std::to_string(numbers[k]) + " (only 3 is supported)");
     ++k;
   }
   const int64_t numVertices = numbers[k], numFaces = numbers[k + 1];
@@ -105,15 +106,15 @@ Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Me
   const uint64_t minimumBytes = uint64_t(numVertices) * 5 + uint64_t(numFaces) * 7;
   if (minimumBytes > lines.remaining() + 1)
     return fail(Code::BadHeader, "OFF header claims " + std::to_string(numVertices) + " vertices and " +
-                                     std::to_string(numFaces) + " faces but only " +
-                                     std::to_string(lines.remaining()) + " bytes follow" + atLine(headerLine));
+                                     std::to_string(numFaces) + " faces but only " + std::to_string(lines.remaining()) +
+                                     " bytes follow" + atLine(headerLine));
 
   soup.positions.resize(size_t(numVertices) * 3);
   const int dims = header.homogeneous ? 4 : 3;
   for (int64_t v = 0; v < numVertices; ++v) {
     if (!nextContentLine(lines, content))
-      return fail(Code::Truncated, "OFF file ends after " + std::to_string(v) + " of " +
-                                       std::to_string(numVertices) + " vertices");
+      return fail(Code::Truncated,
+                  "OFF file ends after " + std::to_string(v) + " of " + std::to_string(numVertices) + " vertices");
     TokenScanner tokens(content);
     double c[4] = {0, 0, 0, 1};
     for (int i = 0; i < dims; ++i) {
@@ -136,13 +137,13 @@ Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Me
   std::vector<int32_t> polygon;
   for (int64_t f = 0; f < numFaces; ++f) {
     if (!nextContentLine(lines, content))
-      return fail(Code::Truncated, "OFF file ends after " + std::to_string(f) + " of " +
-                                       std::to_string(numFaces) + " faces");
+      return fail(Code::Truncated,
+                  "OFF file ends after " + std::to_string(f) + " of " + std::to_string(numFaces) + " faces");
     TokenScanner tokens(content);
     int64_t count = 0;
     if (!tokens.next(token) || !parseInt64(token, count))
-      return fail(Code::ParseError, "face " + std::to_string(f) + " does not start with a vertex count" +
-                                        atLine(lines.lineNumber()));
+      return fail(Code::ParseError,
+                  "face " + std::to_string(f) + " does not start with a vertex count" + atLine(lines.lineNumber()));
     if (count < 3)
       return fail(Code::BadFace, "face " + std::to_string(f) + " has " + std::to_string(count) +
                                      " vertices (needs at least 3)" + atLine(lines.lineNumber()));
@@ -156,9 +157,9 @@ Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Me
         return fail(Code::ParseError, "face " + std::to_string(f) + " needs " + std::to_string(count) +
                                           " integer indices" + atLine(lines.lineNumber()));
       if (index < 0 || index >= numVertices)
-        return fail(Code::IndexOutOfRange, "face " + std::to_string(f) + " refers to vertex " +
-                                               std::to_string(index) + " but there are " +
-                                               std::to_string(numVertices) + " vertices" + atLine(lines.lineNumber()));
+        return fail(Code::IndexOutOfRange, "face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
+                                               " but there are " + std::to_string(numVertices) + " vertices" +
+                                               atLine(lines.lineNumber()));
       polygon.push_back(int32_t(index));
     }
     if (soup.triangles.size() / 3 + polygon.size() - 2 > options.maxTriangles)

@@ -41,12 +41,12 @@ Status parseOff(const uint8_t* data, size_t size, const ReadOptions& options, Me
                 SoupAttributes* attributes);
 Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
                 SoupAttributes* attributes);
-Status parseStl(const uint8_t* data, size_t size, bool binary, const ReadOptions& options, Mesh& soup,
-                ReadInfo& info, SoupAttributes* attributes);
+Status parseStl(const uint8_t* data, size_t size, bool binary, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                SoupAttributes* attributes);
 // binary = .glb container; baseDir is where side-car files are looked up (only
 // when options.allowExternalFiles).
-Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::string& baseDir,
-                 const ReadOptions& options, Mesh& soup, ReadInfo& info, SoupAttributes* attributes);
+Status parseGltf(const uint8_t* data, size_t size, bool binary, const std::string& baseDir, const ReadOptions& options,
+                 Mesh& soup, ReadInfo& info, SoupAttributes* attributes);
 
 // True if `data` is an ascii STL ("solid" then facet / endsolid keywords) rather
 // than a binary STL whose 80-byte header happens to start with "solid".

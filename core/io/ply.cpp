@@ -26,9 +26,9 @@ bool parseScalar(std::string_view name, Scalar& type) {
     const char* b;
     Scalar type;
   };
-  static const Entry kTypes[] = {{"char", "int8", Scalar::Int8},       {"uchar", "uint8", Scalar::UInt8},
-                                 {"short", "int16", Scalar::Int16},    {"ushort", "uint16", Scalar::UInt16},
-                                 {"int", "int32", Scalar::Int32},      {"uint", "uint32", Scalar::UInt32},
+  static const Entry kTypes[] = {{"char", "int8", Scalar::Int8},        {"uchar", "uint8", Scalar::UInt8},
+                                 {"short", "int16", Scalar::Int16},     {"ushort", "uint16", Scalar::UInt16},
+                                 {"int", "int32", Scalar::Int32},       {"uint", "uint32", Scalar::UInt32},
                                  {"float", "float32", Scalar::Float32}, {"double", "float64", Scalar::Float64}};
   for (const Entry& e : kTypes) {
     if (name == e.a || name == e.b) {
@@ -42,13 +42,17 @@ bool parseScalar(std::string_view name, Scalar& type) {
 size_t scalarSize(Scalar t) {
   switch (t) {
     case Scalar::Int8:
-    case Scalar::UInt8: return 1;
+    case Scalar::UInt8:
+      return 1;
     case Scalar::Int16:
-    case Scalar::UInt16: return 2;
+    case Scalar::UInt16:
+      return 2;
     case Scalar::Int32:
     case Scalar::UInt32:
-    case Scalar::Float32: return 4;
-    case Scalar::Float64: return 8;
+    case Scalar::Float32:
+      return 4;
+    case Scalar::Float64:
+      return 8;
   }
   return 0;
 }
@@ -88,14 +92,48 @@ struct BinaryCursor {
     if (bigEndian)
       for (size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (t) {
-      case Scalar::Int8: out = double(int8_t(b[0])); break;
-      case Scalar::UInt8: out = double(b[0]); break;
-      case Scalar::Int16: { int16_t v; std::memcpy(&v, b, 2); out = v; break; }
-      case Scalar::UInt16: { uint16_t v; std::memcpy(&v, b, 2); out = v; break; }
-      case Scalar::Int32: { int32_t v; std::memcpy(&v, b, 4); out = v; break; }
-      case Scalar::UInt32: { uint32_t v; std::memcpy(&v, b, 4); out = v; break; }
-      case Scalar::Float32: { float v; std::memcpy(&v, b, 4); out = v; break; }
-      case Scalar::Float64: { double v; std::memcpy(&v, b, 8); out = v; break; }
+      case Scalar::Int8:
+        out = double(int8_t(b[0]));
+        break;
+      case Scalar::UInt8:
+        out = double(b[0]);
+        break;
+      case Scalar::Int16: {
+        int16_t v;
+        std::memcpy(&v, b, 2);
+        out = v;
+        break;
+      }
+      case Scalar::UInt16: {
+        uint16_t v;
+        std::memcpy(&v, b, 2);
+        out = v;
+        break;
+      }
+      case Scalar::Int32: {
+        int32_t v;
+        std::memcpy(&v, b, 4);
+        out = v;
+        break;
+      }
+      case Scalar::UInt32: {
+        uint32_t v;
+        std::memcpy(&v, b, 4);
+        out = v;
+        break;
+      }
+      case Scalar::Float32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        out = v;
+        break;
+      }
+      case Scalar::Float64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        out = v;
+        break;
+      }
     }
     return true;
   }
@@ -145,7 +183,8 @@ Status parseHeader(const uint8_t* data, size_t size, Header& header, std::vector
   int64_t skipped = 0;  // header lines with an unknown first word
   for (;;) {
     if (!lines.next(line))
-      return fail(Code::BadHeader, "PLY header has no end_header line (file ends at byte " + std::to_string(size) + ")");
+      return fail(Code::BadHeader,
+                  "PLY header has no end_header line (file ends at byte " + std::to_string(size) + ")");
     const std::string where = " (header line " + std::to_string(lines.lineNumber()) + ")";
     TokenScanner tokens(line);
     if (!tokens.next(token)) continue;
@@ -193,8 +232,8 @@ Status parseHeader(const uint8_t* data, size_t size, Header& header, std::vector
         std::string shown(trim(line).substr(0, 60));
         for (char& c : shown)
           if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
-        warnings.push_back("skipped PLY header line " + std::to_string(lines.lineNumber()) +
-                           " (unknown keyword): \"" + shown + "\"");
+        warnings.push_back("skipped PLY header line " + std::to_string(lines.lineNumber()) + " (unknown keyword): \"" +
+                           shown + "\"");
       }
     }
   }
@@ -262,7 +301,8 @@ Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Me
           if (property.name == std::string(1, char('x' + axis))) xyz[axis] = int(p);
           if (property.name == "n" + std::string(1, char('x' + axis))) normal[axis] = int(p);
         }
-        static const char* const kUvNames[][2] = {{"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
+        static const char* const kUvNames[][2] = {
+            {"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
         for (const auto& names : kUvNames)
           for (int k = 0; k < 2; ++k)
             if (property.name == names[k] && uv[k] < 0) uv[k] = int(p);
@@ -337,8 +377,7 @@ Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Me
         if (!property.isList) {
           double value;
           if (!reader.value(property.valueType, value, error))
-            return fail(Code::Truncated,
-                        error + " in element '" + element.name + "' item " + std::to_string(item));
+            return fail(Code::Truncated, error + " in element '" + element.name + "' item " + std::to_string(item));
           if (isVertex) {
             for (int axis = 0; axis < 3; ++axis) {
               if (int(p) != xyz[axis]) continue;
@@ -349,8 +388,8 @@ Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Me
             }
             for (int axis = 0; axis < 3 && readNormals; ++axis)
               if (int(p) == normal[axis]) {
-                normalsFinite = toFiniteFloat(value, attributes->vertexNormals[size_t(item) * 3 + size_t(axis)]) &&
-                                normalsFinite;
+                normalsFinite =
+                    toFiniteFloat(value, attributes->vertexNormals[size_t(item) * 3 + size_t(axis)]) && normalsFinite;
               }
             for (int k = 0; k < 2 && readUvs; ++k)
               if (int(p) == uv[k]) {
@@ -378,15 +417,15 @@ Status parsePly(const uint8_t* data, size_t size, const ReadOptions& options, Me
             return fail(Code::Truncated, error + " in element '" + element.name + "' item " + std::to_string(item));
           if (!isIndexList) continue;
           if (!(value >= 0 && value < double(numVertices)) || value != std::floor(value))
-            return fail(Code::IndexOutOfRange, "face " + std::to_string(item) + " refers to vertex " +
-                                                   describeNumber(value) + " but there are " +
-                                                   std::to_string(numVertices) + " vertices (at " + reader.where() + ")");
+            return fail(Code::IndexOutOfRange,
+                        "face " + std::to_string(item) + " refers to vertex " + describeNumber(value) +
+                            " but there are " + std::to_string(numVertices) + " vertices (at " + reader.where() + ")");
           polygon.push_back(int32_t(value));
         }
         if (isIndexList) {
           if (soup.triangles.size() / 3 + polygon.size() - 2 > options.maxTriangles)
-            return fail(Code::TooLarge, "PLY has more than maxTriangles = " + std::to_string(options.maxTriangles) +
-                                            " triangles");
+            return fail(Code::TooLarge,
+                        "PLY has more than maxTriangles = " + std::to_string(options.maxTriangles) + " triangles");
           appendFan(polygon.data(), polygon.size(), soup.triangles);
         }
       }

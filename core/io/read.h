@@ -19,10 +19,10 @@
 namespace toricut {
 
 struct ReadOptions {
-  double weldTolerance = 0;         // 0 = exact weld by position; > 0: absolute distance (warns)
-  bool allowExternalFiles = false;  // glTF side-car .bin / URIs (only readMeshFile sets this)
-  size_t maxBytes = size_t(2) << 30;        // refuse larger inputs (TooLarge)
-  size_t maxTriangles = size_t(50) << 20;   // checked before allocating
+  double weldTolerance = 0;                // 0 = exact weld by position; > 0: absolute distance (warns)
+  bool allowExternalFiles = false;         // glTF side-car .bin / URIs (only readMeshFile sets this)
+  size_t maxBytes = size_t(2) << 30;       // refuse larger inputs (TooLarge)
+  size_t maxTriangles = size_t(50) << 20;  // checked before allocating
 };
 
 struct ReadInfo {
@@ -54,8 +54,8 @@ struct MeshAttributes {
 // Unreferenced file vertices are kept (the diagnosis reports them).
 // `attributes` (optional) receives the file's normals and UVs (MeshAttributes);
 // `mesh` and `info` are the same with or without it.
-Status readMesh(const uint8_t* data, size_t size, const std::string& fileName, const ReadOptions& options,
-                Mesh& mesh, ReadInfo& info, MeshAttributes* attributes = nullptr);
+Status readMesh(const uint8_t* data, size_t size, const std::string& fileName, const ReadOptions& options, Mesh& mesh,
+                ReadInfo& info, MeshAttributes* attributes = nullptr);
 Status readMeshFile(const std::string& path, const ReadOptions& options, Mesh& mesh, ReadInfo& info,
                     MeshAttributes* attributes = nullptr);
 

@@ -45,13 +45,13 @@ void keepFacetNormals(std::vector<float>& perVertex, SoupAttributes* attributes)
 Status parseBinaryStl(const uint8_t* data, size_t size, const ReadOptions& options, Mesh& soup, ReadInfo& info,
                       SoupAttributes* attributes) {
   if (size < kHeaderBytes)
-    return fail(Code::Truncated, "binary STL needs an 84-byte header but the file has " + std::to_string(size) +
-                                     " bytes");
+    return fail(Code::Truncated,
+                "binary STL needs an 84-byte header but the file has " + std::to_string(size) + " bytes");
   uint32_t count;
   std::memcpy(&count, data + 80, 4);
   if (count > options.maxTriangles)
-    return fail(Code::TooLarge, "binary STL header claims " + std::to_string(count) +
-                                    " triangles, over maxTriangles " + std::to_string(options.maxTriangles));
+    return fail(Code::TooLarge, "binary STL header claims " + std::to_string(count) + " triangles, over maxTriangles " +
+                                    std::to_string(options.maxTriangles));
   const uint64_t expected = kHeaderBytes + uint64_t(count) * kTriangleBytes;
   if (expected > size) {
     const uint64_t complete = (size - kHeaderBytes) / kTriangleBytes;
@@ -67,7 +67,8 @@ Status parseBinaryStl(const uint8_t* data, size_t size, const ReadOptions& optio
   std::vector<float> normals(attributes ? size_t(count) * 9 : 0);
   for (size_t t = 0; t < count; ++t) {
     if (attributes)
-      for (int k = 0; k < 9; ++k) normals[t * 9 + size_t(k)] = readFloatLe(data + kHeaderBytes + t * kTriangleBytes + 4 * (k % 3));
+      for (int k = 0; k < 9; ++k)
+        normals[t * 9 + size_t(k)] = readFloatLe(data + kHeaderBytes + t * kTriangleBytes + 4 * (k % 3));
     const uint8_t* record = data + kHeaderBytes + t * kTriangleBytes + 12;  // after the normal
     for (int k = 0; k < 9; ++k) {
       const double c = readFloatLe(record + 4 * k);
@@ -123,8 +124,8 @@ Status parseAsciiStl(const uint8_t* data, size_t size, const ReadOptions& option
         return fail(Code::BadFace, "facet " + std::to_string(facets) + " has " + std::to_string(loop.size()) +
                                        " vertices (needs at least 3)" + at());
       if (soup.triangles.size() / 3 + loop.size() - 2 > options.maxTriangles)
-        return fail(Code::TooLarge, "ascii STL has more than maxTriangles = " +
-                                        std::to_string(options.maxTriangles) + " triangles");
+        return fail(Code::TooLarge,
+                    "ascii STL has more than maxTriangles = " + std::to_string(options.maxTriangles) + " triangles");
       appendFan(loop.data(), loop.size(), soup.triangles);
       inLoop = false;
       ++facets;
@@ -165,8 +166,8 @@ bool looksLikeAsciiStl(const uint8_t* data, size_t size) {
   return head.find("facet") != std::string_view::npos || head.find("endsolid") != std::string_view::npos;
 }
 
-Status parseStl(const uint8_t* data, size_t size, bool binary, const ReadOptions& options, Mesh& soup,
-                ReadInfo& info, SoupAttributes* attributes) {
+Status parseStl(const uint8_t* data, size_t size, bool binary, const ReadOptions& options, Mesh& soup, ReadInfo& info,
+                SoupAttributes* attributes) {
   return binary ? parseBinaryStl(data, size, options, soup, info, attributes)
                 : parseAsciiStl(data, size, options, soup, info, attributes);
 }

@@ -72,8 +72,9 @@ std::vector<int32_t> toleranceGroups(const Mesh& soup, double tolerance) {
     }
   std::vector<int32_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](int32_t a, int32_t b) { return cell[size_t(a)] != cell[size_t(b)] ? cell[size_t(a)] < cell[size_t(b)] : a < b; });
+  std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
+    return cell[size_t(a)] != cell[size_t(b)] ? cell[size_t(a)] < cell[size_t(b)] : a < b;
+  });
   std::vector<std::array<int64_t, 3>> sortedCells(n);
   for (size_t i = 0; i < n; ++i) sortedCells[i] = cell[size_t(order[i])];
 

@@ -49,12 +49,30 @@ std::array<float, 3> paletteColor(int32_t label) {
   const double s = 0.65, v = 0.9, c = v * s, m = v - c;
   double r = 0, g = 0, b = 0;
   switch (int(hue)) {
-    case 0: r = c; g = c * x; break;
-    case 1: r = c * x; g = c; break;
-    case 2: g = c; b = c * x; break;
-    case 3: g = c * x; b = c; break;
-    case 4: r = c * x; b = c; break;
-    default: r = c; b = c * x; break;
+    case 0:
+      r = c;
+      g = c * x;
+      break;
+    case 1:
+      r = c * x;
+      g = c;
+      break;
+    case 2:
+      g = c;
+      b = c * x;
+      break;
+    case 3:
+      g = c * x;
+      b = c;
+      break;
+    case 4:
+      r = c * x;
+      b = c;
+      break;
+    default:
+      r = c;
+      b = c * x;
+      break;
   }
   return {float(r + m), float(g + m), float(b + m)};
 }
@@ -111,10 +129,10 @@ std::vector<uint8_t> writeBinaryStl(const Mesh& mesh) {
 }
 
 std::vector<uint8_t> writePly(const Mesh& mesh) {
-  const std::string header = "ply\nformat binary_little_endian 1.0\ncomment toricut\nelement vertex " +
-                             std::to_string(mesh.numVertices()) +
-                             "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
-                             std::to_string(mesh.numTriangles()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\ncomment toricut\nelement vertex " + std::to_string(mesh.numVertices()) +
+      "\nproperty double x\nproperty double y\nproperty double z\nelement face " + std::to_string(mesh.numTriangles()) +
+      "\nproperty list uchar int vertex_indices\nend_header\n";
   std::vector<uint8_t> out(header.begin(), header.end());
   out.reserve(header.size() + mesh.positions.size() * 8 + mesh.numTriangles() * 13);
   for (double c : mesh.positions) appendLe(out, c);
@@ -192,8 +210,9 @@ std::vector<uint8_t> writePartsGlb(const Mesh& mesh, const std::vector<int32_t>&
     alignTo4(bin);
     const size_t positionOffset = bin.size();
     appendBytes(bin, positions.data(), positions.size());
-    const int positionAccessor = addAccessor(addView(positionOffset, positions.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, numVertices);
+    const int positionAccessor =
+        addAccessor(addView(positionOffset, positions.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, numVertices);
     model.accessors[size_t(positionAccessor)].minValues = lo;  // required for POSITION by the spec
     model.accessors[size_t(positionAccessor)].maxValues = hi;
     const size_t idOffset = bin.size();

@@ -10,8 +10,8 @@ Status coneBoundaries(Mesh& mesh, Halfedges& he, std::vector<uint8_t>& isVirtual
   std::vector<uint8_t> outgoing(mesh.numVertices(), 0);
   for (int32_t h = 0; h < nh; ++h)
     if (he.twin[h] < 0 && outgoing[tailVertex(mesh, h)]++)
-      return fail(Code::NonManifoldVertex, "vertex " + std::to_string(tailVertex(mesh, h)) +
-                                               " lies on two boundary loops (pinched boundary)");
+      return fail(Code::NonManifoldVertex,
+                  "vertex " + std::to_string(tailVertex(mesh, h)) + " lies on two boundary loops (pinched boundary)");
   std::vector<uint8_t> seen(nh, 0);
   int32_t loops = 0;
   for (int32_t h0 = 0; h0 < nh; ++h0) {

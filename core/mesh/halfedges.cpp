@@ -48,7 +48,9 @@ Status buildHalfedges(const Mesh& mesh, Halfedges& out) {
 
   // Halfedges by their undirected key; equal keys are the same edge.
   const std::vector<HalfedgeKey> keys = sortedHalfedgeKeys(mesh);
-  auto where = [&](int32_t i) { return "edge (" + std::to_string(keys[i].lo) + ", " + std::to_string(keys[i].hi) + ")"; };
+  auto where = [&](int32_t i) {
+    return "edge (" + std::to_string(keys[i].lo) + ", " + std::to_string(keys[i].hi) + ")";
+  };
   out.edgeHalfedge.reserve(nh / 2 + nh / 8);  // E = 3F/2 on a closed surface, a little more with boundaries
   for (int32_t i = 0; i < nh;) {
     int32_t j = i + 1;

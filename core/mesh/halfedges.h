@@ -12,9 +12,9 @@
 namespace toricut {
 
 struct Halfedges {
-  std::vector<int32_t> twin;          // per halfedge; -1 on a boundary halfedge
-  std::vector<int32_t> edge;          // per halfedge: undirected edge id
-  std::vector<int32_t> edgeHalfedge;  // per edge: its halfedge with the smaller index
+  std::vector<int32_t> twin;            // per halfedge; -1 on a boundary halfedge
+  std::vector<int32_t> edge;            // per halfedge: undirected edge id
+  std::vector<int32_t> edgeHalfedge;    // per edge: its halfedge with the smaller index
   std::vector<int32_t> vertexHalfedge;  // per vertex: one outgoing halfedge (a boundary one if any), -1 if unused
 
   int32_t numHalfedges() const { return static_cast<int32_t>(twin.size()); }

@@ -33,13 +33,16 @@ RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
     edgeOf[keys[i].slot] = static_cast<int32_t>(firstKey.size() - 1);
   }
   std::vector<std::vector<int32_t>> facesOf(firstKey.size());
-  for (size_t i = 0; i < keys.size(); ++i) facesOf[edgeOf[keys[i].slot]].push_back(static_cast<int32_t>(keys[i].slot / 3));
+  for (size_t i = 0; i < keys.size(); ++i)
+    facesOf[edgeOf[keys[i].slot]].push_back(static_cast<int32_t>(keys[i].slot / 3));
   // Red triangles and their closure: two split edges make a triangle red.
   std::vector<uint8_t> red(nt, 0), split(firstKey.size(), 0);
   std::vector<int32_t> work;
   for (size_t t = 0; t < nt; ++t)
     if (t < redIn.size() && redIn[t]) work.push_back(static_cast<int32_t>(t));
-  auto splitCount = [&](size_t t) { return split[edgeOf[3 * t]] + split[edgeOf[3 * t + 1]] + split[edgeOf[3 * t + 2]]; };
+  auto splitCount = [&](size_t t) {
+    return split[edgeOf[3 * t]] + split[edgeOf[3 * t + 1]] + split[edgeOf[3 * t + 2]];
+  };
   while (!work.empty()) {
     const int32_t t = work.back();
     work.pop_back();
@@ -106,8 +109,6 @@ RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
   return out;
 }
 
-Mesh subdivide(const Mesh& mesh) {
-  return refineLocally(mesh, std::vector<uint8_t>(mesh.numTriangles(), 1)).mesh;
-}
+Mesh subdivide(const Mesh& mesh) { return refineLocally(mesh, std::vector<uint8_t>(mesh.numTriangles(), 1)).mesh; }
 
 }  // namespace toricut

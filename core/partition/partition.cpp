@@ -8,8 +8,8 @@
 #include <string>
 
 #include "cut/dual_dijkstra.h"
-#include "topology/face_topology.h"
 #include "cut/min_cut.h"
+#include "topology/face_topology.h"
 
 namespace toricut {
 
@@ -50,7 +50,8 @@ std::vector<int32_t> voronoiCells(const Mesh& mesh, const Halfedges& he, const s
   DualDijkstra dijkstra(he);
   dijkstra.run(
       sources, labels, [](int32_t) { return true; },
-      [&](int32_t h) { return norm(centroid[faceOf(he.twin[h])] - centroid[faceOf(h)]); }, [](int32_t) { return false; });
+      [&](int32_t h) { return norm(centroid[faceOf(he.twin[h])] - centroid[faceOf(h)]); },
+      [](int32_t) { return false; });
   std::vector<int32_t> cell(nf);
   for (int32_t f = 0; f < nf; ++f) cell[f] = dijkstra.label(f);
   return cell;
@@ -155,8 +156,10 @@ struct Partitioner {
     std::vector<int32_t> seedFaces;
     for (int32_t f : nodes)
       if (in.owner[f] == i) seedFaces.push_back(f);
-    std::vector<int32_t> cellFaces = std::move(
-        edgeComponents(he, {seedFaces.front()}, [&](int32_t f) { return inCell[f] != 0; }, mark).front());
+    std::vector<int32_t> cellFaces =
+        std::move(edgeComponents(
+                      he, {seedFaces.front()}, [&](int32_t f) { return inCell[f] != 0; }, mark)
+                      .front());
     for (int32_t f : cut.sourceSide) inCell[f] = 0;
     return cellFaces;
   }
@@ -166,7 +169,8 @@ struct Partitioner {
   void accept(int32_t r, int32_t i, std::vector<int32_t> cellFaces) {
     for (int32_t f : cellFaces) inCell[f] = 1;
     const std::vector<int32_t> faces = std::move(regions[r].faces);
-    auto rest = edgeComponents(he, faces, [&](int32_t f) { return regionOf[f] == r && !inCell[f]; }, mark);
+    auto rest = edgeComponents(
+        he, faces, [&](int32_t f) { return regionOf[f] == r && !inCell[f]; }, mark);
     for (auto& piece : rest) {
       std::vector<int32_t> seeds;
       for (int32_t f : piece)
@@ -188,7 +192,8 @@ struct Partitioner {
       regionOf[f] = -1;
       for (int k = 0; k < 3; ++k) {
         const int32_t t = he.twin[3 * f + k];
-        if (t >= 0 && !inCell[faceOf(t)]) onBorder[mesh.triangles[3 * f + k]] = onBorder[mesh.triangles[3 * f + (k + 1) % 3]] = 1;
+        if (t >= 0 && !inCell[faceOf(t)])
+          onBorder[mesh.triangles[3 * f + k]] = onBorder[mesh.triangles[3 * f + (k + 1) % 3]] = 1;
       }
     }
     for (int32_t f : cellFaces) inCell[f] = 0;
@@ -232,7 +237,8 @@ struct Partitioner {
     analyzer = std::make_unique<FaceSetAnalyzer>(topo);
     std::vector<std::vector<int32_t>> cells(in.seeds);
     for (int32_t f = 0; f < static_cast<int32_t>(out.faceLabel.size()); ++f) {
-      if (out.faceLabel[f] < 0) return fail(Code::SplitFailed, "partition: face " + std::to_string(f) + " is in no cell");
+      if (out.faceLabel[f] < 0)
+        return fail(Code::SplitFailed, "partition: face " + std::to_string(f) + " is in no cell");
       cells[out.faceLabel[f]].push_back(f);
     }
     for (int32_t k = 0; k < in.seeds; ++k) {
@@ -252,12 +258,12 @@ Status validate(const PartitionInput& in) {
   const size_t ne = static_cast<size_t>(in.halfedges->numEdges());
   const size_t nf = in.mesh->numTriangles();
   if (in.capacity.size() != ne)
-    return fail(Code::InvalidArgument, "partitionBySeeds: capacities do not match the " +
-                                           std::to_string(ne) + " edges");
+    return fail(Code::InvalidArgument,
+                "partitionBySeeds: capacities do not match the " + std::to_string(ne) + " edges");
   for (size_t e = 0; e < ne; ++e)
     if (!(in.capacity[e] > 0.0) || !std::isfinite(in.capacity[e]))
-      return fail(Code::InvalidArgument, "partitionBySeeds: capacity of edge " + std::to_string(e) +
-                                             " is not positive and finite");
+      return fail(Code::InvalidArgument,
+                  "partitionBySeeds: capacity of edge " + std::to_string(e) + " is not positive and finite");
   if (in.owner.size() != nf) return fail(Code::InvalidArgument, "partitionBySeeds: owner does not match the faces");
   if (in.seeds < 1) return fail(Code::InvalidArgument, "partitionBySeeds: no seeds");
   if (in.windowMargin < 0 || !(in.disjointPenalty >= 1.0) || in.disjointPenalty > 1024.0)
@@ -265,8 +271,8 @@ Status validate(const PartitionInput& in) {
   std::vector<uint8_t> present(in.seeds, 0);
   for (size_t f = 0; f < nf; ++f) {
     if (in.owner[f] >= in.seeds || in.owner[f] < -1)
-      return fail(Code::InvalidArgument, "partitionBySeeds: face " + std::to_string(f) + " names seed " +
-                                             std::to_string(in.owner[f]));
+      return fail(Code::InvalidArgument,
+                  "partitionBySeeds: face " + std::to_string(f) + " names seed " + std::to_string(in.owner[f]));
     if (in.owner[f] >= 0) present[in.owner[f]] = 1;
   }
   for (int32_t k = 0; k < in.seeds; ++k)

@@ -28,8 +28,8 @@ struct PartitionInput {
   // faces, docs/algorithm.md §6.5), and its halfedges.
   const Mesh* mesh = nullptr;
   const Halfedges* halfedges = nullptr;
-  std::vector<double> capacity;     // per edge: eq. (1), > 0 and finite
-  std::vector<int32_t> owner;       // per face: its seed (0 .. seeds-1) or -1 (core/seeds/seeds.h)
+  std::vector<double> capacity;  // per edge: eq. (1), > 0 and finite
+  std::vector<int32_t> owner;    // per face: its seed (0 .. seeds-1) or -1 (core/seeds/seeds.h)
   int32_t seeds = 0;
   // Disjoint mode (Chambers et al.): edges at an earlier border cost this much
   // more, so later cuts keep off earlier ones (best effort).

@@ -45,7 +45,9 @@ Status SeedBuilder::placeLoopSeeds() {
   // two seeds has no other vertex).
   int mode = 0;  // 0 apart, 1 touching, 2 along borders
   // The vertices a loop may pass in modes 0 and 1, as a mask (none in mode 2).
-  auto modeMask = [&]() -> const std::vector<uint8_t>* { return mode == 0 ? &apart_ : mode == 1 ? &allowed_ : nullptr; };
+  auto modeMask = [&]() -> const std::vector<uint8_t>* {
+    return mode == 0 ? &apart_ : mode == 1 ? &allowed_ : nullptr;
+  };
   const std::function<bool(int32_t)> allowed = [&](int32_t v) {
     if (const std::vector<uint8_t>* mask = modeMask()) return (*mask)[v] != 0;
     bool ok = !forbiddenNear_[v], some = false;
@@ -193,9 +195,7 @@ Status SeedBuilder::placeLoopSeeds() {
     int32_t rippedUp = 0;
   } bestState;
   int32_t ripUps = 0, idleStalls = 0;
-  auto fits = [&]() {
-    return static_cast<int32_t>(bestState.loops.size()) < out_.count() || bestState.owner.empty();
-  };
+  auto fits = [&]() { return static_cast<int32_t>(bestState.loops.size()) < out_.count() || bestState.owner.empty(); };
   while (out_.count() < g) {
     if (queue.empty() && seedsAtSampling < out_.count()) {
       seedsAtSampling = out_.count();
@@ -250,10 +250,8 @@ Status SeedBuilder::placeLoopSeeds() {
     while (!queue.empty() && static_cast<int32_t>(picks.size()) < in_.candidatesPerSeed) {
       const int32_t s = queue.top().second;
       queue.pop();
-      if (loopValid(loop[s]))
-        picks.push_back(s);
-      else
-        refresh(s);
+      if (loopValid(loop[s])) picks.push_back(s);
+      else refresh(s);
     }
     int32_t best = -1;
     std::vector<int32_t> bestSeed;
@@ -285,7 +283,8 @@ Status SeedBuilder::placeLoopSeeds() {
       rejectedAt[bestSeed] = restVersion_;
       const size_t touching = seedsTouching(bestSeed).size();
       Squeezed candidate{bestSeed, loop[best], touching};
-      const bool listed = std::any_of(squeezed.begin(), squeezed.end(), [&](const Squeezed& q) { return q.seed == bestSeed; });
+      const bool listed =
+          std::any_of(squeezed.begin(), squeezed.end(), [&](const Squeezed& q) { return q.seed == bestSeed; });
       if (!listed && (squeezed.size() < kSqueezedKept || candidate < squeezed.back())) {
         squeezed.insert(std::upper_bound(squeezed.begin(), squeezed.end(), candidate), std::move(candidate));
         if (squeezed.size() > kSqueezedKept) squeezed.pop_back();

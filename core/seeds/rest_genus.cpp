@@ -66,7 +66,8 @@ LoopCounts loopsThroughSeed(const Sets& s, const std::vector<int32_t>& vertices,
   auto nextExit = [&](int32_t h) {
     const Exit at{sc.loopOf[h], sc.posOf[h], h};
     auto it = std::upper_bound(exits.begin(), exits.end(), at);
-    if (it == exits.end() || it->loop != at.loop) it = std::lower_bound(exits.begin(), exits.end(), Exit{at.loop, -1, -1});
+    if (it == exits.end() || it->loop != at.loop)
+      it = std::lower_bound(exits.begin(), exits.end(), Exit{at.loop, -1, -1});
     return it->h;
   };
   for (int32_t v : vertices)
@@ -99,8 +100,8 @@ LoopCounts loopsThroughSeed(const Sets& s, const std::vector<int32_t>& vertices,
 // growing. It stops early, with fewer than `wanted` (or, for `wanted` 0, with
 // the searches started), once the count cannot be `wanted`: the result is
 // `wanted` exactly when the count is.
-int32_t componentsNextToSeed(const Sets& s, const std::vector<int32_t>& seed, int32_t wanted,
-                             RestGenusScratch& sc, uint32_t mark) {
+int32_t componentsNextToSeed(const Sets& s, const std::vector<int32_t>& seed, int32_t wanted, RestGenusScratch& sc,
+                             uint32_t mark) {
   std::vector<int32_t> parent;
   std::vector<std::vector<int32_t>> queue;
   std::vector<size_t> head;
@@ -195,9 +196,7 @@ bool restGenusAfterIs(const RestFaces& rest, const std::vector<int32_t>& seed, i
       sc.vertexSeen[v] = 1;
       vertices.push_back(v);
       bool full = true;
-      forEachOutgoing(he, v, [&](int32_t g) {
-        full = full && s.before(faceOf(g)) && he.twin[prevHalfedge(g)] >= 0;
-      });
+      forEachOutgoing(he, v, [&](int32_t g) { full = full && s.before(faceOf(g)) && he.twin[prevHalfedge(g)] >= 0; });
       fullLost += full;
     }
   const int32_t chiChange = -static_cast<int32_t>(seed.size()) + edgesLost - fullLost;

@@ -37,19 +37,19 @@ struct RestFaces {
 
 // Per-mesh scratch, sized once; every call leaves it ready for the next.
 struct RestGenusScratch {
-  std::vector<uint8_t> inSeed;      // per face
-  std::vector<uint32_t> loopStamp;  // per halfedge: walked in this call
+  std::vector<uint8_t> inSeed;         // per face
+  std::vector<uint32_t> loopStamp;     // per halfedge: walked in this call
   std::vector<int32_t> loopOf, posOf;  // per halfedge on R's boundary: its loop, and its place along it (else -1)
   uint64_t labelled = ~uint64_t{0};    // the rest's version the loops were numbered for
-  std::vector<uint32_t> faceStamp;  // per face: reached by a search in this call
-  std::vector<int32_t> region;      // per face, valid where faceStamp is current: its search
-  std::vector<uint8_t> vertexSeen;  // per vertex
+  std::vector<uint32_t> faceStamp;     // per face: reached by a search in this call
+  std::vector<int32_t> region;         // per face, valid where faceStamp is current: its search
+  std::vector<uint8_t> vertexSeen;     // per vertex
   uint32_t stamp = 0;
 };
 
 // Whether R \ seed has genus `target` (summed over its components), given R's
 // genus. `seed`: distinct faces of R, connected across edges, of genus >= 1.
-bool restGenusAfterIs(const RestFaces& rest, const std::vector<int32_t>& seed, int32_t genusBefore,
-                      int32_t target, RestGenusScratch& scratch);
+bool restGenusAfterIs(const RestFaces& rest, const std::vector<int32_t>& seed, int32_t genusBefore, int32_t target,
+                      RestGenusScratch& scratch);
 
 }  // namespace toricut

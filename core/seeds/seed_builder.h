@@ -94,21 +94,23 @@ class SeedBuilder {
     ++restVersion_;
   }
 
-  std::vector<int32_t> owner_;   // per face: seed index, -1 in the rest
-  std::vector<uint8_t> forbidden_;  // per vertex: a cone's apex, or a copy of an input vertex on a loop (no loop passes it)
+  std::vector<int32_t> owner_;  // per face: seed index, -1 in the rest
+  std::vector<uint8_t>
+      forbidden_;  // per vertex: a cone's apex, or a copy of an input vertex on a loop (no loop passes it)
   std::vector<uint8_t> baseForbidden_, baseForbiddenNear_;  // the same before any loop was taken
   std::vector<std::pair<int32_t, int32_t>> copies_;  // (input vertex, vertex) of the vertices with copies, sorted
-  std::vector<uint8_t> blocked_;  // per vertex: on a seed
+  std::vector<uint8_t> blocked_;                     // per vertex: on a seed
   std::vector<int32_t> takenAt_;  // per vertex: the number of seeds placed when a face at it was last taken (0: never)
-  int32_t placed_ = 0;              // seeds placed so far
+  int32_t placed_ = 0;            // seeds placed so far
   std::vector<uint8_t> onBoundary_;  // per vertex: on an input boundary (a vertex of a cone)
-  std::vector<uint8_t> crowded_, baseCrowded_;  // per face: at a vertex on a seed or on an input boundary; the latter only
-  std::vector<double> crossing_;  // per halfedge: distance between the centroids of its two faces
-  std::vector<uint8_t> allowed_;  // per vertex: not forbidden, and no face of its star is in a seed
-  std::vector<uint8_t> apart_;    // per vertex: it and its ring unblocked (its star keeps off every seed)
+  std::vector<uint8_t> crowded_,
+      baseCrowded_;                     // per face: at a vertex on a seed or on an input boundary; the latter only
+  std::vector<double> crossing_;        // per halfedge: distance between the centroids of its two faces
+  std::vector<uint8_t> allowed_;        // per vertex: not forbidden, and no face of its star is in a seed
+  std::vector<uint8_t> apart_;          // per vertex: it and its ring unblocked (its star keeps off every seed)
   std::vector<uint8_t> forbiddenNear_;  // per vertex: forbidden or next to a forbidden vertex
-  std::vector<uint8_t> side_;     // per face, scratch: 1 left of the loop, 2 right, 3 both
-  std::vector<uint8_t> inSet_;    // per face, scratch
+  std::vector<uint8_t> side_;           // per face, scratch: 1 left of the loop, 2 right, 3 both
+  std::vector<uint8_t> inSet_;          // per face, scratch
   // While the terminal seeds are placed: per face / vertex, the terminal whose
   // band holds it (-1 none, -2 several vertices' owners), and the terminal routed now.
   std::vector<int32_t> reservedBy_, reservedV_;

@@ -71,8 +71,7 @@ bool SeedBuilder::buildSeed(const Cycle& a, std::vector<int32_t>& seed, const st
     end = dijkstra_.run(
         left, {},
         [&](int32_t f) {
-          return side_[f] == 0 && owner_[f] < 0 && !isVirtual(f) && !reservedElsewhere(f) &&
-                 (!within || (*within)[f]);
+          return side_[f] == 0 && owner_[f] < 0 && !isVirtual(f) && !reservedElsewhere(f) && (!within || (*within)[f]);
         },
         [&](int32_t h) {
           const int32_t f = faceOf(he_.twin[h]);
@@ -215,7 +214,8 @@ void SeedBuilder::placeTerminalSeeds() {
   reservedV_.assign(mesh_.numVertices(), -1);
   std::vector<uint8_t> usable(nt, 1);
   for (int32_t k = 0; k < nt; ++k) {
-    for (int32_t v : in_.terminals[k]) usable[k] = usable[k] && v >= 0 && v < static_cast<int32_t>(allowed_.size()) && allowed_[v];
+    for (int32_t v : in_.terminals[k])
+      usable[k] = usable[k] && v >= 0 && v < static_cast<int32_t>(allowed_.size()) && allowed_[v];
     if (!usable[k]) continue;
     for (int32_t v : in_.terminals[k])
       forEachOutgoing(he_, v, [&](int32_t h) {
@@ -232,8 +232,7 @@ void SeedBuilder::placeTerminalSeeds() {
   for (int32_t k = 0; k < nt; ++k) {
     if (!usable[k]) continue;
     current_ = k;
-    if (cleanSeedOf(in_.terminals[k], seed) &&
-        (apartFromSeeds(seed) || restGenusAfterIs(seed, g - out_.count() - 1))) {
+    if (cleanSeedOf(in_.terminals[k], seed) && (apartFromSeeds(seed) || restGenusAfterIs(seed, g - out_.count() - 1))) {
       place(out_.count(), seed);
       takeLoop(in_.terminals[k]);
       out_.loops.push_back(in_.terminals[k]);
@@ -251,10 +250,8 @@ void SeedBuilder::placeTerminalSeeds() {
 // across a refinement) or the terminals', then shortest loops.
 Status SeedBuilder::run() {
   Status st = setUp();
-  if (st.ok() && in_.initialOwner.empty())
-    placeTerminalSeeds();
-  else if (st.ok())
-    st = placeGivenSeeds();
+  if (st.ok() && in_.initialOwner.empty()) placeTerminalSeeds();
+  else if (st.ok()) st = placeGivenSeeds();
   if (st.ok()) st = placeLoopSeeds();
   if (st.ok()) st = findGivenSeedLoops();
   out_.owner = owner_;
@@ -362,8 +359,7 @@ Status SeedBuilder::placeGivenSeeds() {
     Cycle used;
     for (const Cycle& c : tried)
       if (buildSeed(c, shrunk, &within) && shrunk.size() < given[k].size() &&
-          std::all_of(shrunk.begin(), shrunk.end(), [&](int32_t f) { return within[f] != 0; }) &&
-          cleanSeed(shrunk)) {
+          std::all_of(shrunk.begin(), shrunk.end(), [&](int32_t f) { return within[f] != 0; }) && cleanSeed(shrunk)) {
         used = c;
         break;
       }

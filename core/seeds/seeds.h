@@ -68,13 +68,14 @@ struct SeedInput {
 };
 
 struct SeedSet {
-  std::vector<int32_t> owner;                // per face: seed index, -1 in the rest (on a failure: the seeds so far)
-  std::vector<std::vector<int32_t>> loops;   // per seed: a closed vertex loop inside it (its terminal or its shortest loop)
-  std::vector<SeedSource> source;            // per seed: how it was made
-  int32_t rejected = 0;      // candidates whose seed failed a check
-  int32_t tookMore = 0;      // of those: clean seeds that would have cost the rest more than one handle
-  int32_t rippedUp = 0;      // such seeds placed after all, the seeds they touched taken out and placed again
-  bool stalled = false;  // strict mode ran out of room
+  std::vector<int32_t> owner;  // per face: seed index, -1 in the rest (on a failure: the seeds so far)
+  std::vector<std::vector<int32_t>>
+      loops;                       // per seed: a closed vertex loop inside it (its terminal or its shortest loop)
+  std::vector<SeedSource> source;  // per seed: how it was made
+  int32_t rejected = 0;            // candidates whose seed failed a check
+  int32_t tookMore = 0;            // of those: clean seeds that would have cost the rest more than one handle
+  int32_t rippedUp = 0;            // such seeds placed after all, the seeds they touched taken out and placed again
+  bool stalled = false;            // strict mode ran out of room
   int32_t count() const { return static_cast<int32_t>(loops.size()); }
   int32_t fromTerminals() const {
     int32_t n = 0;

@@ -23,11 +23,11 @@ namespace {
 // not "clean" and stay out of every band).
 struct Topology {
   int32_t nv = 0, nf = 0;
-  std::vector<int32_t> vfStart, vf;  // vertex -> incident faces (CSR)
-  std::vector<int32_t> adjStart, adj;  // vertex -> neighbours (CSR, via edges of non-degenerate faces)
-  std::vector<uint64_t> edgeKeys;    // sorted
+  std::vector<int32_t> vfStart, vf;               // vertex -> incident faces (CSR)
+  std::vector<int32_t> adjStart, adj;             // vertex -> neighbours (CSR, via edges of non-degenerate faces)
+  std::vector<uint64_t> edgeKeys;                 // sorted
   std::vector<std::array<int32_t, 2>> edgeFaces;  // first two faces
-  std::vector<int32_t> edgeCount;    // faces on the edge
+  std::vector<int32_t> edgeCount;                 // faces on the edge
 
   int32_t findEdge(int32_t a, int32_t b) const {
     const uint64_t k = edgeKey(a, b);
@@ -234,7 +234,8 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
       if (t.edgeCount[e] != 2) continue;
       const int32_t f0 = t.edgeFaces[e][0], f1 = t.edgeFaces[e][1];
       if (labels[f0] < 0 || labels[f1] < 0 || labels[f0] == labels[f1]) continue;
-      const int32_t a = static_cast<int32_t>(t.edgeKeys[e] >> 32), b = static_cast<int32_t>(t.edgeKeys[e] & 0xffffffffu);
+      const int32_t a = static_cast<int32_t>(t.edgeKeys[e] >> 32),
+                    b = static_cast<int32_t>(t.edgeKeys[e] & 0xffffffffu);
       auto runs = [&](int32_t f) {  // +1: f runs a -> b
         for (int j = 0; j < 3; ++j)
           if (m.corner(f, j) == a && m.corner(f, (j + 1) % 3) == b) return 1;
@@ -274,8 +275,8 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
 
   // Candidates: within k rings of one pair's border and at least two rings
   // nearer to it than to any other pair's (so candidates of two pairs are never
-  // neighbours, and no face has free vertices of two pairs), clean with clean neighbours, not protected, only that pair's two
-  // labels, and when on the border, a simple border vertex (two label changes round it).
+  // neighbours, and no face has free vertices of two pairs), clean with clean neighbours, not protected, only that
+  // pair's two labels, and when on the border, a simple border vertex (two label changes round it).
   std::vector<uint8_t> pairFrozen(np, 0);
   if (in.frozenLabels)
     for (int32_t p = 0; p < np; ++p)
@@ -488,7 +489,7 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
         int neg = 0, pos = 0;
         for (int j = 0; j < 3; ++j) {
           const int sj = sideOf(m.corner(f, j), p);
-          neg += sj < 0, pos += sj > 0;
+          neg += sj<0, pos += sj> 0;
         }
         if (neg && pos) return -9;
         return neg ? pairs[p].a : pos ? pairs[p].b : labels[f];
@@ -497,7 +498,7 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
         const int32_t c[3] = {m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)};
         int sd[3];
         for (int j = 0; j < 3; ++j) sd[j] = sideOf(c[j], p);
-        const bool neg = sd[0] < 0 || sd[1] < 0 || sd[2] < 0, pos = sd[0] > 0 || sd[1] > 0 || sd[2] > 0;
+        const bool neg = sd[0] < 0 || sd[1] < 0 || sd[2]<0, pos = sd[0]> 0 || sd[1] > 0 || sd[2] > 0;
         if (neg && pos) {
           std::vector<int32_t> ends;
           for (int j = 0; j < 3; ++j) {
@@ -651,7 +652,7 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     }
     int s[3];
     for (int j = 0; j < 3; ++j) s[j] = sideOf(c[j], p);
-    const bool neg = s[0] < 0 || s[1] < 0 || s[2] < 0, pos = s[0] > 0 || s[1] > 0 || s[2] > 0;
+    const bool neg = s[0] < 0 || s[1] < 0 || s[2]<0, pos = s[0]> 0 || s[1] > 0 || s[2] > 0;
     if (!(neg && pos)) {
       const int32_t l = neg ? pairs[p].a : pos ? pairs[p].b : labels[f];
       if (l != labels[f]) pairChanged[p] = 1;

@@ -24,10 +24,11 @@
 namespace toricut {
 
 struct SmoothBordersOptions {
-  int rings = 3;             // band half-width in vertex rings round the border
+  int rings = 3;               // band half-width in vertex rings round the border
   double snapFraction = 0.15;  // a crossing this close (fraction of the edge) to a vertex moves onto the vertex
-  double minWeight = 0.05;   // clamp of the cotangent weights (> 0: the maximum principle)
-  double creaseDegrees = 20;  // border edges on concave creases sharper than this stay (as border_measures.h counts them; >= 180: none)
+  double minWeight = 0.05;     // clamp of the cotangent weights (> 0: the maximum principle)
+  double creaseDegrees =
+      20;  // border edges on concave creases sharper than this stay (as border_measures.h counts them; >= 180: none)
 };
 
 struct SmoothBordersInput {
@@ -41,9 +42,9 @@ struct SmoothBordersInput {
 };
 
 struct SmoothBordersOutput {
-  Mesh mesh;                     // input vertices keep their ids; new vertices on split edges follow
-  std::vector<int32_t> labels;   // per triangle of mesh
-  std::vector<int32_t> parent;   // per triangle of mesh: the input triangle it lies in (children follow in parent order)
+  Mesh mesh;                    // input vertices keep their ids; new vertices on split edges follow
+  std::vector<int32_t> labels;  // per triangle of mesh
+  std::vector<int32_t> parent;  // per triangle of mesh: the input triangle it lies in (children follow in parent order)
   // Split edges: (min(a,b), max(a,b)) -> new vertex, sorted, for remapping edge loops.
   std::vector<std::pair<uint64_t, int32_t>> splitEdges;
   int32_t borders = 0;          // pairs of adjacent parts

@@ -12,10 +12,10 @@
 namespace toricut {
 
 struct EdgeTable {
-  std::vector<int32_t> lo, hi;       // per edge: endpoint vertices, lo < hi; edges sorted by (lo, hi)
-  std::vector<int32_t> offset;       // per edge e: its halfedges are halfedges[offset[e] .. offset[e+1])
-  std::vector<int32_t> halfedges;    // grouped by edge, ascending within an edge
-  std::vector<int32_t> edgeOf;       // per halfedge 3t+i: its edge, -1 for faces left out
+  std::vector<int32_t> lo, hi;     // per edge: endpoint vertices, lo < hi; edges sorted by (lo, hi)
+  std::vector<int32_t> offset;     // per edge e: its halfedges are halfedges[offset[e] .. offset[e+1])
+  std::vector<int32_t> halfedges;  // grouped by edge, ascending within an edge
+  std::vector<int32_t> edgeOf;     // per halfedge 3t+i: its edge, -1 for faces left out
 
   int32_t numEdges() const { return static_cast<int32_t>(lo.size()); }
   int32_t degree(int32_t e) const { return offset[e + 1] - offset[e]; }  // faces on the edge

@@ -18,12 +18,12 @@ namespace toricut {
 enum class FaceDrop : uint8_t { Kept, Invalid, Degenerate, Duplicate, TwoSided };
 
 struct FaceFilter {
-  std::vector<char> keep;       // per input triangle
-  std::vector<FaceDrop> drop;   // per input triangle: why it was dropped (Kept if not)
-  int32_t invalid = 0;          // faces with a vertex index outside [0, numVertices) (dropped)
+  std::vector<char> keep;      // per input triangle
+  std::vector<FaceDrop> drop;  // per input triangle: why it was dropped (Kept if not)
+  int32_t invalid = 0;         // faces with a vertex index outside [0, numVertices) (dropped)
   int32_t firstInvalid = -1;
-  int32_t degenerate = 0;       // repeated vertex (dropped)
-  int32_t duplicate = 0;        // same vertices, same orientation as an earlier face (dropped)
+  int32_t degenerate = 0;  // repeated vertex (dropped)
+  int32_t duplicate = 0;   // same vertices, same orientation as an earlier face (dropped)
   std::vector<std::pair<int32_t, int32_t>> oppositePairs;  // (earlier face, later face), ascending; both dropped
 };
 

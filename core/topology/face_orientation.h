@@ -16,10 +16,10 @@
 namespace toricut {
 
 struct FaceOrientation {
-  std::vector<int32_t> component;   // per face: component id, numbered by smallest face index; -1 if not kept
+  std::vector<int32_t> component;  // per face: component id, numbered by smallest face index; -1 if not kept
   int32_t numComponents = 0;
-  std::vector<char> flip;           // per face: 1 = reverse it to agree with its BFS root
-  int32_t inconsistentEdges = 0;    // two-face edges that both input faces traverse the same way
+  std::vector<char> flip;             // per face: 1 = reverse it to agree with its BFS root
+  int32_t inconsistentEdges = 0;      // two-face edges that both input faces traverse the same way
   std::vector<int32_t> conflictFace;  // per component: face where orientation fails, -1 if orientable
   std::vector<int32_t> conflictEdge;  // per component: the edge (EdgeTable id) of that conflict, -1 if none
 };

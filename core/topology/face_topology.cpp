@@ -33,8 +33,7 @@ PartTopology partTopology(const Mesh& mesh, const Halfedges& he, const std::vect
   const int32_t nf = static_cast<int32_t>(std::min(inPart.size(), mesh.numTriangles()));
   for (int32_t f = 0; f < nf; ++f)
     if (inPart[f]) faces.push_back(f);
-  const FaceSetComponents comps =
-      analyzer.analyze(faces, [&](int32_t f) { return f < nf && inPart[f] != 0; });
+  const FaceSetComponents comps = analyzer.analyze(faces, [&](int32_t f) { return f < nf && inPart[f] != 0; });
   PartTopology total;
   for (const PartTopology& c : comps.components) {
     total.vertices += c.vertices;

@@ -46,8 +46,9 @@ Status checkManifoldEdges(const EdgeTable& edges, const FaceFilter& filter) {
                           " shared by more than two faces (first: edge " + edgeName(edges, first) + " with faces " +
                           faces + ")";
     if (!filter.oppositePairs.empty())
-      message += ", even after dropping " + plural(int64_t(filter.oppositePairs.size()), "two-sided face pair", "two-sided face pairs") +
-                 " (" + pairName(filter) + " are the same triangle with opposite orientation)";
+      message += ", even after dropping " +
+                 plural(int64_t(filter.oppositePairs.size()), "two-sided face pair", "two-sided face pairs") + " (" +
+                 pairName(filter) + " are the same triangle with opposite orientation)";
     return fail(Code::NonManifoldEdge, message);
   }
   return Status::success();
@@ -114,21 +115,23 @@ Status prepareImpl(const Mesh& welded, PreparedMesh& out) {
   const FaceOrientation orientation = orientFaces(welded, filter.keep, edges);
   for (int32_t c = 0; c < orientation.numComponents; ++c)
     if (orientation.conflictFace[c] >= 0)
-      return fail(Code::NonOrientable, "the surface is not orientable (like a Moebius strip or Klein bottle): "
-                                       "orientation cannot be made consistent at face " +
-                                           std::to_string(orientation.conflictFace[c]) + " across edge " +
-                                           edgeName(edges, orientation.conflictEdge[c]));
+      return fail(Code::NonOrientable,
+                  "the surface is not orientable (like a Moebius strip or Klein bottle): "
+                  "orientation cannot be made consistent at face " +
+                      std::to_string(orientation.conflictFace[c]) + " across edge " +
+                      edgeName(edges, orientation.conflictEdge[c]));
 
   const int32_t nt = static_cast<int32_t>(welded.numTriangles());
   const int32_t twoSided = 2 * static_cast<int32_t>(filter.oppositePairs.size());
   const int32_t kept = nt - filter.degenerate - filter.duplicate - twoSided;
   if (nt == 0) return fail(Code::EmptyInput, "the mesh has no faces");
   if (kept == 0)
-    return fail(Code::EmptyInput, "no faces left after dropping " + plural(filter.degenerate, "degenerate face", "degenerate faces") +
-                                      ", " + plural(filter.duplicate, "duplicate face", "duplicate faces") + " and " +
-                                      plural(twoSided, "two-sided face", "two-sided faces") +
-                                      (twoSided ? " (" + pairName(filter) + " are the same triangle with opposite orientation)"
-                                                : std::string()));
+    return fail(
+        Code::EmptyInput,
+        "no faces left after dropping " + plural(filter.degenerate, "degenerate face", "degenerate faces") + ", " +
+            plural(filter.duplicate, "duplicate face", "duplicate faces") + " and " +
+            plural(twoSided, "two-sided face", "two-sided faces") +
+            (twoSided ? " (" + pairName(filter) + " are the same triangle with opposite orientation)" : std::string()));
 
   const VertexFans fans = splitVertexFans(welded, filter.keep, edges);
   const ComponentTopology topo = countComponents(welded, edges, fans, orientation);
@@ -187,7 +190,8 @@ Status prepareImpl(const Mesh& welded, PreparedMesh& out) {
   for (size_t c = 0; c < repairs.size() && c < out.components.size(); ++c) out.components[c].repaired = repairs[c];
 
   if (out.droppedDegenerate > 0)
-    out.warnings.push_back(plural(out.droppedDegenerate, "face repeats a vertex", "faces repeat a vertex") + " (dropped)");
+    out.warnings.push_back(plural(out.droppedDegenerate, "face repeats a vertex", "faces repeat a vertex") +
+                           " (dropped)");
   if (out.droppedDuplicate > 0)
     out.warnings.push_back(plural(out.droppedDuplicate, "face is a duplicate", "faces are duplicates") + " (dropped)");
   if (twoSided > 0)
@@ -195,11 +199,12 @@ Status prepareImpl(const Mesh& welded, PreparedMesh& out) {
                            " (the same triangle twice with opposite orientation; first: " + pairName(filter) +
                            ") dropped; what remains is a manifold");
   if (out.splitVertices > 0)
-    out.warnings.push_back(plural(int64_t(fans.multiFan.size()), "non-manifold vertex is", "non-manifold vertices are") +
-                           " split into one copy per fan (" + plural(out.splitVertices, "extra vertex", "extra vertices") +
-                           ")");
+    out.warnings.push_back(
+        plural(int64_t(fans.multiFan.size()), "non-manifold vertex is", "non-manifold vertices are") +
+        " split into one copy per fan (" + plural(out.splitVertices, "extra vertex", "extra vertices") + ")");
   if (out.flippedFaces > 0)
-    out.warnings.push_back(plural(out.flippedFaces, "face was", "faces were") + " re-oriented (consistent and outward)");
+    out.warnings.push_back(plural(out.flippedFaces, "face was", "faces were") +
+                           " re-oriented (consistent and outward)");
   return Status::success();
 }
 

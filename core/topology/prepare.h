@@ -16,8 +16,8 @@ namespace toricut {
 struct ComponentInfo {
   int32_t numVertices = 0, numEdges = 0, numFaces = 0;
   int32_t boundaryLoops = 0;
-  int32_t euler = 0;   // V - E + F
-  int32_t genus = 0;   // (2 - euler - boundaryLoops) / 2
+  int32_t euler = 0;          // V - E + F
+  int32_t genus = 0;          // (2 - euler - boundaryLoops) / 2
   ComponentRepairs repaired;  // what was dropped next to it / split in it (topology/repairs.h)
 };
 
@@ -37,7 +37,7 @@ struct PreparedMesh {
   int32_t flippedFaces = 0;       // faces re-oriented to make orientation consistent and outward
   int32_t droppedTwoSided = 0;    // faces of two-sided pairs (two per pair)
   std::pair<int32_t, int32_t> firstTwoSidedPair{-1, -1};  // input triangle ids of the first pair
-  int32_t droppedDetached = 0;    // dropped faces sharing no vertex with a kept face (in no component)
+  int32_t droppedDetached = 0;        // dropped faces sharing no vertex with a kept face (in no component)
   std::vector<std::string> warnings;  // one line per kind of repair, in words (docs/robustness.md)
 };
 

@@ -82,8 +82,8 @@ void fillComponents(const Mesh& mesh, const FaceFilter& filter, const EdgeTable&
                                  std::to_string(edges.hi[e]) + " is shared by " + std::to_string(edges.degree(e)) +
                                  " faces";
     } else if (!out.orientable) {
-      out.genusUndefinedReason =
-          "not orientable: orientation cannot be made consistent at face " + std::to_string(orientation.conflictFace[c]);
+      out.genusUndefinedReason = "not orientable: orientation cannot be made consistent at face " +
+                                 std::to_string(orientation.conflictFace[c]);
     } else {
       out.genus = static_cast<int32_t>(k.twiceGenus() / 2);
       r.genus += out.genus;
@@ -116,8 +116,8 @@ void decide(const Mesh& welded, Report& r, PreparedMesh& prepared, bool& prepare
   for (const ReportComponent& c : r.components) positive += c.genus > 0 ? 1 : 0;
   r.decomposable = true;
   r.reasonCode = Code::Ok;
-  r.reason = "genus " + std::to_string(r.genus) + ": can be cut into " + plural(r.genus, "part", "parts") +
-             " of genus 1";
+  r.reason =
+      "genus " + std::to_string(r.genus) + ": can be cut into " + plural(r.genus, "part", "parts") + " of genus 1";
   if (r.components.size() > 1)
     r.reason += " (" + plural(positive, "component", "components") + " of genus >= 1 out of " +
                 std::to_string(r.components.size()) + "; genus-0 components stay whole)";
@@ -127,7 +127,8 @@ void decide(const Mesh& welded, Report& r, PreparedMesh& prepared, bool& prepare
 // (the ones `decompose` reports too); otherwise the same kinds from the counts.
 void addWarnings(Report& r, const PreparedMesh* prepared) {
   if (r.unreferencedVertices > 0)
-    r.warnings.push_back(plural(r.unreferencedVertices, "vertex is", "vertices are") + " not used by any face (ignored)");
+    r.warnings.push_back(plural(r.unreferencedVertices, "vertex is", "vertices are") +
+                         " not used by any face (ignored)");
   if (prepared) {
     r.warnings.insert(r.warnings.end(), prepared->warnings.begin(), prepared->warnings.end());
     if (r.zeroAreaFaces > 0)

@@ -21,40 +21,40 @@ struct ReportComponent {
   int32_t faces = 0, vertices = 0, edges = 0;
   int32_t boundaryEdges = 0, boundaryLoops = 0;
   int64_t euler = 0;
-  bool manifold = true;        // no edge with more than two faces (two-sided pairs already dropped)
+  bool manifold = true;  // no edge with more than two faces (two-sided pairs already dropped)
   // No orientation conflict over its two-face edges. For a non-manifold
   // component without a conflict orientability is undefined (JSON null): an
   // edge with more than two faces has no "other side" to agree with.
   bool orientable = true;
   bool genusDefined = true;
-  int32_t genus = 0;           // valid when genusDefined
+  int32_t genus = 0;  // valid when genusDefined
   std::string genusUndefinedReason;
-  ComponentRepairs repaired;   // faces dropped next to it, vertices split in it (topology/repairs.h)
+  ComponentRepairs repaired;  // faces dropped next to it, vertices split in it (topology/repairs.h)
 };
 
 struct Report {
   // After welding, over the faces that remain (no repeated vertex, no duplicate,
   // no two-sided pair).
-  int64_t vertices = 0;              // welded vertices used by those faces
+  int64_t vertices = 0;  // welded vertices used by those faces
   int64_t edges = 0;
   int64_t faces = 0;
-  int64_t inputTriangles = 0;        // before dropping anything
-  int64_t unreferencedVertices = 0;  // welded vertices no remaining face uses
-  int64_t invalidFaces = 0;          // faces naming a vertex that does not exist (dropped)
-  int64_t degenerateFaces = 0;       // repeated vertex (dropped)
-  int64_t zeroAreaFaces = 0;         // kept, but area <= kZeroAreaFraction * (mean edge length)^2
-  int64_t duplicateFaces = 0;        // same vertices and orientation as an earlier face (dropped)
+  int64_t inputTriangles = 0;          // before dropping anything
+  int64_t unreferencedVertices = 0;    // welded vertices no remaining face uses
+  int64_t invalidFaces = 0;            // faces naming a vertex that does not exist (dropped)
+  int64_t degenerateFaces = 0;         // repeated vertex (dropped)
+  int64_t zeroAreaFaces = 0;           // kept, but area <= kZeroAreaFraction * (mean edge length)^2
+  int64_t duplicateFaces = 0;          // same vertices and orientation as an earlier face (dropped)
   int64_t oppositeDuplicateFaces = 0;  // pairs: same vertices as an earlier face, opposite orientation
-  int64_t twoSidedFaces = 0;         // the faces of those pairs (2 per pair, dropped)
-  int64_t detachedDroppedFaces = 0;  // dropped faces sharing no vertex with a kept face
-  int64_t boundaryEdges = 0;         // edges with exactly one face
+  int64_t twoSidedFaces = 0;           // the faces of those pairs (2 per pair, dropped)
+  int64_t detachedDroppedFaces = 0;    // dropped faces sharing no vertex with a kept face
+  int64_t boundaryEdges = 0;           // edges with exactly one face
   int64_t boundaryLoops = 0;
-  int64_t nonManifoldEdges = 0;      // edges with more than two faces
+  int64_t nonManifoldEdges = 0;                               // edges with more than two faces
   std::vector<std::array<int32_t, 2>> firstNonManifoldEdges;  // up to kListed, ascending
-  int64_t nonManifoldVertices = 0;   // more than one fan, or on a non-manifold edge
+  int64_t nonManifoldVertices = 0;                            // more than one fan, or on a non-manifold edge
   std::vector<int32_t> firstNonManifoldVertices;              // up to kListed, ascending
-  int64_t splitVertices = 0;         // extra copies made for vertices with several fans
-  bool orientable = true;            // no component has an orientation conflict
+  int64_t splitVertices = 0;                                  // extra copies made for vertices with several fans
+  bool orientable = true;                                     // no component has an orientation conflict
   bool orientabilityDefined = true;  // false when orientable but some component is not a manifold
   bool consistentlyOriented = true;  // every two-face edge is traversed oppositely by its faces
   int64_t inconsistentEdges = 0;     // two-face edges traversed the same way by both faces
@@ -63,13 +63,13 @@ struct Report {
   int64_t euler = 0;                 // V - E + F of the welded mesh (before bow-tie splitting)
   std::vector<ReportComponent> components;
   bool genusDefined = true;
-  int64_t genus = 0;                 // sum over components, valid when genusDefined
+  int64_t genus = 0;  // sum over components, valid when genusDefined
   bool hasBoundingBox = false;
   Vec3 boundingBoxMin{0, 0, 0}, boundingBoxMax{0, 0, 0};
   bool decomposable = false;
-  Code reasonCode = Code::Ok;        // why not decomposable (Ok when decomposable)
-  std::string reason;                // in words a user understands
-  std::vector<std::string> warnings; // the reader's, then the diagnosis'
+  Code reasonCode = Code::Ok;         // why not decomposable (Ok when decomposable)
+  std::string reason;                 // in words a user understands
+  std::vector<std::string> warnings;  // the reader's, then the diagnosis'
 
   static constexpr size_t kListed = 10;
   static constexpr double kZeroAreaFraction = 1e-14;

@@ -14,7 +14,7 @@ namespace toricut {
 namespace {
 
 struct EdgeFaces {
-  int32_t a = 0, b = 0;   // a < b
+  int32_t a = 0, b = 0;  // a < b
   int32_t f[2] = {-1, -1};
   int32_t count = 0;
 };
@@ -58,10 +58,9 @@ BorderMeasures measureBorders(const Mesh& mesh, const std::vector<int32_t>& labe
   }
   auto findEdge = [&](int32_t u, int32_t v) -> int32_t {
     const int32_t a = std::min(u, v), b = std::max(u, v);
-    auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(a, b),
-                               [](const EdgeFaces& e, const std::pair<int32_t, int32_t>& k) {
-                                 return std::make_pair(e.a, e.b) < k;
-                               });
+    auto it = std::lower_bound(
+        edges.begin(), edges.end(), std::make_pair(a, b),
+        [](const EdgeFaces& e, const std::pair<int32_t, int32_t>& k) { return std::make_pair(e.a, e.b) < k; });
     return it != edges.end() && it->a == a && it->b == b ? static_cast<int32_t>(it - edges.begin()) : -1;
   };
   auto length = [&](const EdgeFaces& e) { return norm(mesh.position(e.b) - mesh.position(e.a)); };
@@ -182,7 +181,9 @@ BorderMeasures measureBorders(const Mesh& mesh, const std::vector<int32_t>& labe
         if (degree[v] != 2) continue;
         vn[v] = vn[v] + n;
         const int32_t l = labels[f];
-        if (std::find(seen[v].begin(), seen[v].begin() + std::min(numLabels[v], 3), l) != seen[v].begin() + std::min(numLabels[v], 3)) continue;
+        if (std::find(seen[v].begin(), seen[v].begin() + std::min(numLabels[v], 3), l) !=
+            seen[v].begin() + std::min(numLabels[v], 3))
+          continue;
         if (numLabels[v] < 3) seen[v][numLabels[v]] = l;
         ++numLabels[v];
       }

@@ -15,13 +15,13 @@ namespace toricut {
 namespace oracle {
 
 struct OracleMesh {
-  int32_t numVertices = 0;            // welded
-  std::vector<int32_t> weld;          // input vertex -> welded vertex
-  std::vector<int32_t> inputFace;     // kept face -> input triangle index
+  int32_t numVertices = 0;                    // welded
+  std::vector<int32_t> weld;                  // input vertex -> welded vertex
+  std::vector<int32_t> inputFace;             // kept face -> input triangle index
   std::vector<std::array<int32_t, 3>> faces;  // kept faces, welded ids, consistently oriented
   // Halfedge 3f+i runs faces[f][i] -> faces[f][(i+1)%3].
-  std::vector<int32_t> twin;          // per halfedge: the opposite halfedge, -1 on the mesh boundary
-  std::vector<int32_t> edgeOf;        // per halfedge: undirected edge id
+  std::vector<int32_t> twin;    // per halfedge: the opposite halfedge, -1 on the mesh boundary
+  std::vector<int32_t> edgeOf;  // per halfedge: undirected edge id
   int32_t numEdges = 0;
   std::vector<int32_t> edgeHi;        // per edge: larger endpoint (edges sorted by (lo, hi))
   std::vector<int32_t> edgeStart;     // per welded vertex lo: first edge with that lo (size numVertices + 1)

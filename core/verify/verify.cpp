@@ -101,10 +101,10 @@ void checkCuts(const CertificateInput& in, const OracleMesh& m, const GroupTopol
   if (uncovered > 0 || twice > 0) {
     cert.cutsClosed = false;
     const int32_t h = example >= 0 ? m.edgeHalfedge[example] : -1;
-    cert.failures.push_back("O-5 cuts: the reported cuts cover the label boundary wrongly: " + str(uncovered) +
-                            " cut edges in no cut" +
-                            (h >= 0 ? " (e.g. (" + str(m.tail(h)) + ", " + str(m.head(h)) + ") welded)" : std::string()) +
-                            ", " + str(twice) + " in more than one");
+    cert.failures.push_back(
+        "O-5 cuts: the reported cuts cover the label boundary wrongly: " + str(uncovered) + " cut edges in no cut" +
+        (h >= 0 ? " (e.g. (" + str(m.tail(h)) + ", " + str(m.head(h)) + ") welded)" : std::string()) + ", " +
+        str(twice) + " in more than one");
   }
 }
 
@@ -253,8 +253,8 @@ Certificate verifyImpl(const CertificateInput& in) {
   }
   std::map<int32_t, int32_t> labelComponent;  // label -> first component using it
   for (int32_t c = 0; c < nc; ++c) {
-    const std::string where = "component " + str(c) + " (genus " + str(componentGenus[c]) + ", " +
-                              str(comp.faces[c]) + " faces)";
+    const std::string where =
+        "component " + str(c) + " (genus " + str(componentGenus[c]) + ", " + str(comp.faces[c]) + " faces)";
     if (wrongSign[c] > 0)
       cert.failures.push_back("O-1 labels: " + where + ": " + str(wrongSign[c]) + " faces labelled " +
                               (componentGenus[c] == 0 ? "other than -1" : "-1") + " (e.g. triangle " +
@@ -288,7 +288,8 @@ Certificate verifyImpl(const CertificateInput& in) {
   for (int32_t f = 0; f < nf; ++f) {
     if (faceGroup[f] < 0) continue;
     const int32_t t = m.inputFace[f];
-    const Vec3 a = mesh.position(mesh.corner(t, 0)), b = mesh.position(mesh.corner(t, 1)), c = mesh.position(mesh.corner(t, 2));
+    const Vec3 a = mesh.position(mesh.corner(t, 0)), b = mesh.position(mesh.corner(t, 1)),
+               c = mesh.position(mesh.corner(t, 2));
     area[faceGroup[f]] += 0.5 * norm(cross(b - a, c - a));
   }
   std::vector<int64_t> genusSum(nc, 0), eulerSum(nc, 0);
@@ -303,8 +304,8 @@ Certificate verifyImpl(const CertificateInput& in) {
     cp.genus = static_cast<int32_t>(twiceGenus / 2);
     cp.connected = parts.pieces[p] == 1;
     cp.area = area[p];
-    const std::string where = "component " + str(cp.component) + ", part " + str(cp.label) + " (" + str(cp.faces) +
-                              " faces)";
+    const std::string where =
+        "component " + str(cp.component) + ", part " + str(cp.label) + " (" + str(cp.faces) + " faces)";
     if (!cp.connected)
       cert.failures.push_back("O-2 connectivity: " + where + " falls into " + str(parts.pieces[p]) +
                               " edge-connected pieces, expected 1");

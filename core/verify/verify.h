@@ -24,10 +24,10 @@ struct CertificatePart {
 
 struct Certificate {
   bool ok = false;
-  int32_t inputGenus = 0;   // sum over components
-  int32_t parts = 0;        // distinct labels >= 0
+  int32_t inputGenus = 0;  // sum over components
+  int32_t parts = 0;       // distinct labels >= 0
   std::vector<CertificatePart> partList;
-  bool cutsClosed = true;   // every reported cut is a closed loop of mesh edges
+  bool cutsClosed = true;         // every reported cut is a closed loop of mesh edges
   bool cyclesIndependent = true;  // the 2g reported cycles have GF(2) rank 2g (true if none given)
   int32_t cycleRank = 0;
   // O-7e, when terminals are given: one terminal loop inside each part (no

@@ -23,8 +23,8 @@ struct LoopEdges {
 // `closeIfPossible`: a loop whose last and first vertices are joined by an
 // edge (or repeat) is closed; otherwise it is an open chain. Returns an empty
 // string on success, else what is wrong (first defect only).
-std::string loopEdges(const OracleMesh& mesh, const GroupTopology& components, const std::vector<int32_t>& inputVertices,
-                      size_t numInputVertices, LoopEdges& out,
+std::string loopEdges(const OracleMesh& mesh, const GroupTopology& components,
+                      const std::vector<int32_t>& inputVertices, size_t numInputVertices, LoopEdges& out,
                       int declaredClosed = -1);
 
 }  // namespace oracle

@@ -20,7 +20,7 @@ namespace oracle {
 
 struct GroupTopology {
   std::vector<int64_t> wedges, edges, faces, boundaryLoops;  // per group
-  std::vector<int32_t> pieces;  // per group: edge-connected pieces of its faces
+  std::vector<int32_t> pieces;                               // per group: edge-connected pieces of its faces
   std::vector<int32_t> cornerWedge;  // per corner 3f+i: its wedge id (-1 for faces outside every group)
   int32_t numWedges = 0;
   bool surface = true;  // every wedge has at most one outgoing boundary halfedge and loops close

@@ -6,7 +6,8 @@
 namespace toricut {
 namespace oracle {
 
-Z2Coordinates z2Coordinates(const OracleMesh& m, const GroupTopology& comp, const std::vector<std::vector<int32_t>>& loops) {
+Z2Coordinates z2Coordinates(const OracleMesh& m, const GroupTopology& comp,
+                            const std::vector<std::vector<int32_t>>& loops) {
   Z2Coordinates out;
   const int32_t nf = m.numFaces(), nh = 3 * nf, ne = m.numEdges, nw = comp.numWedges;
   auto headCorner = [](int32_t h) { return 3 * (h / 3) + (h % 3 + 1) % 3; };

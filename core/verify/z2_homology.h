@@ -21,10 +21,10 @@ namespace toricut {
 namespace oracle {
 
 struct Z2Coordinates {
-  std::vector<int32_t> generatorsPerComponent;   // = 2 g_c on a correct count
-  int32_t numGenerators = 0;                     // all components together
-  std::vector<std::vector<uint64_t>> coords;     // per loop: numGenerators bits
-  std::vector<std::string> selfTestFailures;     // the oracle's own consistency checks
+  std::vector<int32_t> generatorsPerComponent;  // = 2 g_c on a correct count
+  int32_t numGenerators = 0;                    // all components together
+  std::vector<std::vector<uint64_t>> coords;    // per loop: numGenerators bits
+  std::vector<std::string> selfTestFailures;    // the oracle's own consistency checks
 };
 
 // components: groupTopology with groupOfFace = componentOf. loops: per loop,

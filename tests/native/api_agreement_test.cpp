@@ -17,8 +17,8 @@
 
 #include "api/api.h"
 #include "generate/generate.h"
-#include "io/write.h"
 #include "io/read.h"
+#include "io/write.h"
 #include "mesh/subdivide.h"
 #include "support/fixtures.h"
 #include "topology/prepare.h"
@@ -75,8 +75,8 @@ std::string checkAgreement(const std::string& path, Counts& counts) {
   const std::string infoCode = info.value("reasonCode", "?");
   PreparedMesh prepared;
   const Status decision = prepareForDecomposition(mesh, prepared);
-  EXPECT_EQ(infoCode, codeName(decision.code)) << path << ": info says " << info.value("reason", "")
-                                                << "; decompose's preparation says " << decision.message;
+  EXPECT_EQ(infoCode, codeName(decision.code))
+      << path << ": info says " << info.value("reason", "") << "; decompose's preparation says " << decision.message;
   if (!decision.ok()) {
     EXPECT_EQ(info.value("reason", ""), decision.message) << path;
   }
@@ -129,8 +129,8 @@ TEST(ApiAgreement, InfoAndDecomposeDecideAlikeOnAssimpTestmodels) {
     for (const std::string& f : meshFiles(std::string(kAssimp) + "/" + sub, true)) files.push_back(f);
   for (const std::string& path : files) checkAgreement(path, counts);
   RecordProperty("files", counts.files);
-  std::printf("assimp-testmodels: %d files, %d decomposable, %d refused by preparation, %d unreadable\n",
-              counts.files, counts.accepted, counts.refused, counts.unreadable);
+  std::printf("assimp-testmodels: %d files, %d decomposable, %d refused by preparation, %d unreadable\n", counts.files,
+              counts.accepted, counts.refused, counts.unreadable);
   EXPECT_GE(counts.files, 90);
   EXPECT_GT(counts.accepted, 0);
 }

@@ -11,8 +11,7 @@ namespace toricut {
 namespace {
 
 nlohmann::json info(const std::string& text, const std::string& name, const std::string& options = "{}") {
-  return nlohmann::json::parse(
-      infoJson(reinterpret_cast<const uint8_t*>(text.data()), text.size(), name, options));
+  return nlohmann::json::parse(infoJson(reinterpret_cast<const uint8_t*>(text.data()), text.size(), name, options));
 }
 
 const std::string kTetObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
@@ -33,8 +32,8 @@ TEST(ApiInfo, EmptyOptionsStringMeansDefaults) {
 }
 
 TEST(ApiInfo, MalformedOptionsAreInvalidArgument) {
-  for (const char* options : {"{not json", "[1,2]", "{\"weldTolerance\":-1}", "{\"weldTolerance\":\"x\"}",
-                              "{\"weldTolerence\":0.1}"}) {
+  for (const char* options :
+       {"{not json", "[1,2]", "{\"weldTolerance\":-1}", "{\"weldTolerance\":\"x\"}", "{\"weldTolerence\":0.1}"}) {
     const nlohmann::json j = info(kTetObj, "tet.obj", options);
     EXPECT_EQ(j["ok"], false) << options;
     EXPECT_EQ(j["code"], "invalid_argument") << options;

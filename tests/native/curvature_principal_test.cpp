@@ -19,7 +19,6 @@ constexpr double kPi = 3.14159265358979323846;
 using toricut::testing::icosphere;
 using toricut::testing::torus;
 
-
 Curvature curvatureOf(const Mesh& m, int rings) {
   Halfedges he;
   EXPECT_TRUE(buildHalfedges(m, he).ok());
@@ -154,7 +153,7 @@ TEST(Curvature, ZeroAreaFacesNeedlesDuplicatedPositionAndIsolatedVertexStayFinit
   const Vec3 centroid = (1.0 / 3) * (p0 + p1 + p2);
   const Vec3 edgeMid = 0.5 * (p1 + p2);
   splitFace(m, 30, edgeMid + 1e-9 * (centroid - edgeMid));  // needles
-  m.positions.insert(m.positions.end(), {5.0, 5.0, 5.0});  // isolated vertex
+  m.positions.insert(m.positions.end(), {5.0, 5.0, 5.0});   // isolated vertex
   const int32_t isolated = static_cast<int32_t>(m.numVertices()) - 1;
   Halfedges he;
   ASSERT_TRUE(buildHalfedges(m, he).ok());

@@ -48,7 +48,9 @@ class RowOfHoles : public ::testing::TestWithParam<RowCase> {};
 
 std::string caseName(const ::testing::TestParamInfo<RowCase>& info) {
   return std::to_string(info.param.holes) + "holes" +
-         (info.param.noise == 0 ? "_clean" : info.param.noise < 0.05 ? "_noise1pc" : "_noise10pc");
+         (info.param.noise == 0     ? "_clean"
+          : info.param.noise < 0.05 ? "_noise1pc"
+                                    : "_noise10pc");
 }
 
 }  // namespace
@@ -126,13 +128,13 @@ TEST_P(RowOfHoles, EveryPartIsTheFrameAroundOneHoleWithBordersMidway) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Plates, RowOfHoles,
-    ::testing::Values(RowCase{2, 0}, RowCase{3, 0}, RowCase{4, 0}, RowCase{5, 0}, RowCase{6, 0}, RowCase{7, 0},
-                      RowCase{8, 0}, RowCase{2, 0.01}, RowCase{3, 0.01}, RowCase{4, 0.01}, RowCase{5, 0.01},
-                      RowCase{6, 0.01}, RowCase{7, 0.01}, RowCase{8, 0.01}, RowCase{2, 0.1}, RowCase{3, 0.1},
-                      RowCase{5, 0.1}, RowCase{6, 0.1}, RowCase{7, 0.1}, RowCase{8, 0.1}),
-    caseName);
+INSTANTIATE_TEST_SUITE_P(Plates, RowOfHoles,
+                         ::testing::Values(RowCase{2, 0}, RowCase{3, 0}, RowCase{4, 0}, RowCase{5, 0}, RowCase{6, 0},
+                                           RowCase{7, 0}, RowCase{8, 0}, RowCase{2, 0.01}, RowCase{3, 0.01},
+                                           RowCase{4, 0.01}, RowCase{5, 0.01}, RowCase{6, 0.01}, RowCase{7, 0.01},
+                                           RowCase{8, 0.01}, RowCase{2, 0.1}, RowCase{3, 0.1}, RowCase{5, 0.1},
+                                           RowCase{6, 0.1}, RowCase{7, 0.1}, RowCase{8, 0.1}),
+                         caseName);
 
 // Known shortfall (issue 18): with 10 % noise the 4-hole plate's terminals lie
 // on opposite rims of neighbouring holes (top face for one, bottom face for the

@@ -109,8 +109,9 @@ int countSmallTriangles(const Mesh& mesh, double maxArea) {
   int count = 0;
   for (size_t t = 0; t < mesh.numTriangles(); ++t) {
     const Vec3 a = mesh.position(size_t(mesh.corner(t, 0)));
-    count += 0.5 * norm(cross(mesh.position(size_t(mesh.corner(t, 1))) - a,
-                              mesh.position(size_t(mesh.corner(t, 2))) - a)) <= maxArea;
+    count +=
+        0.5 * norm(cross(mesh.position(size_t(mesh.corner(t, 1))) - a, mesh.position(size_t(mesh.corner(t, 2))) - a)) <=
+        maxArea;
   }
   return count;
 }

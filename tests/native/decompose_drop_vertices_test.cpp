@@ -96,7 +96,8 @@ DecomposeResult bentBorder(Mesh& input) {
   r.labels.assign(16, 0);
   for (size_t f = 0; f < 16; ++f) {
     double x = 0, y = 0;
-    for (int k = 0; k < 3; ++k) x += r.mesh.position(r.mesh.corner(f, k))[0] / 3, y += r.mesh.position(r.mesh.corner(f, k))[1] / 3;
+    for (int k = 0; k < 3; ++k)
+      x += r.mesh.position(r.mesh.corner(f, k))[0] / 3, y += r.mesh.position(r.mesh.corner(f, k))[1] / 3;
     const bool corner = x + y < 2, beside = std::abs(x - 5.0 / 3) < 1e-9 && std::abs(y - 2.0 / 3) < 1e-9;
     r.labels[f] = corner || beside ? 1 : 0;
   }
@@ -111,7 +112,7 @@ TEST(DropVertices, ABorderBentInsideATriangleBecomesItsChord) {
   const DroppedVertices d = dropUnneededVertices(input.triangles, 3, std::vector<int32_t>(16, 0), {}, r);
   EXPECT_EQ(d.count, 10u);
   ASSERT_EQ(d.rim.size(), 1u);
-  EXPECT_EQ(d.rim[0].size(), 5u);  // the triangle's rim: its corners and the border's ends
+  EXPECT_EQ(d.rim[0].size(), 5u);       // the triangle's rim: its corners and the border's ends
   EXPECT_EQ(r.mesh.numVertices(), 5u);  // the corners and the border's ends (2,0), (0,2)
   EXPECT_EQ(r.mesh.numTriangles(), 3u);
   expectConforming(r.mesh);
@@ -145,9 +146,9 @@ TEST(DropVertices, PinnedVerticesStayAndKeepTheBorderBentThere) {
   // ids, and the border keeps its shape.
   Mesh input;
   DecomposeResult r = bentBorder(input);
-  const std::vector<std::vector<int32_t>> loop = {{vertexAt(r.mesh, 0, 0), vertexAt(r.mesh, 1, 0), vertexAt(r.mesh, 2, 0),
-                                                   vertexAt(r.mesh, 2, 1), vertexAt(r.mesh, 1, 1), vertexAt(r.mesh, 0, 2),
-                                                   vertexAt(r.mesh, 0, 1)}};
+  const std::vector<std::vector<int32_t>> loop = {
+      {vertexAt(r.mesh, 0, 0), vertexAt(r.mesh, 1, 0), vertexAt(r.mesh, 2, 0), vertexAt(r.mesh, 2, 1),
+       vertexAt(r.mesh, 1, 1), vertexAt(r.mesh, 0, 2), vertexAt(r.mesh, 0, 1)}};
   const Mesh before = r.mesh;
   const DroppedVertices d = dropUnneededVertices(input.triangles, 3, std::vector<int32_t>(16, 0), pinnedBy(r, loop), r);
   EXPECT_GT(d.count, 0u);

@@ -151,7 +151,8 @@ TEST(DecomposePipeline, RoundedBordersKeepEveryPartATorusOnCoarseGrids) {
   } plates[] = {{5, 5, 0.05}, {4, 8, 0.0}, {6, 6, 0.1}};
   for (const auto& p : plates) {
     SCOPED_TRACE(std::to_string(p.rows) + " x " + std::to_string(p.cols) + ", noise " + std::to_string(p.noise));
-    const Mesh plate = p.noise > 0 ? addNoise(makeGridPlate(p.rows, p.cols, 1, 1), p.noise) : makeGridPlate(p.rows, p.cols, 1, 1);
+    const Mesh plate =
+        p.noise > 0 ? addNoise(makeGridPlate(p.rows, p.cols, 1, 1), p.noise) : makeGridPlate(p.rows, p.cols, 1, 1);
     DecomposeResult r;
     expectTori(plate, p.rows * p.cols, r);
     for (const std::string& w : r.warnings) {
@@ -160,7 +161,8 @@ TEST(DecomposePipeline, RoundedBordersKeepEveryPartATorusOnCoarseGrids) {
     }
     std::vector<std::set<int32_t>> labels(plate.numTriangles());
     for (size_t t = 0; t < r.labels.size(); ++t) labels[r.inputTriangle[t]].insert(r.labels[t]);
-    const auto shared = std::count_if(labels.begin(), labels.end(), [](const std::set<int32_t>& l) { return l.size() > 1; });
+    const auto shared =
+        std::count_if(labels.begin(), labels.end(), [](const std::set<int32_t>& l) { return l.size() > 1; });
     EXPECT_LT(shared, static_cast<long>(plate.numTriangles() / 4));
   }
 }
@@ -184,10 +186,12 @@ TEST(DecomposePipeline, AFaceThatRepeatsAVertexComesBackAsOneTriangle) {
   ASSERT_EQ(r.numParts, 32);
   EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(),
                           [](const std::string& w) { return w.find("refinement taken back") != std::string::npos; }))
-      << "the plate must have been refined for this test to mean anything: " << (r.warnings.empty() ? "" : r.warnings.back());
+      << "the plate must have been refined for this test to mean anything: "
+      << (r.warnings.empty() ? "" : r.warnings.back());
   for (int32_t l = 0; l < r.numParts; ++l) EXPECT_EQ(countPart(r.mesh, r.labels, l).genus, 1) << "part " << l;
   std::map<int32_t, int> pieces;
-  for (size_t f = 0; f < r.mesh.numTriangles(); ++f) ++pieces[r.inputTriangle.empty() ? static_cast<int32_t>(f) : r.inputTriangle[f]];
+  for (size_t f = 0; f < r.mesh.numTriangles(); ++f)
+    ++pieces[r.inputTriangle.empty() ? static_cast<int32_t>(f) : r.inputTriangle[f]];
   for (size_t t : repeats) {
     EXPECT_EQ(pieces[static_cast<int32_t>(t)], 1) << "input triangle " << t;
   }
@@ -225,8 +229,7 @@ TEST(DecomposePipeline, ABoundaryOnAHolesRimNeedsNoRefinement) {
     for (int c = 0; c < 3 && rim < 0; ++c) {
       const int32_t v = plate.corner(t, c), w = plate.corner(t, (c + 1) % 3);
       const Vec3 p = plate.position(v);
-      if (p[2] == hi[2] && plate.position(w)[2] < hi[2] && p[0] > lo[0] && p[0] < hi[0] && p[1] > lo[1] &&
-          p[1] < hi[1])
+      if (p[2] == hi[2] && plate.position(w)[2] < hi[2] && p[0] > lo[0] && p[0] < hi[0] && p[1] > lo[1] && p[1] < hi[1])
         rim = v;
     }
   ASSERT_GE(rim, 0);
@@ -261,18 +264,17 @@ class NoisyFamily : public ::testing::TestWithParam<NoisyCase> {};
 TEST_P(NoisyFamily, EveryPartHasGenusOneWithOnePercentNoise) {
   expectTori(addNoise(GetParam().make(), 0.01, 7), GetParam().genus);
 }
-INSTANTIATE_TEST_SUITE_P(
-    Procedural, NoisyFamily,
-    ::testing::Values(NoisyCase{"torus", [] { return makeTorus(); }, 1},
-                      NoisyCase{"plate2", [] { return makeHolePlate(2); }, 2},
-                      NoisyCase{"plate5", [] { return makeHolePlate(5); }, 5},
-                      NoisyCase{"plate8", [] { return makeHolePlate(8); }, 8},
-                      NoisyCase{"chain4", [] { return makeTorusChain(4); }, 4},
-                      NoisyCase{"trefoil", [] { return makeTrefoil(); }, 1},
-                      NoisyCase{"rings", [] { return makeLinkedRings(); }, 2},
-                      NoisyCase{"dumbbell", [] { return makeDumbbell(); }, 2},
-                      NoisyCase{"grid8x8", [] { return makeGridPlate(8, 8, 6, 1); }, 64}),
-    [](const ::testing::TestParamInfo<NoisyCase>& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Procedural, NoisyFamily,
+                         ::testing::Values(NoisyCase{"torus", [] { return makeTorus(); }, 1},
+                                           NoisyCase{"plate2", [] { return makeHolePlate(2); }, 2},
+                                           NoisyCase{"plate5", [] { return makeHolePlate(5); }, 5},
+                                           NoisyCase{"plate8", [] { return makeHolePlate(8); }, 8},
+                                           NoisyCase{"chain4", [] { return makeTorusChain(4); }, 4},
+                                           NoisyCase{"trefoil", [] { return makeTrefoil(); }, 1},
+                                           NoisyCase{"rings", [] { return makeLinkedRings(); }, 2},
+                                           NoisyCase{"dumbbell", [] { return makeDumbbell(); }, 2},
+                                           NoisyCase{"grid8x8", [] { return makeGridPlate(8, 8, 6, 1); }, 64}),
+                         [](const ::testing::TestParamInfo<NoisyCase>& info) { return std::string(info.param.name); });
 
 TEST(DecomposePipeline, DisjointModeStillGivesTori) {
   DecomposeOptions o;
@@ -307,7 +309,8 @@ TEST(DecomposePipeline, DumbbellCutLiesOnTheSymmetryPlane) {
   ASSERT_TRUE(decompose(m, {}, r).ok());
   ASSERT_EQ(r.cuts.size(), 1u);
   double lo = 1e300, hi = -1e300;
-  for (size_t v = 0; v < m.numVertices(); ++v) lo = std::min(lo, m.positions[3 * v]), hi = std::max(hi, m.positions[3 * v]);
+  for (size_t v = 0; v < m.numVertices(); ++v)
+    lo = std::min(lo, m.positions[3 * v]), hi = std::max(hi, m.positions[3 * v]);
   double meanX = 0;
   for (int32_t v : r.cuts[0]) meanX += r.mesh.positions[3 * v];
   meanX /= r.cuts[0].size();

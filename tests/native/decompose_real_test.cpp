@@ -127,8 +127,8 @@ TEST_P(RealMeshAssembly, EveryComponentOfACadAssemblyIsDecomposed) {
 
 INSTANTIATE_TEST_SUITE_P(Assimp, RealMeshAssembly,
                          ::testing::Values(AssemblyCase{"draco/2CylinderEngine.gltf", "engine_draco", 161},
-                                           AssemblyCase{"2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
-                                                        "engine_glb", 157}),
+                                           AssemblyCase{"2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "engine_glb",
+                                                        157}),
                          [](const ::testing::TestParamInfo<AssemblyCase>& i) { return std::string(i.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(

@@ -41,7 +41,8 @@ Mesh punched(const Mesh& m, int holes) {
   Mesh out;
   out.positions = m.positions;
   for (size_t t = 0; t < m.numTriangles(); ++t)
-    if (!drop[t]) out.triangles.insert(out.triangles.end(), m.triangles.begin() + 3 * t, m.triangles.begin() + 3 * t + 3);
+    if (!drop[t])
+      out.triangles.insert(out.triangles.end(), m.triangles.begin() + 3 * t, m.triangles.begin() + 3 * t + 3);
   return out;
 }
 

@@ -18,7 +18,9 @@ namespace {
 using P = std::array<double, 3>;
 
 P sub(const P& a, const P& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-P crs(const P& a, const P& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+P crs(const P& a, const P& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 double dt(const P& a, const P& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // True when some axis strictly separates the triangles (touching counts as intersecting).
@@ -89,18 +91,19 @@ class EveryGeneratorEmbedding : public ::testing::TestWithParam<Case> {};
 
 TEST_P(EveryGeneratorEmbedding, HasNoSelfIntersections) { EXPECT_EQ(countIntersectingPairs(GetParam().make()), 0); }
 
-INSTANTIATE_TEST_SUITE_P(
-    Generators, EveryGeneratorEmbedding,
-    ::testing::Values(Case{"torus", [] { return makeTorus(); }}, Case{"plate", [] { return makeHolePlate(3); }},
-                      Case{"grid", [] { return makeGridPlate(2, 2); }}, Case{"chain", [] { return makeTorusChain(3); }},
-                      Case{"chain_coarse", [] { return makeTorusChain(2, 12); }},
-                      Case{"trefoil", [] { return makeTrefoil(); }},
-                      Case{"trefoil_coarse", [] { return makeTrefoil(60, 6, 0.3); }},
-                      Case{"rings", [] { return makeLinkedRings(); }},
-                      Case{"rings_coarse", [] { return makeLinkedRings(12); }},
-                      Case{"dumbbell", [] { return makeDumbbell(); }},
-                      Case{"dumbbell_coarse", [] { return makeDumbbell(12); }}),
-    [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Generators, EveryGeneratorEmbedding,
+                         ::testing::Values(Case{"torus", [] { return makeTorus(); }},
+                                           Case{"plate", [] { return makeHolePlate(3); }},
+                                           Case{"grid", [] { return makeGridPlate(2, 2); }},
+                                           Case{"chain", [] { return makeTorusChain(3); }},
+                                           Case{"chain_coarse", [] { return makeTorusChain(2, 12); }},
+                                           Case{"trefoil", [] { return makeTrefoil(); }},
+                                           Case{"trefoil_coarse", [] { return makeTrefoil(60, 6, 0.3); }},
+                                           Case{"rings", [] { return makeLinkedRings(); }},
+                                           Case{"rings_coarse", [] { return makeLinkedRings(12); }},
+                                           Case{"dumbbell", [] { return makeDumbbell(); }},
+                                           Case{"dumbbell_coarse", [] { return makeDumbbell(12); }}),
+                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(EmbeddingCheck, DetectsTwoCrossingTori) {
   // Control: two overlapping tori do intersect, so the check above can fail.

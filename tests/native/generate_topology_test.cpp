@@ -45,8 +45,9 @@ Topology countTopology(const Mesh& m) {
       used[m.corner(f, i)] = 1;
     }
     const std::array<double, 3> p = m.position(a), q = m.position(b), r = m.position(c);
-    t.signedVolume += (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
-                       p[2] * (q[0] * r[1] - q[1] * r[0])) / 6.0;
+    t.signedVolume +=
+        (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) + p[2] * (q[0] * r[1] - q[1] * r[0])) /
+        6.0;
   }
   long long edges = 0;
   for (const auto& kv : directed) {

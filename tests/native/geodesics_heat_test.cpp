@@ -21,7 +21,6 @@ constexpr double kPi = 3.14159265358979323846;
 using toricut::testing::icosphere;
 using toricut::testing::torus;
 
-
 std::vector<double> dijkstra(const Mesh& m, int32_t source) {
   std::vector<std::vector<std::pair<int32_t, double>>> adj(m.numVertices());
   for (size_t f = 0; f < m.numTriangles(); ++f)

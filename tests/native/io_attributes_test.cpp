@@ -84,8 +84,8 @@ TEST(IoAttributes, ObjUvSeamIsWeldedInTheMeshButKeepsEachCornersUv) {
 }
 
 TEST(IoAttributes, ObjRelativeAttributeIndicesCountBackFromTheLatest) {
-  const Read r = readText("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 -1\nf -3/-3/-1 -2/-2/-1 -1/-1/-1\n",
-                          "relative.obj");
+  const Read r = readText(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 -1\nf -3/-3/-1 -2/-2/-1 -1/-1/-1\n", "relative.obj");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(r.attributes.uvs, (std::vector<float>{0, 0, 1, 0, 0, 1}));
   EXPECT_EQ(r.attributes.normals, (std::vector<float>{0, 0, -1, 0, 0, -1, 0, 0, -1}));
@@ -93,9 +93,10 @@ TEST(IoAttributes, ObjRelativeAttributeIndicesCountBackFromTheLatest) {
 
 TEST(IoAttributes, ObjAttributeMissingOnOneCornerIsLeftOutAndTheReadStillSucceeds) {
   // vt on the first face only; vn index 7 out of range on the second face.
-  const Read r = readText("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\n"
-                          "f 1/1/1 2/1/1 3/1/1\nf 2//7 4//1 3//1\n",
-                          "partial.obj");
+  const Read r = readText(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\n"
+      "f 1/1/1 2/1/1 3/1/1\nf 2//7 4//1 3//1\n",
+      "partial.obj");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(r.mesh.numTriangles(), 2u);
   EXPECT_TRUE(r.attributes.uvs.empty());
@@ -107,7 +108,8 @@ TEST(IoAttributes, PlyVertexNormalsAndUvsAreCopiedToTheCornersOfEachVertex) {
     const std::string u = uvNames.substr(0, uvNames.find(' ')), v = uvNames.substr(uvNames.find(' ') + 1);
     const std::string ply =
         "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-        "property float nx\nproperty float ny\nproperty float nz\nproperty float " + u + "\nproperty float " + v +
+        "property float nx\nproperty float ny\nproperty float nz\nproperty float " +
+        u + "\nproperty float " + v +
         "\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
         "0 0 0 0 0 1 0 0\n1 0 0 0 0.6 0.8 1 0\n1 1 0 1 0 0 1 1\n0 1 0 0 1 0 0 1\n4 0 1 2 3\n";
     const Read r = readText(ply, "quad.ply");
@@ -123,8 +125,10 @@ TEST(IoAttributes, PlyVertexNormalsAndUvsAreCopiedToTheCornersOfEachVertex) {
 
 TEST(IoAttributes, BinaryPlyNormalsAreRead) {
   std::string header =
-      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
-      "property float nx\nproperty float ny\nproperty float nz\nelement face 1\nproperty list uchar uint vertex_indices\n"
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double "
+      "z\n"
+      "property float nx\nproperty float ny\nproperty float nz\nelement face 1\nproperty list uchar uint "
+      "vertex_indices\n"
       "end_header\n";
   std::vector<uint8_t> bytes(header.begin(), header.end());
   auto put = [&](const void* p, size_t n) { bytes.insert(bytes.end(), (const uint8_t*)p, (const uint8_t*)p + n); };
@@ -156,7 +160,8 @@ std::vector<uint8_t> glb(bool withNormals, bool withUvs, const json& node, bool 
     const size_t offset = bin.size();
     bin.insert(bin.end(), (const uint8_t*)data, (const uint8_t*)data + bytes);
     views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}});
-    accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}});
+    accessors.push_back(
+        {{"bufferView", views.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}});
     return int(accessors.size() - 1);
   };
   json attributes = {{"POSITION", add(positions, sizeof positions, 5126, 3, "VEC3")}};
@@ -164,7 +169,8 @@ std::vector<uint8_t> glb(bool withNormals, bool withUvs, const json& node, bool 
   if (withNormals) attributes["NORMAL"] = add(normals, sizeof normals, 5126, 3, "VEC3");
   if (withUvs) attributes["TEXCOORD_0"] = add(uvs, sizeof uvs, 5126, 3, "VEC2");
   json primitives = json::array({{{"attributes", attributes}, {"indices", index}}});
-  if (secondPrimitiveWithout) primitives.push_back({{"attributes", {{"POSITION", attributes["POSITION"]}}}, {"indices", index}});
+  if (secondPrimitiveWithout)
+    primitives.push_back({{"attributes", {{"POSITION", attributes["POSITION"]}}}, {"indices", index}});
   json n = node;
   n["mesh"] = 0;
   json doc = {{"asset", {{"version", "2.0"}}},
@@ -178,7 +184,9 @@ std::vector<uint8_t> glb(bool withNormals, bool withUvs, const json& node, bool 
   while (text.size() % 4) text += ' ';
   while (bin.size() % 4) bin.push_back(0);
   std::vector<uint8_t> out;
-  auto u32 = [&](uint32_t v) { for (int b = 0; b < 4; ++b) out.push_back(uint8_t(v >> (8 * b))); };
+  auto u32 = [&](uint32_t v) {
+    for (int b = 0; b < 4; ++b) out.push_back(uint8_t(v >> (8 * b)));
+  };
   out.insert(out.end(), {'g', 'l', 'T', 'F'});
   u32(2);
   u32(uint32_t(28 + text.size() + bin.size()));
@@ -232,19 +240,22 @@ std::vector<uint8_t> binaryStl(const std::vector<std::array<float, 12>>& facets)
 }
 
 TEST(IoAttributes, StlFacetNormalIsOnEachOfItsCorners) {
-  const Read r = readBoth(binaryStl({{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0}}), "two.stl");
+  const Read r =
+      readBoth(binaryStl({{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0}}), "two.stl");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(r.mesh.numVertices(), 4u);
   EXPECT_EQ(r.attributes.normals, (std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}));
   const Read ascii = readText(
-      "solid s\nfacet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid s\n",
+      "solid s\nfacet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid "
+      "s\n",
       "down.stl");
   ASSERT_TRUE(ascii.status.ok()) << ascii.status.message;
   EXPECT_EQ(ascii.attributes.normals, (std::vector<float>{0, 0, -1, 0, 0, -1, 0, 0, -1}));
 }
 
 TEST(IoAttributes, StlWithZeroFacetNormalsHasNoNormals) {
-  const Read r = readBoth(binaryStl({{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}}), "zero.stl");
+  const Read r =
+      readBoth(binaryStl({{0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}}), "zero.stl");
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_TRUE(r.attributes.normals.empty());
 }
@@ -275,7 +286,9 @@ TEST(IoAttributes, RealFilesReadTheSameMeshWithAttributesAndOneValuePerCorner) {
   int read = 0, withNormals = 0, withUvs = 0;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
     const std::string ext = entry.path().extension().string();
-    if (!entry.is_regular_file() || (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".glb" && ext != ".gltf")) continue;
+    if (!entry.is_regular_file() ||
+        (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".glb" && ext != ".gltf"))
+      continue;
     if (entry.file_size() > (size_t(8) << 20)) continue;  // keep the test quick
     Mesh a, b;
     ReadInfo ia, ib;

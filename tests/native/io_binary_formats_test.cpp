@@ -112,8 +112,9 @@ TEST(IoPly, BinaryLittleAndBigEndianGiveTheSameTetrahedron) {
 
 TEST(IoPly, BinaryQuadFacesAreFanTriangulated) {
   Bytes b;
-  b.text("ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-         "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n");
+  b.text(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n");
   for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 1.f, 1.f, 0.f, 0.f, 1.f, 0.f}) b.put(v);
   b.put(uint8_t(4)).put(int32_t(0)).put(int32_t(1)).put(int32_t(2)).put(int32_t(3));
   Mesh m;
@@ -207,13 +208,15 @@ TEST(IoPlyBadInput, BinaryDefectsNameTheElementItem) {
 
 TEST(IoPlyBadInput, BinaryHeaderClaimingHugeCountsIsRefusedBeforeAllocating) {
   Bytes b;
-  b.text("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-         "property float z\nelement face 2147483648\nproperty list uchar int vertex_indices\nend_header\n");
+  b.text(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 2147483648\nproperty list uchar int vertex_indices\nend_header\n");
   for (int i = 0; i < 9; ++i) b.put(0.f);
   expectFailure(readBytes(b.data, "h.ply"), Code::TooLarge, {"2147483648"});
   Bytes c;
-  c.text("ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
-         "property float z\nend_header\n");
+  c.text(
+      "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n");
   expectFailure(readBytes(c.data, "h.ply"), Code::Truncated, {"2000000000"});
 }
 

@@ -7,8 +7,8 @@
 
 #include <atomic>
 #include <cctype>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <new>
@@ -129,7 +129,8 @@ TEST_P(CorpusFile, GivesItsExpectedCodeWithoutAllocatingBeyondTheInput) {
   for (const auto& [key, value] : keyValues(entry.expect)) {
     if (key == "components") EXPECT_EQ(std::to_string(prepared.components.size()), value) << entry.file;
     else if (key == "genus") EXPECT_EQ(joined(prepared.components, &ComponentInfo::genus), value) << entry.file;
-    else if (key == "boundaries") EXPECT_EQ(joined(prepared.components, &ComponentInfo::boundaryLoops), value) << entry.file;
+    else if (key == "boundaries")
+      EXPECT_EQ(joined(prepared.components, &ComponentInfo::boundaryLoops), value) << entry.file;
     else if (key == "split") EXPECT_EQ(std::to_string(prepared.splitVertices), value) << entry.file;
     else if (key == "duplicate") EXPECT_EQ(std::to_string(prepared.droppedDuplicate), value) << entry.file;
     else if (key == "degenerate") EXPECT_EQ(std::to_string(prepared.droppedDegenerate), value) << entry.file;
@@ -155,7 +156,8 @@ TEST(IoLimits, InputOverMaxBytesIsRefusedBeforeParsing) {
   options.maxBytes = obj.size() - 1;
   Mesh mesh;
   ReadInfo info;
-  const Status status = readMesh(reinterpret_cast<const uint8_t*>(obj.data()), obj.size(), "a.obj", options, mesh, info);
+  const Status status =
+      readMesh(reinterpret_cast<const uint8_t*>(obj.data()), obj.size(), "a.obj", options, mesh, info);
   EXPECT_EQ(status.code, Code::TooLarge) << status.message;
   options.maxBytes = obj.size();
   EXPECT_TRUE(readMesh(reinterpret_cast<const uint8_t*>(obj.data()), obj.size(), "a.obj", options, mesh, info).ok());
@@ -167,15 +169,17 @@ TEST(IoLimits, MaxTrianglesIsEnforcedByEveryReader) {
   const std::vector<std::pair<std::string, std::string>> files = {
       {"tetra.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"},
       {"tetra.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
-      {"tetra.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                    "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
-                    "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
-      {"tetra.stl", "solid t\n"
-                    "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
-                    "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
-                    "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
-                    "facet normal 0 0 0\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
-                    "endsolid t\n"}};
+      {"tetra.ply",
+       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+       "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+       "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
+      {"tetra.stl",
+       "solid t\n"
+       "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+       "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
+       "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
+       "facet normal 0 0 0\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+       "endsolid t\n"}};
   std::vector<std::pair<std::string, std::vector<uint8_t>>> inputs;
   for (const auto& [name, text] : files) inputs.push_back({name, std::vector<uint8_t>(text.begin(), text.end())});
   // a valid glTF tetrahedron (with 120 nested arrays in "extras", under the depth limit)
@@ -183,8 +187,10 @@ TEST(IoLimits, MaxTrianglesIsEnforcedByEveryReader) {
   // a binary STL with 4 triangles
   std::vector<uint8_t> stl(84 + 4 * 50, 0);
   stl[80] = 4;
-  const float corners[4][9] = {{0, 0, 0, 0, 1, 0, 1, 0, 0}, {0, 0, 0, 1, 0, 0, 0, 0, 1},
-                               {0, 0, 0, 0, 0, 1, 0, 1, 0}, {1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  const float corners[4][9] = {{0, 0, 0, 0, 1, 0, 1, 0, 0},
+                               {0, 0, 0, 1, 0, 0, 0, 0, 1},
+                               {0, 0, 0, 0, 0, 1, 0, 1, 0},
+                               {1, 0, 0, 0, 1, 0, 0, 0, 1}};
   for (int t = 0; t < 4; ++t) std::memcpy(stl.data() + 84 + 50 * t + 12, corners[t], sizeof corners[t]);
   inputs.push_back({"tetra_binary.stl", stl});
   for (const auto& [name, bytes] : inputs) {

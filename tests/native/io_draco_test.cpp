@@ -26,7 +26,6 @@ namespace fs = std::filesystem;
 const std::string kDir = "/usr/share/assimp/models/glTF2/draco";
 const std::string kGltf = kDir + "/2CylinderEngine.gltf";
 
-
 nlohmann::json readJson(const std::string& path) {
   const std::vector<uint8_t> bytes = testing::readBytes(path);
   return nlohmann::json::parse(bytes.begin(), bytes.end());
@@ -87,7 +86,8 @@ TEST(IoDraco, TwoCylinderEngineDecodesToTheTrianglesItsJsonPromises) {
 TEST(IoDraco, TheSameFilePackedAsGlbReadsTheSameMesh) {
   TORICUT_REQUIRE_ASSIMP(kGltf);
   const nlohmann::json doc = readJson(kGltf);
-  const std::vector<uint8_t> glb = packGlb(doc, testing::readBytes(kDir + "/" + doc["buffers"][0]["uri"].get<std::string>()));
+  const std::vector<uint8_t> glb =
+      packGlb(doc, testing::readBytes(kDir + "/" + doc["buffers"][0]["uri"].get<std::string>()));
   Mesh fromGltf, fromGlb;
   ReadInfo a, b;
   ASSERT_TRUE(readMeshFile(kGltf, ReadOptions{}, fromGltf, a).ok());

@@ -36,8 +36,11 @@ std::string base64(const std::vector<uint8_t>& in) {
 
 struct GltfBuilder {
   std::vector<uint8_t> bin;
-  json doc = {{"asset", {{"version", "2.0"}}}, {"bufferViews", json::array()}, {"accessors", json::array()},
-              {"meshes", json::array()}, {"nodes", json::array()}};
+  json doc = {{"asset", {{"version", "2.0"}}},
+              {"bufferViews", json::array()},
+              {"accessors", json::array()},
+              {"meshes", json::array()},
+              {"nodes", json::array()}};
 
   int addView(const void* data, size_t bytes) {
     while (bin.size() % 4) bin.push_back(0);
@@ -49,7 +52,8 @@ struct GltfBuilder {
   }
   int positions(const std::vector<float>& xyz) {
     const int view = addView(xyz.data(), xyz.size() * 4);
-    doc["accessors"].push_back({{"bufferView", view}, {"componentType", 5126}, {"count", xyz.size() / 3}, {"type", "VEC3"}});
+    doc["accessors"].push_back(
+        {{"bufferView", view}, {"componentType", 5126}, {"count", xyz.size() / 3}, {"type", "VEC3"}});
     return int(doc["accessors"].size() - 1);
   }
   int indices(const std::vector<uint32_t>& idx, int componentType) {
@@ -59,7 +63,8 @@ struct GltfBuilder {
       for (size_t b = 0; b < n; ++b) raw.push_back(uint8_t(i >> (8 * b)));
     }
     const int view = addView(raw.data(), raw.size());
-    doc["accessors"].push_back({{"bufferView", view}, {"componentType", componentType}, {"count", idx.size()}, {"type", "SCALAR"}});
+    doc["accessors"].push_back(
+        {{"bufferView", view}, {"componentType", componentType}, {"count", idx.size()}, {"type", "SCALAR"}});
     return int(doc["accessors"].size() - 1);
   }
   int mesh(int positionAccessor, int indexAccessor = -1, int mode = 4) {
@@ -72,9 +77,7 @@ struct GltfBuilder {
     doc["nodes"].push_back(std::move(n));
     return int(doc["nodes"].size() - 1);
   }
-  void scene(std::vector<int> roots) {
-    doc["scenes"].push_back({{"nodes", roots}});
-  }
+  void scene(std::vector<int> roots) { doc["scenes"].push_back({{"nodes", roots}}); }
 
   std::vector<uint8_t> glb() const {
     json d = doc;
@@ -84,7 +87,9 @@ struct GltfBuilder {
     std::vector<uint8_t> padded = bin;
     while (padded.size() % 4) padded.push_back(0);
     std::vector<uint8_t> out;
-    auto u32 = [&](uint32_t v) { for (int b = 0; b < 4; ++b) out.push_back(uint8_t(v >> (8 * b))); };
+    auto u32 = [&](uint32_t v) {
+      for (int b = 0; b < 4; ++b) out.push_back(uint8_t(v >> (8 * b)));
+    };
     out.insert(out.end(), {'g', 'l', 'T', 'F'});
     u32(2);
     u32(uint32_t(12 + 8 + text.size() + 8 + padded.size()));

@@ -20,7 +20,6 @@ namespace fs = std::filesystem;
 
 const std::string kAssimp = "/usr/share/assimp/models";
 
-
 Status readText(const std::string& text, const std::string& name, Mesh& mesh, ReadInfo& info) {
   return readMesh(reinterpret_cast<const uint8_t*>(text.data()), text.size(), name, ReadOptions{}, mesh, info);
 }

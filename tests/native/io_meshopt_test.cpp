@@ -7,8 +7,8 @@
 // checks files from glTF-Transform against the npm decoder.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <meshoptimizer.h>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -47,15 +47,14 @@ Files torusFiles() {
   std::vector<float> xyz(torus.positions.begin(), torus.positions.end());
   std::vector<uint32_t> idx(torus.triangles.begin(), torus.triangles.end());
   const size_t nv = torus.numVertices(), ni = idx.size();
-  nlohmann::json base = {
-      {"asset", {{"version", "2.0"}}},
-      {"scene", 0},
-      {"scenes", {{{"nodes", {0}}}}},
-      {"nodes", {{{"mesh", 0}}}},
-      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
-      {"accessors",
-       {{{"bufferView", 0}, {"componentType", 5126}, {"count", nv}, {"type", "VEC3"}},
-        {{"bufferView", 1}, {"componentType", 5125}, {"count", ni}, {"type", "SCALAR"}}}}};
+  nlohmann::json base = {{"asset", {{"version", "2.0"}}},
+                         {"scene", 0},
+                         {"scenes", {{{"nodes", {0}}}}},
+                         {"nodes", {{{"mesh", 0}}}},
+                         {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
+                         {"accessors",
+                          {{{"bufferView", 0}, {"componentType", 5126}, {"count", nv}, {"type", "VEC3"}},
+                           {{"bufferView", 1}, {"componentType", 5125}, {"count", ni}, {"type", "SCALAR"}}}}};
   Files f;
   {
     nlohmann::json doc = base;
@@ -78,15 +77,32 @@ Files torusFiles() {
   nlohmann::json doc = base;
   doc["extensionsUsed"] = {"EXT_meshopt_compression"};
   doc["extensionsRequired"] = {"EXT_meshopt_compression"};
-  doc["buffers"] = {{{"byteLength", bin.size()}},
-                    {{"byteLength", 12 * nv + 4 * ni}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}};
-  doc["bufferViews"] = {
-      {{"buffer", 1}, {"byteOffset", 0}, {"byteLength", 12 * nv}, {"byteStride", 12},
-       {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", 0}, {"byteLength", vb.size()},
-                                                    {"byteStride", 12}, {"count", nv}, {"mode", "ATTRIBUTES"}}}}}},
-      {{"buffer", 1}, {"byteOffset", 12 * nv}, {"byteLength", 4 * ni},
-       {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", ibOffset}, {"byteLength", ib.size()},
-                                                    {"byteStride", 4}, {"count", ni}, {"mode", "TRIANGLES"}}}}}}};
+  doc["buffers"] = {
+      {{"byteLength", bin.size()}},
+      {{"byteLength", 12 * nv + 4 * ni}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}};
+  doc["bufferViews"] = {{{"buffer", 1},
+                         {"byteOffset", 0},
+                         {"byteLength", 12 * nv},
+                         {"byteStride", 12},
+                         {"extensions",
+                          {{"EXT_meshopt_compression",
+                            {{"buffer", 0},
+                             {"byteOffset", 0},
+                             {"byteLength", vb.size()},
+                             {"byteStride", 12},
+                             {"count", nv},
+                             {"mode", "ATTRIBUTES"}}}}}},
+                        {{"buffer", 1},
+                         {"byteOffset", 12 * nv},
+                         {"byteLength", 4 * ni},
+                         {"extensions",
+                          {{"EXT_meshopt_compression",
+                            {{"buffer", 0},
+                             {"byteOffset", ibOffset},
+                             {"byteLength", ib.size()},
+                             {"byteStride", 4},
+                             {"count", ni},
+                             {"mode", "TRIANGLES"}}}}}}};
   f.compressed = glb(doc, bin);
   f.compressedDoc = doc;
   f.compressedBin = bin;

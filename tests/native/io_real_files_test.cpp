@@ -75,7 +75,8 @@ TEST(IoRealFiles, EveryCgalDemoMeshReadsExceptTheKnownMalformedOnes) {
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string ext = entry.path().extension().string();
-    if (ext == ".off" || ext == ".ply" || ext == ".stl" || ext == ".obj") names.push_back(entry.path().filename().string());
+    if (ext == ".off" || ext == ".ply" || ext == ".stl" || ext == ".obj")
+      names.push_back(entry.path().filename().string());
   }
   std::sort(names.begin(), names.end());
   ASSERT_GT(names.size(), 100u);

@@ -193,7 +193,8 @@ TEST(IoPly, AsciiCubeWithExtraPropertiesAndElementsSkipsThem) {
 TEST(IoPly, VertexIndexNameAndCrlfHeaderAreAccepted) {
   const std::string text =
       "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty double x\r\nproperty double y\r\nproperty double z\r\n"
-      "element face 1\r\nproperty list uint8 uint32 vertex_index\r\nend_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n";
+      "element face 1\r\nproperty list uint8 uint32 vertex_index\r\nend_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 "
+      "2\r\n";
   Mesh m;
   ReadInfo info;
   ASSERT_TRUE(readText(text, "t.ply", m, info).ok());
@@ -258,11 +259,13 @@ TEST(IoObjBadInput, IndexPastTheLastVertexIsOutOfRangeNamingTheLine) {
 }
 
 TEST(IoObjBadInput, FaceWithTwoVerticesIsBadFaceNamingTheLine) {
-  expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n", "b.obj"), Code::BadFace, {"line 5", "2 vertices"});
+  expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n", "b.obj"), Code::BadFace,
+                {"line 5", "2 vertices"});
 }
 
 TEST(IoObjBadInput, NanOrInfCoordinateIsNonFiniteNamingVertexAndLine) {
-  expectFailure(readBad("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "n.obj"), Code::NonFinite, {"line 2", "vertex 1", "nan"});
+  expectFailure(readBad("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "n.obj"), Code::NonFinite,
+                {"line 2", "vertex 1", "nan"});
   expectFailure(readBad("v 0 0 0\nv 1 0 0\nv 0 1e999 0\nf 1 2 3\n", "i.obj"), Code::NonFinite, {"line 3", "vertex 2"});
 }
 
@@ -283,7 +286,8 @@ TEST(IoObjBadInput, MaxTrianglesIsEnforced) {
 }
 
 TEST(IoOffBadInput, HeaderClaimingHugeCountsIsRefusedBeforeAllocating) {
-  expectFailure(readBad("OFF\n3 2147483648 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "h.off"), Code::TooLarge, {"2147483648"});
+  expectFailure(readBad("OFF\n3 2147483648 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "h.off"), Code::TooLarge,
+                {"2147483648"});
   expectFailure(readBad("OFF\n2000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "h.off"), Code::BadHeader,
                 {"2000000000", "bytes"});
 }
@@ -295,7 +299,8 @@ TEST(IoOffBadInput, EachDefectNamesTheFaceOrVertexAndLine) {
   expectFailure(readBad("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "b.off"), Code::BadFace, {"face 0", "line 6"});
   expectFailure(readBad("OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 0 1 2\n", "n.off"), Code::NonFinite,
                 {"vertex 1", "line 4"});
-  expectFailure(readBad("OFF\n3 2 0\n0.0 0.0 0.0\n1.0 0.0 0.0\n0.0 1.0 0.0\n3 0 1 2\n", "t.off"), Code::Truncated, {"1 of 2 faces"});
+  expectFailure(readBad("OFF\n3 2 0\n0.0 0.0 0.0\n1.0 0.0 0.0\n0.0 1.0 0.0\n3 0 1 2\n", "t.off"), Code::Truncated,
+                {"1 of 2 faces"});
   expectFailure(readBad("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "t.off"), Code::NoTriangles, {});
 }
 
@@ -305,7 +310,8 @@ TEST(IoPlyBadInput, AsciiDefectsNameTheFaceOrVertex) {
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
   expectFailure(readBad(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "i.ply"), Code::IndexOutOfRange, {"face 0", "7"});
   expectFailure(readBad(header + "0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "b.ply"), Code::BadFace, {"face 0"});
-  expectFailure(readBad(header + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "n.ply"), Code::NonFinite, {"vertex 1", "line 11"});
+  expectFailure(readBad(header + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "n.ply"), Code::NonFinite,
+                {"vertex 1", "line 11"});
   expectFailure(readBad(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n", "t.ply"), Code::Truncated, {"face"});
 }
 

@@ -81,7 +81,7 @@ TEST(Seeds, OnANineHoleGridTheyArePairwiseFaceDisjointOneHoledTori) {
   const Status st = p.run(seeds);
   ASSERT_TRUE(st.ok()) << st.message;
   expectOneHoledTori(p.s.mesh, seeds, 9);  // one owner per face: disjoint by construction
-  EXPECT_EQ(seeds.fromTerminals(), 0);  // none given
+  EXPECT_EQ(seeds.fromTerminals(), 0);     // none given
 }
 
 TEST(Seeds, TheyAreMadeRoundTheTerminalTunnelsThatFit) {

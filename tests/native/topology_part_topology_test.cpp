@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "topology/face_topology.h"
 #include "generate/generate.h"
 #include "mesh/halfedges.h"
+#include "topology/face_topology.h"
 
 namespace toricut {
 namespace {

@@ -22,8 +22,8 @@ Mesh tetrahedron(double dx = 0) {
 Mesh cube() {
   Mesh m;
   m.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
-  m.triangles = {0, 2, 1, 0, 3, 2,  4, 5, 6, 4, 6, 7,  0, 1, 5, 0, 5, 4,
-                 1, 2, 6, 1, 6, 5,  2, 3, 7, 2, 7, 6,  3, 0, 4, 3, 4, 7};
+  m.triangles = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
   return m;
 }
 
@@ -133,7 +133,10 @@ TEST(Prepare, GeneratedTorusHasGenusOne) {
 }
 
 TEST(Prepare, MoebiusStripIsNonOrientable) {
-  const Status s = [] { PreparedMesh p; return prepare(strip(12, true, true), p); }();
+  const Status s = [] {
+    PreparedMesh p;
+    return prepare(strip(12, true, true), p);
+  }();
   EXPECT_EQ(s.code, Code::NonOrientable);
   EXPECT_NE(s.message.find("face"), std::string::npos);
 }
@@ -234,8 +237,8 @@ TEST(Prepare, GenusZeroIsTheSharedDecisionNotAPreparationFailure) {
 
 TEST(Prepare, DegenerateAndDuplicateFacesAreDroppedAndMapped) {
   Mesh m = tetrahedron();
-  m.triangles.insert(m.triangles.begin(), {1, 1, 2});            // input 0: repeated vertex
-  m.triangles.insert(m.triangles.end(), {2, 1, 0});              // input 5: rotated copy of input 1
+  m.triangles.insert(m.triangles.begin(), {1, 1, 2});  // input 0: repeated vertex
+  m.triangles.insert(m.triangles.end(), {2, 1, 0});    // input 5: rotated copy of input 1
   PreparedMesh p;
   ASSERT_TRUE(prepare(m, p).ok());
   EXPECT_EQ(p.droppedDegenerate, 1);

@@ -23,8 +23,8 @@ Mesh tetrahedron() {
 Mesh cube() {
   Mesh m;
   m.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
-  m.triangles = {0, 2, 1, 0, 3, 2,  4, 5, 6, 4, 6, 7,  0, 1, 5, 0, 5, 4,
-                 1, 2, 6, 1, 6, 5,  2, 3, 7, 2, 7, 6,  3, 0, 4, 3, 4, 7};
+  m.triangles = {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
   return m;
 }
 
@@ -135,9 +135,9 @@ TEST(Report, BowTieIsCountedAsNonManifoldVertexAndSplit) {
 TEST(Report, DegenerateZeroAreaDuplicateAndUnreferencedAreCountedSeparately) {
   Mesh m = tetrahedron();
   m.positions.insert(m.positions.end(), {0.5, 0, 0, 7, 7, 7});  // 4: on edge 0-1; 5: unused
-  m.triangles.insert(m.triangles.end(), {2, 2, 3,    // repeated vertex
-                                         0, 2, 1,    // duplicate of face 0
-                                         0, 4, 1});  // zero area (collinear); makes edges 0-1 triple
+  m.triangles.insert(m.triangles.end(), {2, 2, 3,               // repeated vertex
+                                         0, 2, 1,               // duplicate of face 0
+                                         0, 4, 1});             // zero area (collinear); makes edges 0-1 triple
   const Report r = diagnoseOnly(m);
   EXPECT_EQ(r.degenerateFaces, 1);
   EXPECT_EQ(r.duplicateFaces, 1);

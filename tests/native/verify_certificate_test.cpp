@@ -134,8 +134,8 @@ Loops cutPiecesForTest(const Mesh& m, const std::vector<int32_t>& labels) {
 
 // Vertices selected by `keep`, ordered by angle around `axisPoint` in the plane
 // spanned by coordinates (c0, c1): a closed lattice loop on the plate.
-std::vector<int32_t> angularLoop(const Mesh& m, const std::function<bool(const Vec3&)>& keep, int c0, int c1,
-                                 double a0, double a1) {
+std::vector<int32_t> angularLoop(const Mesh& m, const std::function<bool(const Vec3&)>& keep, int c0, int c1, double a0,
+                                 double a1) {
   std::vector<std::pair<double, int32_t>> v;
   for (size_t i = 0; i < m.numVertices(); ++i) {
     const Vec3 p = m.position(i);
@@ -152,14 +152,14 @@ std::vector<int32_t> angularLoop(const Mesh& m, const std::function<bool(const V
 Loops plateCycles(const Mesh& m, bool dependent) {
   const double h = 0.5;
   auto rim = [&](double cx) {  // top-skin loop around a hole: a tunnel-type cycle
-    return angularLoop(m, [&](const Vec3& p) {
-      return p[2] == h && std::max(std::fabs(p[0] - cx), std::fabs(p[1])) == 0.5;
-    }, 0, 1, cx, 0.0);
+    return angularLoop(
+        m, [&](const Vec3& p) { return p[2] == h && std::max(std::fabs(p[0] - cx), std::fabs(p[1])) == 0.5; }, 0, 1, cx,
+        0.0);
   };
   auto meridian = [&](double x, double yc) {  // around the rim bar y in [yc-0.5, yc+0.5] at x
-    return angularLoop(m, [&](const Vec3& p) {
-      return p[0] == x && std::max(std::fabs(p[1] - yc) / 0.5, std::fabs(p[2]) / h) == 1.0;
-    }, 1, 2, yc, 0.0);
+    return angularLoop(
+        m, [&](const Vec3& p) { return p[0] == x && std::max(std::fabs(p[1] - yc) / 0.5, std::fabs(p[2]) / h) == 1.0; },
+        1, 2, yc, 0.0);
   };
   // With `dependent`, the second meridian goes around the other bar of the
   // first hole: homologous to the first meridian, so the rank drops to 3.
@@ -385,10 +385,13 @@ TEST(Certificate, ConesBoundaryLoopsOfAPlateWithAPunchedHole) {
   EXPECT_EQ(c.partList[0].genus, 1);
   // A loop around the punched hole is null-homologous on the coned surface.
   Loops withHoleLoop = cycles;
-  withHoleLoop[3] = angularLoop(m, [](const Vec3& p) {
-    return p[2] == 0.5 && p[0] >= -2.0 && p[0] <= -1.75 && p[1] >= 1.0 && p[1] <= 1.5 &&
-           (p[0] == -2.0 || p[0] == -1.75 || p[1] == 1.0 || p[1] == 1.5);
-  }, 0, 1, -1.875, 1.25);
+  withHoleLoop[3] = angularLoop(
+      m,
+      [](const Vec3& p) {
+        return p[2] == 0.5 && p[0] >= -2.0 && p[0] <= -1.75 && p[1] >= 1.0 && p[1] <= 1.5 &&
+               (p[0] == -2.0 || p[0] == -1.75 || p[1] == 1.0 || p[1] == 1.5);
+      },
+      0, 1, -1.875, 1.25);
   const Certificate d = check(m, labels, nullptr, &withHoleLoop);
   EXPECT_TRUE(hasFailure(d, "GF(2) rank 3 < 2g = 4")) << allFailures(d);
 }
@@ -550,7 +553,8 @@ TEST(Certificate, RejectsCutsThatAreNotChainsOfCutEdges) {
   EXPECT_TRUE(hasFailure(c, "are not joined by a mesh edge")) << allFailures(c);
   // Not closed: half of the loop, in strict (closed-only) mode and in arc mode.
   Loops half(1, std::vector<int32_t>(good[0].begin(), good[0].begin() + good[0].size() / 2));
-  EXPECT_TRUE(hasFailure(check(m, labels, &half, nullptr, false), "is not closed")) << allFailures(check(m, labels, &half, nullptr, false));
+  EXPECT_TRUE(hasFailure(check(m, labels, &half, nullptr, false), "is not closed"))
+      << allFailures(check(m, labels, &half, nullptr, false));
   c = check(m, labels, &half, nullptr, true);
   EXPECT_TRUE(hasFailure(c, "lies on no other cut")) << allFailures(c);
   EXPECT_TRUE(hasFailure(c, "cut edges in no cut")) << allFailures(c);

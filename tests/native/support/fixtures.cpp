@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <fstream>
 #include <iterator>
-#include <sys/stat.h>
 
 #include "io/read.h"
 

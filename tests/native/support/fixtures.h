@@ -27,12 +27,12 @@ void expectByteFlipsAreSafe(const std::vector<uint8_t>& sample, const std::strin
 
 // Skips the test (with the reason) when a libcgal-demo mesh is missing; on CI
 // (CI=true) a missing mesh is a failure instead, so a broken fetch cannot hide tests.
-#define TORICUT_REQUIRE_CGAL(path)                                                  \
-  do {                                                                              \
-    if ((path).empty()) {                                                           \
-      if (std::getenv("CI")) FAIL() << "libcgal-demo meshes missing on CI";         \
+#define TORICUT_REQUIRE_CGAL(path)                                                      \
+  do {                                                                                  \
+    if ((path).empty()) {                                                               \
+      if (std::getenv("CI")) FAIL() << "libcgal-demo meshes missing on CI";             \
       GTEST_SKIP() << "libcgal-demo meshes not fetched (scripts/fetch-test-meshes.sh)"; \
-    }                                                                               \
+    }                                                                                   \
   } while (0)
 
 // Files of Debian's assimp-testmodels (installed by scripts/setup.sh): a
