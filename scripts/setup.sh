@@ -19,7 +19,7 @@ cd "$root"
 # TORICUT_NATIVE_COMPRESSED_GLTF; docs/robustness.md).
 packages=(cmake g++ make emscripten libeigen3-dev libboost-graph-dev libtinygltf-dev nlohmann-json3-dev libdraco-dev libmeshoptimizer-dev
           libgtest-dev chromium fonts-liberation libgl1-mesa-dri
-          clang libclang-rt-14-dev llvm assimp-testmodels)
+          clang libclang-rt-14-dev llvm clang-format assimp-testmodels)
 # Node.js and npm: this machine kind ships them (NodeSource build, npm bundled);
 # fall back to Debian's only when a command is missing.
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

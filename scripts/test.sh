@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test:
-#   setup -> native build (build/) -> ctest -> WASM build (build-wasm/, copied to web/wasm/)
+#   setup -> format check (scripts/format.sh --check) -> native build (build/) -> ctest
+#   -> WASM build (build-wasm/, copied to web/wasm/)
 #   -> node --test tests/node -> bench smoke -> node --test tests/web (when it holds *.test.mjs)
 #   -> fuzz smoke (scripts/fuzz.sh 30: each libFuzzer harness 30 s, build-fuzz/)
 #   -> sanitizers (scripts/sanitize.sh: ctest under ASan + UBSan, build-asan/)
@@ -81,6 +82,9 @@ runNode() {
 if [ $runSetup -eq 1 ]; then
   step "setup" bash scripts/setup.sh || { echo "setup failed: cannot build or test" >&2; exit 1; }
 fi
+
+# The C++ sources as .clang-format has them (scripts/format.sh applies it).
+step "format" bash scripts/format.sh --check
 
 # A failed native build still runs the tests of every target that did build
 # (make -k); the failed build alone makes the run fail.
