@@ -42,17 +42,13 @@ bool parseScalar(std::string_view name, Scalar& type) {
 size_t scalarSize(Scalar t) {
   switch (t) {
     case Scalar::Int8:
-    case Scalar::UInt8:
-      return 1;
+    case Scalar::UInt8: return 1;
     case Scalar::Int16:
-    case Scalar::UInt16:
-      return 2;
+    case Scalar::UInt16: return 2;
     case Scalar::Int32:
     case Scalar::UInt32:
-    case Scalar::Float32:
-      return 4;
-    case Scalar::Float64:
-      return 8;
+    case Scalar::Float32: return 4;
+    case Scalar::Float64: return 8;
   }
   return 0;
 }
@@ -74,6 +70,14 @@ struct Element {
 
 enum class Encoding { Ascii, LittleEndian, BigEndian };
 
+// The scalar of type T in the first sizeof(T) bytes of b.
+template <class T>
+double load(const uint8_t* b) {
+  T v;
+  std::memcpy(&v, b, sizeof v);
+  return double(v);
+}
+
 // Bounds-checked reader of binary scalars.
 struct BinaryCursor {
   const uint8_t* data;
@@ -92,48 +96,14 @@ struct BinaryCursor {
     if (bigEndian)
       for (size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (t) {
-      case Scalar::Int8:
-        out = double(int8_t(b[0]));
-        break;
-      case Scalar::UInt8:
-        out = double(b[0]);
-        break;
-      case Scalar::Int16: {
-        int16_t v;
-        std::memcpy(&v, b, 2);
-        out = v;
-        break;
-      }
-      case Scalar::UInt16: {
-        uint16_t v;
-        std::memcpy(&v, b, 2);
-        out = v;
-        break;
-      }
-      case Scalar::Int32: {
-        int32_t v;
-        std::memcpy(&v, b, 4);
-        out = v;
-        break;
-      }
-      case Scalar::UInt32: {
-        uint32_t v;
-        std::memcpy(&v, b, 4);
-        out = v;
-        break;
-      }
-      case Scalar::Float32: {
-        float v;
-        std::memcpy(&v, b, 4);
-        out = v;
-        break;
-      }
-      case Scalar::Float64: {
-        double v;
-        std::memcpy(&v, b, 8);
-        out = v;
-        break;
-      }
+      case Scalar::Int8: out = double(int8_t(b[0])); break;
+      case Scalar::UInt8: out = double(b[0]); break;
+      case Scalar::Int16: out = load<int16_t>(b); break;
+      case Scalar::UInt16: out = load<uint16_t>(b); break;
+      case Scalar::Int32: out = load<int32_t>(b); break;
+      case Scalar::UInt32: out = load<uint32_t>(b); break;
+      case Scalar::Float32: out = load<float>(b); break;
+      case Scalar::Float64: out = load<double>(b); break;
     }
     return true;
   }

@@ -38,21 +38,14 @@ enum class Format { Unknown, Obj, Gltf, Glb, Ply, StlAscii, StlBinary, Off };
 
 const char* formatName(Format f) {
   switch (f) {
-    case Format::Obj:
-      return "obj";
-    case Format::Gltf:
-      return "gltf";
-    case Format::Glb:
-      return "glb";
-    case Format::Ply:
-      return "ply";
+    case Format::Obj: return "obj";
+    case Format::Gltf: return "gltf";
+    case Format::Glb: return "glb";
+    case Format::Ply: return "ply";
     case Format::StlAscii:
-    case Format::StlBinary:
-      return "stl";
-    case Format::Off:
-      return "off";
-    default:
-      return "unknown";
+    case Format::StlBinary: return "stl";
+    case Format::Off: return "off";
+    default: return "unknown";
   }
 }
 
@@ -145,29 +138,14 @@ Status readMeshImpl(const uint8_t* data, size_t size, const std::string& fileNam
   io::SoupAttributes soupAttributes;
   io::SoupAttributes* wanted = attributes ? &soupAttributes : nullptr;
   switch (format) {
-    case Format::Obj:
-      status = io::parseObj(data, size, options, soup, info, wanted);
-      break;
-    case Format::Off:
-      status = io::parseOff(data, size, options, soup, info, wanted);
-      break;
-    case Format::Ply:
-      status = io::parsePly(data, size, options, soup, info, wanted);
-      break;
-    case Format::StlAscii:
-      status = io::parseStl(data, size, false, options, soup, info, wanted);
-      break;
-    case Format::StlBinary:
-      status = io::parseStl(data, size, true, options, soup, info, wanted);
-      break;
-    case Format::Gltf:
-      status = io::parseGltf(data, size, false, baseDir, options, soup, info, wanted);
-      break;
-    case Format::Glb:
-      status = io::parseGltf(data, size, true, baseDir, options, soup, info, wanted);
-      break;
-    default:
-      break;
+    case Format::Obj: status = io::parseObj(data, size, options, soup, info, wanted); break;
+    case Format::Off: status = io::parseOff(data, size, options, soup, info, wanted); break;
+    case Format::Ply: status = io::parsePly(data, size, options, soup, info, wanted); break;
+    case Format::StlAscii: status = io::parseStl(data, size, false, options, soup, info, wanted); break;
+    case Format::StlBinary: status = io::parseStl(data, size, true, options, soup, info, wanted); break;
+    case Format::Gltf: status = io::parseGltf(data, size, false, baseDir, options, soup, info, wanted); break;
+    case Format::Glb: status = io::parseGltf(data, size, true, baseDir, options, soup, info, wanted); break;
+    default: break;
   }
   if (!status.ok()) return status;
   if (soup.numVertices() == 0 && soup.numTriangles() == 0)

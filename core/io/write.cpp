@@ -47,33 +47,12 @@ std::array<float, 3> paletteColor(int32_t label) {
   const double hue = std::fmod(label * 137.50776405, 360.0) / 60.0;
   const double x = 1.0 - std::fabs(std::fmod(hue, 2.0) - 1.0);
   const double s = 0.65, v = 0.9, c = v * s, m = v - c;
-  double r = 0, g = 0, b = 0;
-  switch (int(hue)) {
-    case 0:
-      r = c;
-      g = c * x;
-      break;
-    case 1:
-      r = c * x;
-      g = c;
-      break;
-    case 2:
-      g = c;
-      b = c * x;
-      break;
-    case 3:
-      g = c * x;
-      b = c;
-      break;
-    case 4:
-      r = c * x;
-      b = c;
-      break;
-    default:
-      r = c;
-      b = c * x;
-      break;
-  }
+  // (r, g, b) less m in each sixth of the hue circle.
+  const double sextant[6][3] = {{c, c * x, 0}, {c * x, c, 0}, {0, c, c * x},
+                                {0, c * x, c}, {c * x, 0, c}, {c, 0, c * x}};
+  const int k = int(hue);
+  const double* rgb = sextant[k >= 0 && k < 5 ? k : 5];
+  const double r = rgb[0], g = rgb[1], b = rgb[2];
   return {float(r + m), float(g + m), float(b + m)};
 }
 
