@@ -489,7 +489,7 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
         int neg = 0, pos = 0;
         for (int j = 0; j < 3; ++j) {
           const int sj = sideOf(m.corner(f, j), p);
-          neg += sj<0, pos += sj> 0;
+          neg += (sj < 0), pos += (sj > 0);
         }
         if (neg && pos) return -9;
         return neg ? pairs[p].a : pos ? pairs[p].b : labels[f];
@@ -498,7 +498,8 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
         const int32_t c[3] = {m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)};
         int sd[3];
         for (int j = 0; j < 3; ++j) sd[j] = sideOf(c[j], p);
-        const bool neg = sd[0] < 0 || sd[1] < 0 || sd[2]<0, pos = sd[0]> 0 || sd[1] > 0 || sd[2] > 0;
+        const bool neg = sd[0] < 0 || sd[1] < 0 || sd[2] < 0;
+        const bool pos = sd[0] > 0 || sd[1] > 0 || sd[2] > 0;
         if (neg && pos) {
           std::vector<int32_t> ends;
           for (int j = 0; j < 3; ++j) {
@@ -652,7 +653,8 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     }
     int s[3];
     for (int j = 0; j < 3; ++j) s[j] = sideOf(c[j], p);
-    const bool neg = s[0] < 0 || s[1] < 0 || s[2]<0, pos = s[0]> 0 || s[1] > 0 || s[2] > 0;
+    const bool neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
+    const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0;
     if (!(neg && pos)) {
       const int32_t l = neg ? pairs[p].a : pos ? pairs[p].b : labels[f];
       if (l != labels[f]) pairChanged[p] = 1;
