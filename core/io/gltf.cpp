@@ -38,39 +38,33 @@ constexpr const char* kGltf1Refused =
 constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr uint32_t kChunkJson = 0x4E4F534A;
 constexpr uint32_t kChunkBin = 0x004E4942;
-
-uint32_t readU32(const uint8_t* p) {
-  uint32_t v;
-  std::memcpy(&v, p, 4);  // GLB is little-endian, as are our hosts
-  return v;
-}
-
 // Checks the GLB container before tinygltf sees it, so a truncated or
 // inconsistent file is reported with the offset instead of being misread.
 Status checkGlb(const uint8_t* data, size_t size, size_t& length, size_t& jsonOffset, size_t& jsonLength) {
   if (size < 12)
     return fail(Code::Truncated, "GLB needs a 12-byte header but the file has " + std::to_string(size) + " bytes");
-  if (readU32(data) != kGlbMagic) return fail(Code::BadHeader, "GLB does not start with 'glTF'");
-  const uint32_t version = readU32(data + 4);
+  if (loadLe<uint32_t>(data) != kGlbMagic) return fail(Code::BadHeader, "GLB does not start with 'glTF'");
+  const uint32_t version = loadLe<uint32_t>(data + 4);
   if (version == 1) return fail(Code::BadHeader, std::string(kGltf1Refused) + " (GLB container version 1)");
   if (version != 2)
     return fail(Code::BadHeader, "GLB version " + std::to_string(version) + " (only glTF 2 is supported)");
-  length = readU32(data + 8);
+  length = loadLe<uint32_t>(data + 8);
   if (length > size)
     return fail(Code::Truncated, "GLB header says " + std::to_string(length) + " bytes but the file ends at byte " +
                                      std::to_string(size));
   if (length < 20)
     return fail(Code::Truncated, "GLB ends at byte " + std::to_string(length) + " before its JSON chunk");
-  jsonLength = readU32(data + 12);
-  if (readU32(data + 16) != kChunkJson) return fail(Code::BadHeader, "GLB's first chunk (byte 12) is not JSON");
+  jsonLength = loadLe<uint32_t>(data + 12);
+  if (loadLe<uint32_t>(data + 16) != kChunkJson)
+    return fail(Code::BadHeader, "GLB's first chunk (byte 12) is not JSON");
   jsonOffset = 20;
   if (uint64_t(jsonOffset) + jsonLength > length)
     return fail(Code::Truncated, "GLB JSON chunk claims " + std::to_string(jsonLength) +
                                      " bytes from byte 20 but the file ends at byte " + std::to_string(length));
   const uint64_t binHeader = jsonOffset + uint64_t(jsonLength);
   if (binHeader + 8 <= length) {
-    const uint32_t binLength = readU32(data + binHeader);
-    if (readU32(data + binHeader + 4) == kChunkBin && binHeader + 8 + binLength > length)
+    const uint32_t binLength = loadLe<uint32_t>(data + binHeader);
+    if (loadLe<uint32_t>(data + binHeader + 4) == kChunkBin && binHeader + 8 + binLength > length)
       return fail(Code::Truncated, "GLB BIN chunk claims " + std::to_string(binLength) + " bytes from byte " +
                                        std::to_string(binHeader + 8) + " but the file ends at byte " +
                                        std::to_string(length));
@@ -272,30 +266,16 @@ double readComponent(const uint8_t* p, int componentType, bool normalized) {
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      int16_t v;
-      std::memcpy(&v, p, 2);
+      const double v = loadLe<int16_t>(p);
       return normalized ? std::max(v / 32767.0, -1.0) : v;
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      uint16_t v;
-      std::memcpy(&v, p, 2);
+      const double v = loadLe<uint16_t>(p);
       return normalized ? v / 65535.0 : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_INT: {
-      int32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    default: {
-      float v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
+    case TINYGLTF_COMPONENT_TYPE_INT: return loadLe<int32_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return loadLe<uint32_t>(p);
+    default: return loadLe<float>(p);
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,16 @@ struct SoupAttributes {
   std::vector<float> vertexNormals, vertexUvs;
   std::vector<float> cornerNormals, cornerUvs;
 };
+
+// The scalar of type T in the sizeof(T) bytes at p, read as little-endian (any
+// alignment). STL, GLB and binary_little_endian PLY are little-endian, and so is
+// every host we build for (x86, ARM, WebAssembly); big-endian PLY is swapped first.
+template <class T>
+T loadLe(const uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
 
 // `v` as a float when it is finite and within float's range (a cast of a
 // larger double would be undefined behaviour); false otherwise.

@@ -70,14 +70,6 @@ struct Element {
 
 enum class Encoding { Ascii, LittleEndian, BigEndian };
 
-// The scalar of type T in the first sizeof(T) bytes of b.
-template <class T>
-double load(const uint8_t* b) {
-  T v;
-  std::memcpy(&v, b, sizeof v);
-  return double(v);
-}
-
 // Bounds-checked reader of binary scalars.
 struct BinaryCursor {
   const uint8_t* data;
@@ -91,19 +83,18 @@ struct BinaryCursor {
     uint8_t b[8];
     std::memcpy(b, data + pos, n);
     pos += n;
-    // PLY data is in the declared byte order; the host is assumed little-endian
-    // (x86, ARM, WebAssembly), so only big-endian data is swapped.
+    // PLY data is in the declared byte order: big-endian data is swapped into loadLe's.
     if (bigEndian)
       for (size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (t) {
       case Scalar::Int8: out = double(int8_t(b[0])); break;
       case Scalar::UInt8: out = double(b[0]); break;
-      case Scalar::Int16: out = load<int16_t>(b); break;
-      case Scalar::UInt16: out = load<uint16_t>(b); break;
-      case Scalar::Int32: out = load<int32_t>(b); break;
-      case Scalar::UInt32: out = load<uint32_t>(b); break;
-      case Scalar::Float32: out = load<float>(b); break;
-      case Scalar::Float64: out = load<double>(b); break;
+      case Scalar::Int16: out = loadLe<int16_t>(b); break;
+      case Scalar::UInt16: out = loadLe<uint16_t>(b); break;
+      case Scalar::Int32: out = loadLe<int32_t>(b); break;
+      case Scalar::UInt32: out = loadLe<uint32_t>(b); break;
+      case Scalar::Float32: out = loadLe<float>(b); break;
+      case Scalar::Float64: out = loadLe<double>(b); break;
     }
     return true;
   }

@@ -60,8 +60,7 @@ std::string lowerExtension(const std::string& fileName) {
 
 bool isBinaryStlSize(const uint8_t* data, size_t size) {
   if (size < 84) return false;
-  uint32_t count;
-  std::memcpy(&count, data + 80, 4);
+  const uint32_t count = io::loadLe<uint32_t>(data + 80);
   return uint64_t(84) + uint64_t(count) * 50 == size;
 }
 

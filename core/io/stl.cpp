@@ -24,13 +24,6 @@ namespace {
 constexpr size_t kHeaderBytes = 84;
 constexpr size_t kTriangleBytes = 50;
 
-float readFloatLe(const uint8_t* p) {
-  // STL is little-endian; so are all hosts we build for (x86, ARM, WebAssembly).
-  float v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
-
 // The facet normals as per-vertex attributes of the soup (each facet's corners
 // are its own soup vertices), or nothing when one is zero or not finite.
 void keepFacetNormals(std::vector<float>& perVertex, SoupAttributes* attributes) {
@@ -47,8 +40,7 @@ Status parseBinaryStl(const uint8_t* data, size_t size, const ReadOptions& optio
   if (size < kHeaderBytes)
     return fail(Code::Truncated,
                 "binary STL needs an 84-byte header but the file has " + std::to_string(size) + " bytes");
-  uint32_t count;
-  std::memcpy(&count, data + 80, 4);
+  const uint32_t count = loadLe<uint32_t>(data + 80);
   if (count > options.maxTriangles)
     return fail(Code::TooLarge, "binary STL header claims " + std::to_string(count) + " triangles, over maxTriangles " +
                                     std::to_string(options.maxTriangles));
@@ -68,10 +60,10 @@ Status parseBinaryStl(const uint8_t* data, size_t size, const ReadOptions& optio
   for (size_t t = 0; t < count; ++t) {
     if (attributes)
       for (int k = 0; k < 9; ++k)
-        normals[t * 9 + size_t(k)] = readFloatLe(data + kHeaderBytes + t * kTriangleBytes + 4 * (k % 3));
+        normals[t * 9 + size_t(k)] = loadLe<float>(data + kHeaderBytes + t * kTriangleBytes + 4 * (k % 3));
     const uint8_t* record = data + kHeaderBytes + t * kTriangleBytes + 12;  // after the normal
     for (int k = 0; k < 9; ++k) {
-      const double c = readFloatLe(record + 4 * k);
+      const double c = loadLe<float>(record + 4 * k);
       if (!std::isfinite(c))
         return fail(Code::NonFinite, "triangle " + std::to_string(t) + " vertex " + std::to_string(k / 3) +
                                          " has a non-finite coordinate (" + describeNumber(c) + ") at byte " +
