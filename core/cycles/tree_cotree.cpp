@@ -9,6 +9,8 @@
 #include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include "mesh/disjoint_sets.h"
+
 namespace toricut {
 
 namespace {
@@ -142,22 +144,11 @@ std::vector<int32_t> TreeCotree::run(const std::vector<double>& weight, int32_t 
   }
   std::sort(order.begin(), order.end());
   const int32_t nf = static_cast<int32_t>(mesh_.numTriangles());
-  std::vector<int32_t> up(nf);  // union-find over faces, by rank (a rank stays below 32: a byte holds it)
-  std::vector<uint8_t> rank(nf, 0);
-  for (int32_t f = 0; f < nf; ++f) up[f] = f;
-  auto find = [&](int32_t x) {
-    while (up[x] != x) x = up[x] = up[up[x]];
-    return x;
-  };
+  DisjointSets faces(static_cast<size_t>(nf));
   std::vector<uint8_t> inCotree(ne, 0);
   for (const auto& [key, e] : order) {
     const int32_t h = he_.edgeHalfedge[e];
-    int32_t x = find(faceOf(h)), y = find(faceOf(he_.twin[h]));
-    if (x == y) continue;
-    if (rank[x] < rank[y]) std::swap(x, y);
-    up[y] = x;
-    rank[x] += rank[x] == rank[y];
-    inCotree[e] = 1;
+    inCotree[e] = faces.unite(faceOf(h), faceOf(he_.twin[h]));
   }
 
   std::vector<int32_t> generators;

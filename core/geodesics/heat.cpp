@@ -25,20 +25,14 @@
 #include <system_error>
 #include <thread>
 
+#include "mesh/disjoint_sets.h"
+
 namespace toricut {
 
 namespace {
 using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 using Solver = Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 using Perm = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
-
-int32_t findRoot(std::vector<int32_t>& parent, int32_t x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 }  // namespace
 
 struct HeatGeodesics::Impl {
@@ -103,22 +97,19 @@ Status HeatGeodesics::build(const Mesh& mesh, const Halfedges& he, double timeSc
   }
 
   // 3. Components (union-find over faces) and unused vertices.
-  std::vector<int32_t> parent(nv);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(static_cast<size_t>(nv));
   std::vector<char> used(nv, 0);
   for (size_t f = 0; f < nf; ++f) {
     const int32_t a = mesh.corner(f, 0), b = mesh.corner(f, 1), c = mesh.corner(f, 2);
     used[a] = used[b] = used[c] = 1;
-    int32_t ra = findRoot(parent, a), rb = findRoot(parent, b), rc = findRoot(parent, c);
-    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb), ra = std::min(ra, rb);
-    rc = findRoot(parent, c);
-    if (ra != rc) parent[std::max(ra, rc)] = std::min(ra, rc);
+    sets.unite(a, b);
+    sets.unite(a, c);
   }
   impl->component.assign(nv, -1);
   std::vector<int32_t> rootId(nv, -1);
   for (int32_t v = 0; v < nv; ++v) {
     if (!used[v]) continue;
-    const int32_t r = findRoot(parent, v);
+    const int32_t r = sets.find(v);
     if (rootId[r] < 0) rootId[r] = impl->numComponents++;
     impl->component[v] = rootId[r];
   }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/read.h"
+#include "mesh/disjoint_sets.h"
 
 namespace toricut {
 namespace {
@@ -26,14 +27,6 @@ uint64_t bitsOf(double x) {
   uint64_t bits;
   std::memcpy(&bits, &canonical, sizeof bits);
   return bits;
-}
-
-int32_t findRoot(std::vector<int32_t>& parent, int32_t v) {
-  while (parent[size_t(v)] != v) {
-    parent[size_t(v)] = parent[size_t(parent[size_t(v)])];  // path halving
-    v = parent[size_t(v)];
-  }
-  return v;
 }
 
 // representative[v] = smallest input index of v's group.
@@ -78,8 +71,7 @@ std::vector<int32_t> toleranceGroups(const Mesh& soup, double tolerance) {
   std::vector<std::array<int64_t, 3>> sortedCells(n);
   for (size_t i = 0; i < n; ++i) sortedCells[i] = cell[size_t(order[i])];
 
-  std::vector<int32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(n);  // a group's root is its smallest index
   const double tolerance2 = tolerance * tolerance;
   for (size_t v = 0; v < n; ++v) {
     const Vec3 p = soup.position(v);
@@ -92,15 +84,12 @@ std::vector<int32_t> toleranceGroups(const Mesh& soup, double tolerance) {
             const int32_t w = order[size_t(it - sortedCells.begin())];
             if (size_t(w) <= v) continue;  // each pair once
             const Vec3 d = soup.position(size_t(w)) - p;
-            if (dot(d, d) <= tolerance2) {
-              const int32_t a = findRoot(parent, int32_t(v)), b = findRoot(parent, w);
-              if (a != b) parent[size_t(std::max(a, b))] = std::min(a, b);  // root = smallest index
-            }
+            if (dot(d, d) <= tolerance2) sets.unite(int32_t(v), w);
           }
         }
   }
   std::vector<int32_t> representative(n);
-  for (size_t v = 0; v < n; ++v) representative[v] = findRoot(parent, int32_t(v));
+  for (size_t v = 0; v < n; ++v) representative[v] = sets.find(int32_t(v));
   return representative;
 }
 

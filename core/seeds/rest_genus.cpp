@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "mesh/disjoint_sets.h"
+
 namespace toricut {
 
 namespace {
@@ -102,13 +104,9 @@ LoopCounts loopsThroughSeed(const Sets& s, const std::vector<int32_t>& vertices,
 // `wanted` exactly when the count is.
 int32_t componentsNextToSeed(const Sets& s, const std::vector<int32_t>& seed, int32_t wanted, RestGenusScratch& sc,
                              uint32_t mark) {
-  std::vector<int32_t> parent;
+  DisjointSets searches;
   std::vector<std::vector<int32_t>> queue;
   std::vector<size_t> head;
-  auto find = [&](int32_t r) {
-    while (parent[r] != r) r = parent[r] = parent[parent[r]];
-    return r;
-  };
   auto reach = [&](int32_t f, int32_t r) {
     sc.faceStamp[f] = mark;
     sc.region[f] = r;
@@ -118,27 +116,27 @@ int32_t componentsNextToSeed(const Sets& s, const std::vector<int32_t>& seed, in
     for (int k = 0; k < 3; ++k) {
       const int32_t t = s.he.twin[3 * f + k];
       if (t < 0 || !s.after(faceOf(t)) || sc.faceStamp[faceOf(t)] == mark) continue;
-      parent.push_back(static_cast<int32_t>(parent.size()));
+      const int32_t r = searches.add();
       queue.emplace_back();
       head.push_back(0);
-      reach(faceOf(t), parent.back());
+      reach(faceOf(t), r);
     }
-  int32_t roots = static_cast<int32_t>(parent.size());
-  std::vector<int32_t> growing(parent.begin(), parent.end()), next;
+  int32_t roots = static_cast<int32_t>(searches.size());
+  std::vector<int32_t> growing(searches.parent), next;
   while (growing.size() > 1 && roots >= wanted && wanted > 0) {
     next.clear();
     for (int32_t r : growing) {
-      if (find(r) != r || head[r] == queue[r].size()) continue;
+      if (searches.find(r) != r || head[r] == queue[r].size()) continue;
       const int32_t f = queue[r][head[r]++];
       for (int k = 0; k < 3; ++k) {
         const int32_t t = s.he.twin[3 * f + k];
         if (t < 0 || !s.after(faceOf(t))) continue;
-        const int32_t g = faceOf(t), at = find(r);
+        const int32_t g = faceOf(t), at = searches.find(r);
         if (sc.faceStamp[g] != mark) {
           reach(g, at);
           continue;
         }
-        const int32_t o = find(sc.region[g]);
+        const int32_t o = searches.find(sc.region[g]);
         if (o == at) continue;
         // Merge the smaller search's unvisited faces into the larger one.
         const int32_t big = queue[at].size() - head[at] >= queue[o].size() - head[o] ? at : o;
@@ -146,10 +144,10 @@ int32_t componentsNextToSeed(const Sets& s, const std::vector<int32_t>& seed, in
         queue[big].insert(queue[big].end(), queue[small].begin() + head[small], queue[small].end());
         queue[small].clear();
         head[small] = 0;
-        parent[small] = big;
+        searches.link(small, big);
         --roots;
       }
-      const int32_t root = find(r);
+      const int32_t root = searches.find(r);
       if (head[root] < queue[root].size()) next.push_back(root);
     }
     std::sort(next.begin(), next.end());

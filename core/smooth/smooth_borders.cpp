@@ -12,6 +12,7 @@
 #include <new>
 #include <utility>
 
+#include "mesh/disjoint_sets.h"
 #include "mesh/position_set.h"
 
 namespace toricut {
@@ -33,6 +34,26 @@ struct Topology {
     const uint64_t k = edgeKey(a, b);
     auto it = std::lower_bound(edgeKeys.begin(), edgeKeys.end(), k);
     return it != edgeKeys.end() && *it == k ? static_cast<int32_t>(it - edgeKeys.begin()) : -1;
+  }
+};
+
+// Disjoint sets of the border points one border passes (sparse ids: vertices,
+// and crossings numbered from nv), each point an element from its first use.
+struct BorderPoints {
+  std::map<int32_t, int32_t> element;
+  DisjointSets sets;
+
+  int32_t find(int32_t point) {
+    const auto ins = element.emplace(point, static_cast<int32_t>(sets.size()));
+    if (ins.second) sets.add();
+    return sets.find(ins.first->second);
+  }
+  void unite(int32_t a, int32_t b) { sets.unite(find(a), find(b)); }
+  // The border's connected pieces (points used: joined, or asked for with find).
+  size_t pieces() const {
+    size_t n = 0;
+    for (size_t x = 0; x < sets.size(); ++x) n += sets.parent[x] == int32_t(x);
+    return n;
   }
 };
 
@@ -463,7 +484,7 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
         keyOfNode[ins.first->second] = key;
         return ins.first->second;
       };
-      std::map<int32_t, int32_t> ufOld, ufNew;
+      BorderPoints oldBorder, newBorder;
       double oldLength = 0, newLength = 0;
       auto pointOf = [&](int32_t nodeId) -> Vec3 {
         if (nodeId < nv) return m.position(nodeId);
@@ -472,17 +493,6 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
         const double vl = value(lo, p), vh = value(hi, p);
         const double sp = std::min(0.999, std::max(0.001, (0.5 - vl) / (vh - vl)));
         return m.position(lo) + sp * (m.position(hi) - m.position(lo));
-      };
-      auto find = [](std::map<int32_t, int32_t>& uf, int32_t x) {
-        while (true) {
-          auto it = uf.find(x);
-          if (it == uf.end() || it->second == x) return x;
-          x = it->second;
-        }
-      };
-      auto unite = [&](std::map<int32_t, int32_t>& uf, int32_t a, int32_t b) {
-        a = find(uf, a), b = find(uf, b);
-        if (a != b) uf[a] = b;
       };
       auto newLabel = [&](int32_t f) -> int32_t {  // uniform new label of a face, or -9 when split
         if (facePair[f] != p) return labels[f];
@@ -508,7 +518,7 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
             if (a * b < 0) ends.push_back(node(edgeKey(c[j], c[(j + 1) % 3])));
           }
           if (ends.size() == 2) {
-            unite(ufNew, ends[0], ends[1]);
+            newBorder.unite(ends[0], ends[1]);
             newLength += norm(pointOf(ends[0]) - pointOf(ends[1]));
           }
         }
@@ -520,38 +530,24 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
           // Edges inside the pair's faces count once (from the face with the smaller id, or the only one).
           const bool once = facePair[g] != p || f < g;
           if (labels[f] != labels[g]) {
-            unite(ufOld, a, b);
+            oldBorder.unite(a, b);
             if (once) oldLength += norm(m.position(a) - m.position(b));
           }
           const int32_t lf = newLabel(f), lg = newLabel(g);
           if (sd[j] == 0 && sd[(j + 1) % 3] == 0 && lf != -9 && lg != -9 && lf != lg) {
-            unite(ufNew, a, b);
+            newBorder.unite(a, b);
             if (once) newLength += norm(m.position(a) - m.position(b));
           }
         }
       }
-      auto pieces = [&](std::map<int32_t, int32_t>& uf) {
-        std::vector<int32_t> keys;
-        for (const auto& kv : uf) keys.push_back(kv.first);
-        std::vector<int32_t> roots;
-        for (int32_t x : keys) roots.push_back(find(uf, x));
-        for (int32_t v = 0; v < nv; ++v)
-          if (anchorOf[v] == p) roots.push_back(find(uf, v));
-        std::sort(roots.begin(), roots.end());
-        return std::unique(roots.begin(), roots.end()) - roots.begin();
-      };
-      // Every united node is in the map (as a key, or as a root it points to).
-      for (auto* uf : {&ufOld, &ufNew}) {
-        std::vector<int32_t> targets;
-        for (const auto& kv : *uf) targets.push_back(kv.second);
-        for (int32_t x : targets) uf->emplace(x, x);
-      }
+      for (int32_t v = 0; v < nv; ++v)  // the anchors count as pieces even where no border passes them
+        if (anchorOf[v] == p) oldBorder.find(v), newBorder.find(v);
       std::map<int32_t, int32_t> oldToNew, newToOld;
       // And it must not be longer than the border it replaces (a straightened border is shorter).
-      bool same = pieces(ufOld) == pieces(ufNew) && newLength <= oldLength;
+      bool same = oldBorder.pieces() == newBorder.pieces() && newLength <= oldLength;
       for (int32_t v = 0; v < nv && same; ++v) {
         if (anchorOf[v] != p) continue;
-        const int32_t ro = find(ufOld, v), rn = find(ufNew, v);
+        const int32_t ro = oldBorder.find(v), rn = newBorder.find(v);
         const auto a = oldToNew.emplace(ro, rn), b = newToOld.emplace(rn, ro);
         same = a.first->second == rn && b.first->second == ro;
       }
