@@ -428,8 +428,8 @@ void keepRefined(DecomposeResult& r, const std::string& why) {
 // r's triangles, each inside triangle ancestor[f] of `level` (a coarser mesh of
 // the same surface whose vertices are r's first ones), given back whole where
 // their pieces allow; ancestor becomes the level's triangle of each new one.
-bool coarsenToLevel(const CoarserLevel& level, bool round, DecomposeResult& r, std::vector<int32_t>& ancestor,
-                    std::string& why) {
+bool coarsenToLevel(const CoarserLevel& level, bool round, bool last, DecomposeResult& r,
+                    std::vector<int32_t>& ancestor, std::string& why) {
   const Mesh& m = r.mesh;
   Mesh welded;  // the level's mesh
   welded.positions.assign(m.positions.begin(), m.positions.begin() + 3 * static_cast<size_t>(level.vertices));
@@ -454,7 +454,7 @@ bool coarsenToLevel(const CoarserLevel& level, bool round, DecomposeResult& r, s
     why = "a triangle has no refined triangle";
     return false;
   }
-  if (round) roundBorders(r, pieces);
+  if (round) roundBorders(r, pieces, last);
   std::vector<uint8_t> keep(nt, 0);
   std::vector<std::vector<int32_t>> holders(m.numVertices());  // per vertex: the level's triangles it lies in
   std::vector<std::vector<int32_t>> rims(nt);                  // per triangle given back: its rim (walkRim)
@@ -554,7 +554,7 @@ bool coarsened(const std::vector<CoarserLevel>& levels, const DecomposeResult& r
     return false;
   }
   for (size_t k = levels.size(); k-- > 0;) {
-    if (!coarsenToLevel(levels[k], round, s, ancestor, why)) return false;
+    if (!coarsenToLevel(levels[k], round, k == 0, s, ancestor, why)) return false;
     if (k > 0)
       for (int32_t& a : ancestor) a = levels[k - 1].parent[a];
   }

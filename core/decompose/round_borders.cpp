@@ -12,6 +12,13 @@ namespace toricut {
 
 namespace {
 
+// How much longer the border at a triangle may get when giveWhole gives the
+// triangle to one part: on CAD exports a border that crosses a sliver would
+// otherwise be traded for its long edge (docs/history.md, "Shared triangles
+// given whole": 1.2, 1.5, 2 and no bound measured; 1.5 keeps every border
+// measured shorter than before and takes back the most).
+constexpr double kBorderGrowth = 1.5;
+
 // Per face of m, its neighbours across edges (all faces at an edge with more than two).
 std::vector<std::vector<int32_t>> faceNeighbours(const Mesh& m) {
   std::vector<std::pair<uint64_t, int32_t>> sides;
@@ -137,28 +144,177 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
   }
   const size_t budget = 64 * m.numTriangles();  // face visits: the counts stay linear in the mesh
   std::vector<uint8_t> trial(m.numTriangles(), 0);
-  for (int32_t l = 0; l < parts; ++l) {
-    std::vector<std::pair<size_t, size_t>> ranges{{0, yield[l].size()}};  // of yield[l], to try
-    while (!ranges.empty() && work <= budget) {
-      const auto [lo, hi] = ranges.back();
-      ranges.pop_back();
-      if (lo == hi) continue;
-      for (size_t i = lo; i < hi; ++i)
-        for (int32_t f = pieces[yield[l][i]].first; f < pieces[yield[l][i]].end; ++f) trial[f] = 1;
-      const bool gives = keepsGenus(l, [&](int32_t t) { return trial[t] != 0; });
-      for (size_t i = lo; i < hi; ++i)
-        for (int32_t f = pieces[yield[l][i]].first; f < pieces[yield[l][i]].end; ++f) {
-          trial[f] = 0;
-          if (gives && out[f] == l) out[f] = -1;
+  auto giveWay = [&](const std::vector<std::vector<int32_t>>& offered) {
+    for (int32_t l = 0; l < parts; ++l) {
+      std::vector<std::pair<size_t, size_t>> ranges{{0, offered[l].size()}};  // of offered[l], to try
+      while (!ranges.empty() && work <= budget) {
+        const auto [lo, hi] = ranges.back();
+        ranges.pop_back();
+        if (lo == hi) continue;
+        for (size_t i = lo; i < hi; ++i)
+          for (int32_t f = pieces[offered[l][i]].first; f < pieces[offered[l][i]].end; ++f) trial[f] = 1;
+        const bool gives = keepsGenus(l, [&](int32_t t) { return trial[t] != 0; });
+        for (size_t i = lo; i < hi; ++i)
+          for (int32_t f = pieces[offered[l][i]].first; f < pieces[offered[l][i]].end; ++f) {
+            trial[f] = 0;
+            if (gives && out[f] == l) out[f] = -1;
+          }
+        if (!gives && hi - lo > 1) {
+          const size_t mid = (lo + hi) / 2;
+          ranges.push_back({mid, hi});
+          ranges.push_back({lo, mid});
         }
-      if (!gives && hi - lo > 1) {
-        const size_t mid = (lo + hi) / 2;
-        ranges.push_back({mid, hi});
-        ranges.push_back({lo, mid});
       }
     }
+  };
+  giveWay(yield);
+  // Where a smaller share could not give way, the largest may: the triangles
+  // that still hold the witnesses of two parts are offered by the part with
+  // the largest share there, which the first round did not ask.
+  std::vector<std::vector<int32_t>> largest(parts);
+  for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
+    const LevelPieces& p = pieces[t];
+    if (p.uniform) continue;
+    std::vector<std::pair<double, int32_t>> share;  // (area, part), as above
+    for (int32_t f = p.first; f < p.end; ++f) {
+      if (out[f] < 0) continue;
+      const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
+      auto it = std::find_if(share.begin(), share.end(), [&](const auto& e) { return e.second == out[f]; });
+      if (it == share.end()) share.emplace_back(0.0, out[f]), it = share.end() - 1;
+      it->first += norm(cross(b - a, c - a));
+    }
+    if (share.size() < 2) continue;
+    largest[std::max_element(share.begin(), share.end())->second].push_back(t);
   }
+  giveWay(largest);
   return out;
+}
+
+// The level's triangles still shared by parts after the rounding, each given
+// whole to one of its parts where a count of the parts' topology (as the
+// certificate counts it, docs/algorithm.md §7.3) says that every part stays one
+// piece of genus 1: the witnesses are a sufficient condition (§6.0), not a
+// necessary one, and a narrow witness keeps a triangle split that its part does
+// not need. The part of a terminal through the triangle is the only target
+// there; otherwise the part that leaves the shortest border at the triangle's
+// pieces, and none where that border is over kBorderGrowth times the one
+// there before. Rounds over the shared triangles until none moves. Only on
+// the input's own triangles (the last level): a part that gave up faces of
+// its witness would have no witness for a coarser level. Counts are bounded
+// by 64 face visits per triangle of the mesh.
+void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const std::vector<LevelPieces>& pieces,
+               std::vector<int32_t>& labels) {
+  std::vector<int32_t> shared;
+  for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
+    bool uniform = true;
+    for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];
+    if (!uniform) shared.push_back(t);
+  }
+  if (shared.empty()) return;
+  PreparedMesh prep;
+  Halfedges he;
+  if (!prepareForDecomposition(m, prep).ok() || !buildHalfedges(prep.mesh, he).ok()) return;
+  FaceTopologyContext ctx;
+  buildFaceTopologyContext(prep.mesh, he, ctx);
+  FaceSetAnalyzer analyzer(ctx);
+  int32_t parts = 0;
+  for (int32_t l : labels) parts = std::max(parts, l + 1);
+  std::vector<std::vector<int32_t>> members(parts);  // per part: its prepared faces
+  std::vector<std::vector<int32_t>> preparedOf(m.numTriangles());
+  for (int32_t f = 0; f < static_cast<int32_t>(prep.mesh.numTriangles()); ++f) {
+    const int32_t t = prep.inputTriangle[f];
+    preparedOf[t].push_back(f);
+    if (labels[t] >= 0) members[labels[t]].push_back(f);
+  }
+  const size_t budget = 64 * m.numTriangles();
+  size_t work = 0;
+  // Whether part l, with the faces `to` gives it, is one piece of genus 1.
+  auto torusWith = [&](int32_t l, const LevelPieces& p, int32_t to) {
+    std::vector<int32_t> faces;
+    auto in = [&](int32_t f) {
+      const int32_t t = prep.inputTriangle[f];
+      return t >= p.first && t < p.end ? to == l : labels[t] == l;
+    };
+    for (int32_t f : members[l])
+      if (in(f)) faces.push_back(f);
+    if (to == l)
+      for (int32_t t = p.first; t < p.end; ++t)
+        if (labels[t] != l)
+          for (int32_t f : preparedOf[t]) faces.push_back(f);
+    work += faces.size();
+    if (faces.empty()) return false;
+    const FaceSetComponents c = analyzer.analyze(faces, in);
+    return c.components.size() == 1 && c.components[0].genus() == 1;
+  };
+  // The length of the border at the pieces of p, with them given to `to` (-1: as they are).
+  auto borderAt = [&](const LevelPieces& p, int32_t to) {
+    auto labelOf = [&](int32_t f) {
+      const int32_t t = prep.inputTriangle[f];
+      return to >= 0 && t >= p.first && t < p.end ? to : labels[t];
+    };
+    double length = 0;
+    for (int32_t t = p.first; t < p.end; ++t)
+      for (int32_t f : preparedOf[t])
+        for (int k = 0; k < 3; ++k) {
+          const int32_t h = 3 * f + k, g = he.twin[h] < 0 ? -1 : faceOf(he.twin[h]);
+          const int32_t u = g < 0 ? -1 : prep.inputTriangle[g];
+          if (g < 0 || (u >= p.first && u < p.end && g < f) || labelOf(f) == labelOf(g)) continue;
+          length += norm(prep.mesh.position(headVertex(prep.mesh, h)) - prep.mesh.position(tailVertex(prep.mesh, h)));
+        }
+    return length;
+  };
+  // Gives triangle t whole to one of its parts, if the counts allow it.
+  auto giveOne = [&](int32_t t) {
+    const LevelPieces& p = pieces[t];
+    int32_t terminal = -1;
+    bool fits = true;
+    std::vector<std::pair<double, int32_t>> area;  // (area, part) of the pieces
+    for (int32_t f = p.first; f < p.end && fits; ++f) {
+      const int32_t l = labels[f], tl = terminalLabel[f];
+      fits = l >= 0 && tl != -2 && (tl < 0 || terminal < 0 || terminal == tl);
+      if (tl >= 0) terminal = tl;
+      const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
+      auto it = std::find_if(area.begin(), area.end(), [&](const auto& e) { return e.second == l; });
+      if (it == area.end()) area.emplace_back(0.0, l), it = area.end() - 1;
+      it->first += norm(cross(b - a, c - a));
+    }
+    if (!fits) return false;
+    const double before = borderAt(p, -1);
+    std::vector<std::pair<double, int32_t>> order;  // (border length after, part): the shortest first
+    for (const auto& share : area) order.emplace_back(borderAt(p, share.second), share.second);
+    std::sort(order.begin(), order.end());
+    for (const auto& target : order) {
+      const int32_t to = target.second;
+      if (target.first > kBorderGrowth * before) break;
+      if (terminal >= 0 && to != terminal) continue;
+      bool ok = true;  // the parts that give faces up first: they are the ones that may lose their handle
+      for (size_t k = 0; k < area.size() && ok; ++k) ok = area[k].second == to || torusWith(area[k].second, p, to);
+      if (!ok || !torusWith(to, p, to)) continue;
+      for (int32_t f = p.first; f < p.end; ++f) {
+        if (labels[f] == to) continue;
+        labels[f] = to;
+        members[to].insert(members[to].end(), preparedOf[f].begin(), preparedOf[f].end());
+      }
+      for (const auto& share : area) {  // the parts that gave faces up keep the others
+        if (share.second == to) continue;
+        std::vector<int32_t>& list = members[share.second];
+        list.erase(std::remove_if(list.begin(), list.end(),
+                                  [&](int32_t f) { return labels[prep.inputTriangle[f]] != share.second; }),
+                   list.end());
+      }
+      return true;
+    }
+    return false;
+  };
+  // Until nothing moves: a triangle given whole may let a neighbour go too.
+  for (bool moved = true; moved && work <= budget;) {
+    moved = false;
+    std::vector<int32_t> still;
+    for (int32_t t : shared)
+      if (work > budget || !giveOne(t)) still.push_back(t);
+      else moved = true;
+    shared.swap(still);
+  }
 }
 
 }  // namespace
@@ -167,7 +323,7 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
 // (none of another part's), else of a seed in it, else the one with most of
 // its area; a piece cut off its part's witness by the changes is given to a
 // part beside it or the changes there are undone (docs/algorithm.md §6.6).
-void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces) {
+void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool last) {
   const Mesh& m = r.mesh;
   if (r.seedOf.size() != m.numTriangles()) return;
   const std::vector<int32_t> seeds = r.seedOf;  // preferred where no witness decides
@@ -217,7 +373,6 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces) {
     for (int32_t f = p.first; f < p.end; ++f) labels[f] = target;
     rounded.push_back(t);
   }
-  if (rounded.empty()) return;
   // Where a change cut a piece of a part off its seed: a piece inside the
   // triangles that had several parts goes to a part beside it that had a
   // piece of them (it holds no seed, so by the lemma any cell may take it, as
@@ -276,6 +431,7 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces) {
     }
   }
   if (!settled) return;
+  if (last) giveWhole(m, terminalLabel, pieces, labels);
   for (size_t t = 0; t < pieces.size(); ++t) {
     bool uniform = true;
     for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];

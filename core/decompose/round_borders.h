@@ -24,7 +24,9 @@ struct LevelPieces {
 // r's labels rounded: changes r.labels and pieces[t].uniform where a triangle
 // goes whole to one part, and sets r.seedOf to the witnesses for the next
 // level. r.seedOf on entry: per triangle of r.mesh, the part whose seed (or
-// witness, from the finer level) holds it; nothing happens without it.
-void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces);
+// witness, from the finer level) holds it; nothing happens without it. On the
+// `last` level (the input's triangles) a triangle the witnesses keep shared
+// still goes whole to one part where a count of the parts' topology allows it.
+void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool last);
 
 }  // namespace toricut

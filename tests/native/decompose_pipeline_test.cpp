@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -164,6 +165,81 @@ TEST(DecomposePipeline, RoundedBordersKeepEveryPartATorusOnCoarseGrids) {
     const auto shared =
         std::count_if(labels.begin(), labels.end(), [](const std::set<int32_t>& l) { return l.size() > 1; });
     EXPECT_LT(shared, static_cast<long>(plate.numTriangles() / 4));
+  }
+}
+
+// When the refinement is taken back, an input triangle stays shared by two
+// parts only where it must (docs/algorithm.md §6.6, move 1): giving all its
+// pieces to any one of its parts would leave a part that is not one piece of
+// genus 1 (counted here from the parts' own faces), or would make the border
+// at the triangle longer, or a terminal runs through it and must stay in its
+// part. On coarse grid plates, where the seeds need refinement and the
+// witnesses alone keep many triangles shared.
+TEST(DecomposePipeline, NoInputTriangleStaysSharedThatOneOfItsPartsCouldTakeWhole) {
+  const struct {
+    int rows, cols;
+    double noise;
+  } plates[] = {{6, 6, 0.0}, {5, 5, 0.05}, {4, 8, 0.0}};
+  for (const auto& p : plates) {
+    SCOPED_TRACE(std::to_string(p.rows) + " x " + std::to_string(p.cols) + ", noise " + std::to_string(p.noise));
+    const Mesh plate =
+        p.noise > 0 ? addNoise(makeGridPlate(p.rows, p.cols, 1, 1), p.noise) : makeGridPlate(p.rows, p.cols, 1, 1);
+    DecomposeResult r;
+    expectTori(plate, p.rows * p.cols, r);
+    ASSERT_EQ(r.inputTriangle.size(), r.mesh.numTriangles()) << "the plate must have been refined";
+    std::set<std::pair<int32_t, int32_t>> terminalEdges;
+    for (const auto& loop : r.terminals)
+      for (size_t k = 0; k < loop.size(); ++k) terminalEdges.insert(std::minmax(loop[k], loop[(k + 1) % loop.size()]));
+    std::map<int32_t, std::vector<int32_t>> piecesOf;  // input triangle -> its triangles in r.mesh
+    for (size_t f = 0; f < r.mesh.numTriangles(); ++f) piecesOf[r.inputTriangle[f]].push_back(static_cast<int32_t>(f));
+    std::map<std::pair<int32_t, int32_t>, std::vector<int32_t>> facesAt;  // edge -> its faces
+    for (size_t f = 0; f < r.mesh.numTriangles(); ++f)
+      for (int c = 0; c < 3; ++c)
+        facesAt[std::minmax(r.mesh.corner(f, c), r.mesh.corner(f, (c + 1) % 3))].push_back(static_cast<int32_t>(f));
+    auto borderAt = [&](const std::vector<int32_t>& faces, const std::vector<int32_t>& labels) {
+      std::set<std::pair<int32_t, int32_t>> edges;  // the border edges of these faces
+      for (int32_t f : faces)
+        for (int c = 0; c < 3; ++c) {
+          const auto e = std::minmax(r.mesh.corner(f, c), r.mesh.corner(f, (c + 1) % 3));
+          for (int32_t g : facesAt[e])
+            if (labels[g] != labels[f]) edges.insert(e);
+        }
+      double length = 0;
+      for (const auto& [a, b] : edges) {
+        const Vec3 d = r.mesh.position(a) - r.mesh.position(b);
+        length += std::sqrt(dot(d, d));
+      }
+      return length;
+    };
+    int shared = 0, onTerminal = 0;
+    for (const auto& [t, faces] : piecesOf) {
+      std::set<int32_t> parts;
+      bool terminal = false;
+      for (int32_t f : faces) {
+        parts.insert(r.labels[f]);
+        for (int c = 0; c < 3; ++c)
+          terminal = terminal || terminalEdges.count(std::minmax(r.mesh.corner(f, c), r.mesh.corner(f, (c + 1) % 3)));
+      }
+      if (parts.size() < 2) continue;
+      ++shared;
+      if (terminal) {
+        ++onTerminal;
+        continue;
+      }
+      for (int32_t to : parts) {
+        std::vector<int32_t> labels = r.labels;
+        for (int32_t f : faces) labels[f] = to;
+        bool allTori = true;
+        for (int32_t l : parts) {
+          const PartCount c = countPart(r.mesh, labels, l);
+          allTori = allTori && c.components == 1 && c.genus == 1;
+        }
+        EXPECT_FALSE(allTori && borderAt(faces, labels) <= borderAt(faces, r.labels))
+            << "input triangle " << t << " could go whole to part " << to << " with no longer a border";
+      }
+    }
+    EXPECT_GT(shared, 0) << "no triangle shared: the test would mean nothing";
+    EXPECT_LT(onTerminal, shared) << "every shared triangle is on a terminal: the test would mean nothing";
   }
 }
 
