@@ -19,6 +19,22 @@ namespace {
 // measured shorter than before and takes back the most).
 constexpr double kBorderGrowth = 1.5;
 
+// The area of each part's pieces of p, as (area, part) in increasing order;
+// owner[f] names the part of piece f (pieces with owner < 0 are left out).
+std::vector<std::pair<double, int32_t>> sharesOf(const Mesh& m, const LevelPieces& p,
+                                                 const std::vector<int32_t>& owner) {
+  std::vector<std::pair<double, int32_t>> share;
+  for (int32_t f = p.first; f < p.end; ++f) {
+    if (owner[f] < 0) continue;
+    const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
+    auto it = std::find_if(share.begin(), share.end(), [&](const auto& e) { return e.second == owner[f]; });
+    if (it == share.end()) share.emplace_back(0.0, owner[f]), it = share.end() - 1;
+    it->first += norm(cross(b - a, c - a));
+  }
+  std::sort(share.begin(), share.end());
+  return share;
+}
+
 // Per face of m, its neighbours across edges (all faces at an edge with more than two).
 std::vector<std::vector<int32_t>> faceNeighbours(const Mesh& m) {
   std::vector<std::pair<uint64_t, int32_t>> sides;
@@ -129,17 +145,8 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
   // once, then each half in turn (the genus only drops as faces go).
   std::vector<std::vector<int32_t>> yield(parts);  // per part: the level's triangles it would give up
   for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
-    const LevelPieces& p = pieces[t];
-    if (p.uniform) continue;
-    std::vector<std::pair<double, int32_t>> share;  // (area, part) of the witnesses in it
-    for (int32_t f = p.first; f < p.end; ++f) {
-      if (out[f] < 0) continue;
-      const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
-      auto it = std::find_if(share.begin(), share.end(), [&](const auto& e) { return e.second == out[f]; });
-      if (it == share.end()) share.emplace_back(0.0, out[f]), it = share.end() - 1;
-      it->first += norm(cross(b - a, c - a));
-    }
-    std::sort(share.begin(), share.end());
+    if (pieces[t].uniform) continue;
+    const auto share = sharesOf(m, pieces[t], out);  // of the witnesses in it
     for (size_t k = 0; k + 1 < share.size(); ++k) yield[share[k].second].push_back(t);
   }
   const size_t budget = 64 * m.numTriangles();  // face visits: the counts stay linear in the mesh
@@ -173,18 +180,9 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
   // the largest share there, which the first round did not ask.
   std::vector<std::vector<int32_t>> largest(parts);
   for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
-    const LevelPieces& p = pieces[t];
-    if (p.uniform) continue;
-    std::vector<std::pair<double, int32_t>> share;  // (area, part), as above
-    for (int32_t f = p.first; f < p.end; ++f) {
-      if (out[f] < 0) continue;
-      const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
-      auto it = std::find_if(share.begin(), share.end(), [&](const auto& e) { return e.second == out[f]; });
-      if (it == share.end()) share.emplace_back(0.0, out[f]), it = share.end() - 1;
-      it->first += norm(cross(b - a, c - a));
-    }
-    if (share.size() < 2) continue;
-    largest[std::max_element(share.begin(), share.end())->second].push_back(t);
+    if (pieces[t].uniform) continue;
+    const auto share = sharesOf(m, pieces[t], out);
+    if (share.size() >= 2) largest[share.back().second].push_back(t);
   }
   giveWay(largest);
   return out;
@@ -268,17 +266,13 @@ void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const s
     const LevelPieces& p = pieces[t];
     int32_t terminal = -1;
     bool fits = true;
-    std::vector<std::pair<double, int32_t>> area;  // (area, part) of the pieces
     for (int32_t f = p.first; f < p.end && fits; ++f) {
       const int32_t l = labels[f], tl = terminalLabel[f];
       fits = l >= 0 && tl != -2 && (tl < 0 || terminal < 0 || terminal == tl);
       if (tl >= 0) terminal = tl;
-      const Vec3 a = m.position(m.corner(f, 0)), b = m.position(m.corner(f, 1)), c = m.position(m.corner(f, 2));
-      auto it = std::find_if(area.begin(), area.end(), [&](const auto& e) { return e.second == l; });
-      if (it == area.end()) area.emplace_back(0.0, l), it = area.end() - 1;
-      it->first += norm(cross(b - a, c - a));
     }
     if (!fits) return false;
+    const auto area = sharesOf(m, p, labels);  // the parts of the pieces
     const double before = borderAt(p, -1);
     std::vector<std::pair<double, int32_t>> order;  // (border length after, part): the shortest first
     for (const auto& share : area) order.emplace_back(borderAt(p, share.second), share.second);
