@@ -19,6 +19,12 @@ namespace {
 // measured shorter than before and takes back the most).
 constexpr double kBorderGrowth = 1.5;
 
+// Face visits per triangle of the mesh that giveWhole may spend on its counts
+// (each counts a whole part). zav_big (g91) finishes in 19.3M visits, 1.0 s,
+// within 256 per triangle; with 64 it stopped at 1,271 shared triangles left
+// instead of 970 (docs/history.md, "Shared triangles given whole").
+constexpr size_t kGiveWholeVisits = 256;
+
 // The area of each part's pieces of p, as (area, part) in increasing order;
 // owner[f] names the part of piece f (pieces with owner < 0 are left out).
 std::vector<std::pair<double, int32_t>> sharesOf(const Mesh& m, const LevelPieces& p,
@@ -199,7 +205,7 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
 // there before. Rounds over the shared triangles until none moves. Only on
 // the input's own triangles (the last level): a part that gave up faces of
 // its witness would have no witness for a coarser level. Counts are bounded
-// by 64 face visits per triangle of the mesh.
+// by kGiveWholeVisits face visits per triangle of the mesh.
 void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const std::vector<LevelPieces>& pieces,
                std::vector<int32_t>& labels) {
   std::vector<int32_t> shared;
@@ -224,7 +230,7 @@ void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const s
     preparedOf[t].push_back(f);
     if (labels[t] >= 0) members[labels[t]].push_back(f);
   }
-  const size_t budget = 64 * m.numTriangles();
+  const size_t budget = kGiveWholeVisits * m.numTriangles();
   size_t work = 0;
   // Whether part l, with the faces `to` gives it, is one piece of genus 1.
   auto torusWith = [&](int32_t l, const LevelPieces& p, int32_t to) {
@@ -261,8 +267,9 @@ void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const s
         }
     return length;
   };
-  // Gives triangle t whole to one of its parts, if the counts allow it.
-  auto giveOne = [&](int32_t t) {
+  // Gives triangle t whole to one of its parts, if the counts allow it, and
+  // marks the parts that changed in `moved`.
+  auto giveOne = [&](int32_t t, std::vector<uint8_t>& moved) {
     const LevelPieces& p = pieces[t];
     int32_t terminal = -1;
     bool fits = true;
@@ -290,6 +297,7 @@ void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const s
         members[to].insert(members[to].end(), preparedOf[f].begin(), preparedOf[f].end());
       }
       for (const auto& share : area) {  // the parts that gave faces up keep the others
+        moved[share.second] = 1;
         if (share.second == to) continue;
         std::vector<int32_t>& list = members[share.second];
         list.erase(std::remove_if(list.begin(), list.end(),
@@ -300,14 +308,22 @@ void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const s
     }
     return false;
   };
-  // Until nothing moves: a triangle given whole may let a neighbour go too.
-  for (bool moved = true; moved && work <= budget;) {
-    moved = false;
+  // Until nothing moves: a triangle given whole may let another go too. A
+  // triangle is tried again only when one of its parts changed since (its
+  // counts and its border are otherwise as they were).
+  std::vector<uint8_t> changed(parts, 1), moved(parts, 0);
+  for (bool any = true; any && work <= budget;) {
+    any = false;
     std::vector<int32_t> still;
-    for (int32_t t : shared)
-      if (work > budget || !giveOne(t)) still.push_back(t);
-      else moved = true;
+    for (int32_t t : shared) {
+      bool retry = false;
+      for (int32_t f = pieces[t].first; f < pieces[t].end && !retry; ++f) retry = labels[f] >= 0 && changed[labels[f]];
+      if (retry && work <= budget && giveOne(t, moved)) any = true;
+      else still.push_back(t);
+    }
     shared.swap(still);
+    changed.swap(moved);
+    std::fill(moved.begin(), moved.end(), 0);
   }
 }
 
