@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
 
 #include "decompose/decompose.h"
 #include "generate/generate.h"
@@ -38,6 +39,20 @@ void expectTori(const Mesh& input, int genus, const DecomposeOptions& options = 
   DecomposeResult r;
   expectTori(input, genus, r, options);
 }
+
+// A coarse grid plate of `rows` x `cols` holes (one triangle across each bar),
+// with vertex noise of that fraction: its seeds need refinement.
+struct CoarsePlate {
+  int rows, cols;
+  double noise;
+  std::string name() const {
+    return std::to_string(rows) + " x " + std::to_string(cols) + ", noise " + std::to_string(noise);
+  }
+  Mesh mesh() const {
+    const Mesh plate = makeGridPlate(rows, cols, 1, 1);
+    return noise > 0 ? addNoise(plate, noise) : plate;
+  }
+};
 
 // `input` decomposed twice: with its refinement kept, and taken back (the default).
 void decomposeRefinedAndTakenBack(const Mesh& input, int genus, DecomposeResult& refined, DecomposeResult& coarse) {
@@ -146,14 +161,9 @@ TEST(DecomposePipeline, BordersAndLoopsAreMovedOntoTheInputsEdgesWhereTheSeedsAl
 // of the seed lemma (docs/algorithm.md §6.6): on coarse grid plates, clean and
 // noisy, the rounded result is what the certificate accepts, not the fallback.
 TEST(DecomposePipeline, RoundedBordersKeepEveryPartATorusOnCoarseGrids) {
-  const struct {
-    int rows, cols;
-    double noise;
-  } plates[] = {{5, 5, 0.05}, {4, 8, 0.0}, {6, 6, 0.1}};
-  for (const auto& p : plates) {
-    SCOPED_TRACE(std::to_string(p.rows) + " x " + std::to_string(p.cols) + ", noise " + std::to_string(p.noise));
-    const Mesh plate =
-        p.noise > 0 ? addNoise(makeGridPlate(p.rows, p.cols, 1, 1), p.noise) : makeGridPlate(p.rows, p.cols, 1, 1);
+  for (const CoarsePlate& p : {CoarsePlate{5, 5, 0.05}, CoarsePlate{4, 8, 0.0}, CoarsePlate{6, 6, 0.1}}) {
+    SCOPED_TRACE(p.name());
+    const Mesh plate = p.mesh();
     DecomposeResult r;
     expectTori(plate, p.rows * p.cols, r);
     for (const std::string& w : r.warnings) {
@@ -176,14 +186,9 @@ TEST(DecomposePipeline, RoundedBordersKeepEveryPartATorusOnCoarseGrids) {
 // part. On coarse grid plates, where the seeds need refinement and the
 // witnesses alone keep many triangles shared.
 TEST(DecomposePipeline, NoInputTriangleStaysSharedThatOneOfItsPartsCouldTakeWhole) {
-  const struct {
-    int rows, cols;
-    double noise;
-  } plates[] = {{6, 6, 0.0}, {5, 5, 0.05}, {4, 8, 0.0}};
-  for (const auto& p : plates) {
-    SCOPED_TRACE(std::to_string(p.rows) + " x " + std::to_string(p.cols) + ", noise " + std::to_string(p.noise));
-    const Mesh plate =
-        p.noise > 0 ? addNoise(makeGridPlate(p.rows, p.cols, 1, 1), p.noise) : makeGridPlate(p.rows, p.cols, 1, 1);
+  for (const CoarsePlate& p : {CoarsePlate{6, 6, 0.0}, CoarsePlate{5, 5, 0.05}, CoarsePlate{4, 8, 0.0}}) {
+    SCOPED_TRACE(p.name());
+    const Mesh plate = p.mesh();
     DecomposeResult r;
     expectTori(plate, p.rows * p.cols, r);
     ASSERT_EQ(r.inputTriangle.size(), r.mesh.numTriangles()) << "the plate must have been refined";
