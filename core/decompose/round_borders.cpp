@@ -1,6 +1,7 @@
 #include "decompose/round_borders.h"
 
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 
@@ -39,6 +40,23 @@ std::vector<std::pair<double, int32_t>> sharesOf(const Mesh& m, const LevelPiece
   }
   std::sort(share.begin(), share.end());
   return share;
+}
+
+// The parts' topology as the certificate counts it (docs/algorithm.md §7.3):
+// on the prepared (manifold) copy of the level's mesh, built once per rounding
+// for the witnesses and giveWhole. Not to be moved once built (the analyser
+// holds the context).
+struct PartCounts {
+  PreparedMesh prep;
+  Halfedges he;
+  FaceTopologyContext ctx;
+  std::optional<FaceSetAnalyzer> analyzer;  // empty if m could not be prepared
+};
+
+void buildPartCounts(const Mesh& m, PartCounts& pc) {
+  if (!prepareForDecomposition(m, pc.prep).ok() || !buildHalfedges(pc.prep.mesh, pc.he).ok()) return;
+  buildFaceTopologyContext(pc.prep.mesh, pc.he, pc.ctx);
+  pc.analyzer.emplace(pc.ctx);
 }
 
 // Per face of m, its neighbours across edges (all faces at an edge with more than two).
@@ -103,14 +121,14 @@ bool apartFromSeed(const std::vector<std::vector<int32_t>>& next, const std::vec
 // whose faces outside shared triangles have genus >= 1 needs no more; the
 // others give up their seed's pieces in a shared triangle, the part with the
 // least area there first, while their witness keeps genus >= 1.
-std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<LevelPieces>& pieces) {
+std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<LevelPieces>& pieces, PartCounts& pc) {
   const Mesh& m = r.mesh;
   std::vector<int32_t> out(m.numTriangles(), -1);  // a seed face counts only while its part holds it
   for (size_t f = 0; f < out.size(); ++f)
     if (r.labels[f] >= 0 && r.seedOf[f] == r.labels[f]) out[f] = r.labels[f];
-  PreparedMesh prep;
-  Halfedges he;
-  if (!prepareForDecomposition(m, prep).ok() || !buildHalfedges(prep.mesh, he).ok()) return out;
+  if (!pc.analyzer) return out;
+  const PreparedMesh& prep = pc.prep;
+  FaceSetAnalyzer& analyzer = *pc.analyzer;
   int32_t parts = 0;
   for (int32_t l : r.labels) parts = std::max(parts, l + 1);
   for (const LevelPieces& p : pieces)
@@ -123,9 +141,6 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
     const int32_t t = prep.inputTriangle[f];
     if (out[t] >= 0) faces[out[t]].push_back(f);
   }
-  FaceTopologyContext ctx;
-  buildFaceTopologyContext(prep.mesh, he, ctx);
-  FaceSetAnalyzer analyzer(ctx);
   // Whether part l's witness, less the faces t with drop(t), has genus >= 1.
   size_t work = 0;
   auto keepsGenus = [&](int32_t l, auto&& drop) {
@@ -207,20 +222,17 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
 // its witness would have no witness for a coarser level. Counts are bounded
 // by kGiveWholeVisits face visits per triangle of the mesh.
 void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const std::vector<LevelPieces>& pieces,
-               std::vector<int32_t>& labels) {
+               PartCounts& pc, std::vector<int32_t>& labels) {
   std::vector<int32_t> shared;
   for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
     bool uniform = true;
     for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];
     if (!uniform) shared.push_back(t);
   }
-  if (shared.empty()) return;
-  PreparedMesh prep;
-  Halfedges he;
-  if (!prepareForDecomposition(m, prep).ok() || !buildHalfedges(prep.mesh, he).ok()) return;
-  FaceTopologyContext ctx;
-  buildFaceTopologyContext(prep.mesh, he, ctx);
-  FaceSetAnalyzer analyzer(ctx);
+  if (shared.empty() || !pc.analyzer) return;
+  const PreparedMesh& prep = pc.prep;
+  const Halfedges& he = pc.he;
+  FaceSetAnalyzer& analyzer = *pc.analyzer;
   int32_t parts = 0;
   for (int32_t l : labels) parts = std::max(parts, l + 1);
   std::vector<std::vector<int32_t>> members(parts);  // per part: its prepared faces
@@ -337,7 +349,9 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool las
   const Mesh& m = r.mesh;
   if (r.seedOf.size() != m.numTriangles()) return;
   const std::vector<int32_t> seeds = r.seedOf;  // preferred where no witness decides
-  const std::vector<int32_t> witness = witnesses(r, pieces);
+  PartCounts counts;
+  buildPartCounts(m, counts);
+  const std::vector<int32_t> witness = witnesses(r, pieces, counts);
   // Per face, the part of a terminal along one of its edges (-1 none, -2 two).
   std::vector<int32_t> terminalLabel(m.numTriangles(), -1);
   {
@@ -441,7 +455,7 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool las
     }
   }
   if (!settled) return;
-  if (last) giveWhole(m, terminalLabel, pieces, labels);
+  if (last) giveWhole(m, terminalLabel, pieces, counts, labels);
   for (size_t t = 0; t < pieces.size(); ++t) {
     bool uniform = true;
     for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];
