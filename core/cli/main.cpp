@@ -6,6 +6,10 @@
 
 #include "cli/commands.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #ifndef TORICUT_VERSION
 #define TORICUT_VERSION "unknown"
 #endif
@@ -38,9 +42,23 @@ void printHelp(std::FILE* out) {
                "Exit codes: 0 success, 1 bad input, 2 usage error.\n");
 }
 
+// The stages allocate and free arrays of megabytes in turn (per vertex, per
+// halfedge). By default glibc maps each such block anew and returns it on free,
+// so every reuse pays a page fault per page; kept in the heap instead, the
+// process reuses them: 7-12 % less wall time from 340k to 800k triangles at
+// the same peak RSS (docs/benchmark.md, "Freed memory kept in the process").
+// A process-wide choice, so the front end's, not the library's.
+void keepFreedMemory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // blocks up to 32 MiB from the heap (glibc's largest)
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);   // and the heap's top returned only beyond 1 GiB free
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  keepFreedMemory();
   if (argc < 2) {
     printHelp(stderr);
     return 2;
