@@ -339,35 +339,32 @@ void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const s
   }
 }
 
-}  // namespace
-
-// The target of each triangle: the part of the witness or terminal in it
-// (none of another part's), else of a seed in it, else the one with most of
-// its area; a piece cut off its part's witness by the changes is given to a
-// part beside it or the changes there are undone (docs/algorithm.md §6.6).
-void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool last) {
+// Per face, the part of a terminal along one of its edges (-1 none, -2 two).
+std::vector<int32_t> terminalLabels(const DecomposeResult& r) {
   const Mesh& m = r.mesh;
-  if (r.seedOf.size() != m.numTriangles()) return;
-  const std::vector<int32_t> seeds = r.seedOf;  // preferred where no witness decides
-  PartCounts counts;
-  buildPartCounts(m, counts);
-  const std::vector<int32_t> witness = witnesses(r, pieces, counts);
-  // Per face, the part of a terminal along one of its edges (-1 none, -2 two).
   std::vector<int32_t> terminalLabel(m.numTriangles(), -1);
-  {
-    std::unordered_map<uint64_t, std::vector<int32_t>> facesAt;  // the faces at each edge
-    for (int32_t f = 0; f < static_cast<int32_t>(m.numTriangles()); ++f)
-      for (int c = 0; c < 3; ++c) facesAt[edgeKey(m.corner(f, c), m.corner(f, (c + 1) % 3))].push_back(f);
-    for (const auto& loop : r.terminals)
-      for (size_t k = 0; k < loop.size(); ++k) {
-        const auto it = facesAt.find(edgeKey(loop[k], loop[(k + 1) % loop.size()]));
-        if (it == facesAt.end()) continue;
-        for (int32_t f : it->second)
-          terminalLabel[f] = terminalLabel[f] == -1 || terminalLabel[f] == r.labels[f] ? r.labels[f] : -2;
-      }
-  }
-  std::vector<int32_t> labels = r.labels;
-  std::vector<int32_t> rounded;  // the level's triangles given to one part
+  std::unordered_map<uint64_t, std::vector<int32_t>> facesAt;  // the faces at each edge
+  for (int32_t f = 0; f < static_cast<int32_t>(m.numTriangles()); ++f)
+    for (int c = 0; c < 3; ++c) facesAt[edgeKey(m.corner(f, c), m.corner(f, (c + 1) % 3))].push_back(f);
+  for (const auto& loop : r.terminals)
+    for (size_t k = 0; k < loop.size(); ++k) {
+      const auto it = facesAt.find(edgeKey(loop[k], loop[(k + 1) % loop.size()]));
+      if (it == facesAt.end()) continue;
+      for (int32_t f : it->second)
+        terminalLabel[f] = terminalLabel[f] == -1 || terminalLabel[f] == r.labels[f] ? r.labels[f] : -2;
+    }
+  return terminalLabel;
+}
+
+// Each shared triangle of the level given to its target in `labels`: the part
+// of the witness or terminal in it (none of another part's), else of a seed
+// in it, else the one with most of its area. Returns the triangles given.
+std::vector<int32_t> roundToTargets(const DecomposeResult& r, const std::vector<LevelPieces>& pieces,
+                                    const std::vector<int32_t>& witness, const std::vector<int32_t>& terminalLabel,
+                                    std::vector<int32_t>& labels) {
+  const Mesh& m = r.mesh;
+  const std::vector<int32_t>& seeds = r.seedOf;
+  std::vector<int32_t> rounded;
   for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
     const LevelPieces& p = pieces[t];
     if (p.uniform || p.end - p.first < 2) continue;
@@ -397,11 +394,19 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool las
     for (int32_t f = p.first; f < p.end; ++f) labels[f] = target;
     rounded.push_back(t);
   }
-  // Where a change cut a piece of a part off its seed: a piece inside the
-  // triangles that had several parts goes to a part beside it that had a
-  // piece of them (it holds no seed, so by the lemma any cell may take it, as
-  // in core/partition); any other piece undoes the changes at it. Until no
-  // piece is cut off.
+  return rounded;
+}
+
+// Where a change cut a piece of a part off its seed: a piece inside the
+// triangles that had several parts goes to a part beside it that had a
+// piece of them (it holds no seed, so by the lemma any cell may take it, as
+// in core/partition); any other piece undoes the changes at it. Until no
+// piece is cut off: false if some still are after 64 rounds (`labels` is then
+// not to be used).
+bool reattachCutOff(const DecomposeResult& r, const std::vector<LevelPieces>& pieces,
+                    const std::vector<int32_t>& witness, const std::vector<int32_t>& rounded,
+                    std::vector<int32_t>& labels) {
+  const Mesh& m = r.mesh;
   std::vector<int32_t> levelOf(m.numTriangles());
   for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t)
     for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) levelOf[f] = t;
@@ -454,25 +459,49 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool las
             }
     }
   }
-  if (!settled) return;
+  return settled;
+}
+
+// The next level's witnesses, into r.seedOf: each part's seed where it kept
+// all of it (the thinnest), else the witness it was checked with here.
+void nextWitnesses(const std::vector<int32_t>& labels, const std::vector<int32_t>& seeds,
+                   const std::vector<int32_t>& witness, std::vector<int32_t>& seedOf) {
+  std::vector<uint8_t> broken(witness.size(), 0);
+  for (size_t f = 0; f < labels.size(); ++f)
+    if (seeds[f] >= 0 && labels[f] != seeds[f]) broken[seeds[f]] = 1;
+  for (size_t f = 0; f < labels.size(); ++f) {
+    const int32_t l = labels[f];
+    seedOf[f] = l < 0           ? -1
+                : broken[l]     ? witness[f]
+                : seeds[f] == l ? l
+                                : -1;  // (a seed face taken by another part is not its)
+  }
+}
+
+}  // namespace
+
+// The rounding's steps (docs/algorithm.md §6.6): the witnesses, each shared
+// triangle to its target, pieces cut off their part's witness reattached (or
+// the changes there undone), on the last level the triangles still shared
+// given whole where the counts allow, and the next level's witnesses.
+void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool last) {
+  const Mesh& m = r.mesh;
+  if (r.seedOf.size() != m.numTriangles()) return;
+  PartCounts counts;
+  buildPartCounts(m, counts);
+  const std::vector<int32_t> witness = witnesses(r, pieces, counts);
+  const std::vector<int32_t> terminalLabel = terminalLabels(r);
+  std::vector<int32_t> labels = r.labels;
+  const std::vector<int32_t> rounded = roundToTargets(r, pieces, witness, terminalLabel, labels);
+  if (!reattachCutOff(r, pieces, witness, rounded, labels)) return;
   if (last) giveWhole(m, terminalLabel, pieces, counts, labels);
   for (size_t t = 0; t < pieces.size(); ++t) {
     bool uniform = true;
     for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];
     pieces[t].uniform = uniform;
   }
-  // The next level's witnesses: each part's seed where it kept all of it (the
-  // thinnest), else the witness it was checked with here.
-  std::vector<uint8_t> broken(witness.size(), 0);
-  for (size_t f = 0; f < labels.size(); ++f)
-    if (seeds[f] >= 0 && labels[f] != seeds[f]) broken[seeds[f]] = 1;
-  for (size_t f = 0; f < labels.size(); ++f) {
-    const int32_t l = labels[f];
-    r.seedOf[f] = l < 0           ? -1
-                  : broken[l]     ? witness[f]
-                  : seeds[f] == l ? l
-                                  : -1;  // (a seed face taken by another part is not its)
-  }
+  const std::vector<int32_t> seeds = r.seedOf;  // the seeds this level started from
+  nextWitnesses(labels, seeds, witness, r.seedOf);
   r.labels = std::move(labels);
 }
 
