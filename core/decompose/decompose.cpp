@@ -335,6 +335,56 @@ void markRefinement(const Surface& s, const PreparedMesh& prep, const ComponentR
   }
 }
 
+// Per vertex of s: the welded vertex of which it is one of several copies
+// (-1: the only one), and whether an earlier loop passes a copy (seeds/seeds.h).
+// `copies` and `onLoop` are per welded vertex.
+void vertexCopies(const PreparedMesh& prep, const Surface& s, const std::vector<int32_t>& copies,
+                  const std::vector<uint8_t>& onLoop, std::vector<int32_t>& copyOf, std::vector<uint8_t>& copyTaken) {
+  copyOf.assign(s.mesh.numVertices(), -1);
+  copyTaken.assign(s.mesh.numVertices(), 0);
+  for (size_t v = 0; v < copyOf.size(); ++v) {
+    const int32_t w = s.vertexOrigin[v] >= 0 ? prep.vertexOrigin[s.vertexOrigin[v]] : -1;
+    if (w < 0 || copies[w] < 2) continue;
+    copyOf[v] = w;
+    copyTaken[v] = onLoop[w];
+  }
+}
+
+// The seeds carried from the coarser level into component ci, per face of s
+// (empty for none).
+ComponentSeeds carriedSeeds(const PreparedMesh& prep, const Surface& s, int32_t ci, const Carried& carried) {
+  ComponentSeeds given;
+  if (ci >= static_cast<int32_t>(carried.source.size()) || carried.source[ci].empty()) return given;
+  given.owner.assign(s.mesh.numTriangles(), -1);
+  for (int32_t f = 0; f < s.realFaces; ++f) given.owner[f] = carried.owner[prep.inputTriangle[s.faceOrigin[f]]];
+  given.source = carried.source[ci];
+  return given;
+}
+
+// A decomposed component's parts (from `firstLabel` on) and seeds, into r's
+// per-triangle labels and seedOf.
+void recordLabels(const PreparedMesh& prep, const Surface& s, const ComponentRun& run, int32_t firstLabel,
+                  DecomposeResult& r) {
+  for (int32_t f = 0; f < s.realFaces; ++f) {
+    r.labels[prep.inputTriangle[s.faceOrigin[f]]] = firstLabel + run.faceLabel[f];
+    if (f < static_cast<int32_t>(run.seedOwner.size()) && run.seedOwner[f] >= 0)
+      r.seedOf[prep.inputTriangle[s.faceOrigin[f]]] = firstLabel + run.seedOwner[f];
+  }
+}
+
+// The cut pieces, read off the labels on the prepared (manifold) mesh.
+void readCutPieces(const PreparedMesh& prep, DecomposeResult& r) {
+  Halfedges phe;
+  if (!buildHalfedges(prep.mesh, phe).ok()) return;
+  std::vector<int32_t> prepLabels(prep.mesh.numTriangles());
+  for (size_t f = 0; f < prepLabels.size(); ++f) prepLabels[f] = r.labels[prep.inputTriangle[f]];
+  for (CutPiece& p : cutPieces(prep.mesh, phe, prepLabels)) {
+    for (int32_t& v : p.vertices) v = prep.vertexOrigin[v];
+    r.cuts.push_back(std::move(p.vertices));
+    r.cutClosed.push_back(p.closed);
+  }
+}
+
 // One pass over the components of `mesh`. A component whose seeds do not fit,
 // and which may still be refined (rounds[ci] < maxRefinements), is marked in
 // `outcome` with the seeds it keeps in `carried`; the others are decomposed.
@@ -376,28 +426,15 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     }
     Surface s;
     if (!(st = buildSurface(prep, ci, s)).ok()) return st;
-    // Per vertex of s: the welded vertex of which it is one of several copies
-    // (-1: the only one), and whether an earlier loop passes a copy (seeds/seeds.h).
-    std::vector<int32_t> copyOf(s.mesh.numVertices(), -1);
-    std::vector<uint8_t> copyTaken(s.mesh.numVertices(), 0);
-    for (size_t v = 0; v < copyOf.size(); ++v) {
-      const int32_t w = s.vertexOrigin[v] >= 0 ? prep.vertexOrigin[s.vertexOrigin[v]] : -1;
-      if (w < 0 || copies[w] < 2) continue;
-      copyOf[v] = w;
-      copyTaken[v] = onLoop[w];
-    }
+    std::vector<int32_t> copyOf;
+    std::vector<uint8_t> copyTaken;
+    vertexCopies(prep, s, copies, onLoop, copyOf, copyTaken);
     auto toWelded = [&](const Cycle& c) {
       std::vector<int32_t> out;
       for (int32_t v : c) out.push_back(prep.vertexOrigin[s.vertexOrigin[v]]);
       return out;
     };
-    // Seeds carried from the coarser level, per face of s (empty for none).
-    ComponentSeeds given;
-    if (ci < static_cast<int32_t>(carried.source.size()) && !carried.source[ci].empty()) {
-      given.owner.assign(s.mesh.numTriangles(), -1);
-      for (int32_t f = 0; f < s.realFaces; ++f) given.owner[f] = carried.owner[prep.inputTriangle[s.faceOrigin[f]]];
-      given.source = carried.source[ci];
-    }
+    const ComponentSeeds given = carriedSeeds(prep, s, ci, carried);
     auto report = [&](const char* stage, double within) {
       if (progress) progress(stage, (ci + within) / numComp);
     };
@@ -423,11 +460,7 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
       r.terminals.push_back(toWelded(loop));
       for (int32_t w : r.terminals.back()) onLoop[w] = 1;
     }
-    for (int32_t f = 0; f < s.realFaces; ++f) {
-      r.labels[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + run.faceLabel[f];
-      if (f < static_cast<int32_t>(run.seedOwner.size()) && run.seedOwner[f] >= 0)
-        r.seedOf[prep.inputTriangle[s.faceOrigin[f]]] = nextLabel + run.seedOwner[f];
-    }
+    recordLabels(prep, s, run, nextLabel, r);
     nextLabel += info.genus;
     r.components.push_back(dc);
   }
@@ -436,18 +469,7 @@ Status decomposeLevel(const Mesh& mesh, const DecomposeOptions& options, Decompo
     return fail(Code::SplitFailed, outcome.refineReason);
   }
   r.numParts = nextLabel;
-
-  // Cut pieces, read off the labels on the prepared (manifold) mesh.
-  Halfedges phe;
-  if ((st = buildHalfedges(prep.mesh, phe)).ok()) {
-    std::vector<int32_t> prepLabels(prep.mesh.numTriangles());
-    for (size_t f = 0; f < prepLabels.size(); ++f) prepLabels[f] = r.labels[prep.inputTriangle[f]];
-    for (CutPiece& p : cutPieces(prep.mesh, phe, prepLabels)) {
-      for (int32_t& v : p.vertices) v = prep.vertexOrigin[v];
-      r.cuts.push_back(std::move(p.vertices));
-      r.cutClosed.push_back(p.closed);
-    }
-  }
+  readCutPieces(prep, r);
   return Status::success();
 }
 
