@@ -209,6 +209,98 @@ std::vector<int32_t> witnesses(const DecomposeResult& r, const std::vector<Level
   return out;
 }
 
+// The parts as giveWhole changes them: per part its prepared faces, per
+// triangle of the level's mesh its prepared faces, and the face visits spent.
+struct Holdings {
+  const PreparedMesh& prep;
+  const Halfedges& he;
+  FaceSetAnalyzer& analyzer;
+  std::vector<int32_t>& labels;
+  std::vector<std::vector<int32_t>> members, preparedOf;
+  size_t work = 0;
+};
+
+// Whether part l, with the pieces of p given to `to`, is one piece of genus 1.
+bool torusWith(Holdings& h, int32_t l, const LevelPieces& p, int32_t to) {
+  std::vector<int32_t> faces;
+  auto in = [&](int32_t f) {
+    const int32_t t = h.prep.inputTriangle[f];
+    return t >= p.first && t < p.end ? to == l : h.labels[t] == l;
+  };
+  for (int32_t f : h.members[l])
+    if (in(f)) faces.push_back(f);
+  if (to == l)
+    for (int32_t t = p.first; t < p.end; ++t)
+      if (h.labels[t] != l)
+        for (int32_t f : h.preparedOf[t]) faces.push_back(f);
+  h.work += faces.size();
+  if (faces.empty()) return false;
+  const FaceSetComponents c = h.analyzer.analyze(faces, in);
+  return c.components.size() == 1 && c.components[0].genus() == 1;
+}
+
+// The length of the border at the pieces of p, with them given to `to` (-1: as they are).
+double borderAt(const Holdings& h, const LevelPieces& p, int32_t to) {
+  const Mesh& pm = h.prep.mesh;
+  auto labelOf = [&](int32_t f) {
+    const int32_t t = h.prep.inputTriangle[f];
+    return to >= 0 && t >= p.first && t < p.end ? to : h.labels[t];
+  };
+  double length = 0;
+  for (int32_t t = p.first; t < p.end; ++t)
+    for (int32_t f : h.preparedOf[t])
+      for (int k = 0; k < 3; ++k) {
+        const int32_t e = 3 * f + k, g = h.he.twin[e] < 0 ? -1 : faceOf(h.he.twin[e]);
+        const int32_t u = g < 0 ? -1 : h.prep.inputTriangle[g];
+        if (g < 0 || (u >= p.first && u < p.end && g < f) || labelOf(f) == labelOf(g)) continue;
+        length += norm(pm.position(headVertex(pm, e)) - pm.position(tailVertex(pm, e)));
+      }
+  return length;
+}
+
+// Gives the pieces of p whole to one of their parts, if the counts allow it,
+// and marks the parts that changed in `moved`.
+bool giveOne(Holdings& h, const Mesh& m, const std::vector<int32_t>& terminalLabel, const LevelPieces& p,
+             std::vector<uint8_t>& moved) {
+  std::vector<int32_t>& labels = h.labels;
+  int32_t terminal = -1;
+  bool fits = true;
+  for (int32_t f = p.first; f < p.end && fits; ++f) {
+    const int32_t l = labels[f], tl = terminalLabel[f];
+    fits = l >= 0 && tl != -2 && (tl < 0 || terminal < 0 || terminal == tl);
+    if (tl >= 0) terminal = tl;
+  }
+  if (!fits) return false;
+  const auto area = sharesOf(m, p, labels);  // the parts of the pieces
+  const double before = borderAt(h, p, -1);
+  std::vector<std::pair<double, int32_t>> order;  // (border length after, part): the shortest first
+  for (const auto& share : area) order.emplace_back(borderAt(h, p, share.second), share.second);
+  std::sort(order.begin(), order.end());
+  for (const auto& target : order) {
+    const int32_t to = target.second;
+    if (target.first > kBorderGrowth * before) break;
+    if (terminal >= 0 && to != terminal) continue;
+    bool ok = true;  // the parts that give faces up first: they are the ones that may lose their handle
+    for (size_t k = 0; k < area.size() && ok; ++k) ok = area[k].second == to || torusWith(h, area[k].second, p, to);
+    if (!ok || !torusWith(h, to, p, to)) continue;
+    for (int32_t f = p.first; f < p.end; ++f) {
+      if (labels[f] == to) continue;
+      labels[f] = to;
+      h.members[to].insert(h.members[to].end(), h.preparedOf[f].begin(), h.preparedOf[f].end());
+    }
+    for (const auto& share : area) {  // the parts that gave faces up keep the others
+      moved[share.second] = 1;
+      if (share.second == to) continue;
+      std::vector<int32_t>& list = h.members[share.second];
+      list.erase(std::remove_if(list.begin(), list.end(),
+                                [&](int32_t f) { return labels[h.prep.inputTriangle[f]] != share.second; }),
+                 list.end());
+    }
+    return true;
+  }
+  return false;
+}
+
 // The level's triangles still shared by parts after the rounding, each given
 // whole to one of its parts where a count of the parts' topology (as the
 // certificate counts it, docs/algorithm.md §7.3) says that every part stays one
@@ -230,107 +322,31 @@ void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const s
     if (!uniform) shared.push_back(t);
   }
   if (shared.empty() || !pc.analyzer) return;
-  const PreparedMesh& prep = pc.prep;
-  const Halfedges& he = pc.he;
-  FaceSetAnalyzer& analyzer = *pc.analyzer;
   int32_t parts = 0;
   for (int32_t l : labels) parts = std::max(parts, l + 1);
-  std::vector<std::vector<int32_t>> members(parts);  // per part: its prepared faces
-  std::vector<std::vector<int32_t>> preparedOf(m.numTriangles());
-  for (int32_t f = 0; f < static_cast<int32_t>(prep.mesh.numTriangles()); ++f) {
-    const int32_t t = prep.inputTriangle[f];
-    preparedOf[t].push_back(f);
-    if (labels[t] >= 0) members[labels[t]].push_back(f);
+  Holdings h{pc.prep,
+             pc.he,
+             *pc.analyzer,
+             labels,
+             std::vector<std::vector<int32_t>>(parts),
+             std::vector<std::vector<int32_t>>(m.numTriangles())};
+  for (int32_t f = 0; f < static_cast<int32_t>(pc.prep.mesh.numTriangles()); ++f) {
+    const int32_t t = pc.prep.inputTriangle[f];
+    h.preparedOf[t].push_back(f);
+    if (labels[t] >= 0) h.members[labels[t]].push_back(f);
   }
   const size_t budget = kGiveWholeVisits * m.numTriangles();
-  size_t work = 0;
-  // Whether part l, with the faces `to` gives it, is one piece of genus 1.
-  auto torusWith = [&](int32_t l, const LevelPieces& p, int32_t to) {
-    std::vector<int32_t> faces;
-    auto in = [&](int32_t f) {
-      const int32_t t = prep.inputTriangle[f];
-      return t >= p.first && t < p.end ? to == l : labels[t] == l;
-    };
-    for (int32_t f : members[l])
-      if (in(f)) faces.push_back(f);
-    if (to == l)
-      for (int32_t t = p.first; t < p.end; ++t)
-        if (labels[t] != l)
-          for (int32_t f : preparedOf[t]) faces.push_back(f);
-    work += faces.size();
-    if (faces.empty()) return false;
-    const FaceSetComponents c = analyzer.analyze(faces, in);
-    return c.components.size() == 1 && c.components[0].genus() == 1;
-  };
-  // The length of the border at the pieces of p, with them given to `to` (-1: as they are).
-  auto borderAt = [&](const LevelPieces& p, int32_t to) {
-    auto labelOf = [&](int32_t f) {
-      const int32_t t = prep.inputTriangle[f];
-      return to >= 0 && t >= p.first && t < p.end ? to : labels[t];
-    };
-    double length = 0;
-    for (int32_t t = p.first; t < p.end; ++t)
-      for (int32_t f : preparedOf[t])
-        for (int k = 0; k < 3; ++k) {
-          const int32_t h = 3 * f + k, g = he.twin[h] < 0 ? -1 : faceOf(he.twin[h]);
-          const int32_t u = g < 0 ? -1 : prep.inputTriangle[g];
-          if (g < 0 || (u >= p.first && u < p.end && g < f) || labelOf(f) == labelOf(g)) continue;
-          length += norm(prep.mesh.position(headVertex(prep.mesh, h)) - prep.mesh.position(tailVertex(prep.mesh, h)));
-        }
-    return length;
-  };
-  // Gives triangle t whole to one of its parts, if the counts allow it, and
-  // marks the parts that changed in `moved`.
-  auto giveOne = [&](int32_t t, std::vector<uint8_t>& moved) {
-    const LevelPieces& p = pieces[t];
-    int32_t terminal = -1;
-    bool fits = true;
-    for (int32_t f = p.first; f < p.end && fits; ++f) {
-      const int32_t l = labels[f], tl = terminalLabel[f];
-      fits = l >= 0 && tl != -2 && (tl < 0 || terminal < 0 || terminal == tl);
-      if (tl >= 0) terminal = tl;
-    }
-    if (!fits) return false;
-    const auto area = sharesOf(m, p, labels);  // the parts of the pieces
-    const double before = borderAt(p, -1);
-    std::vector<std::pair<double, int32_t>> order;  // (border length after, part): the shortest first
-    for (const auto& share : area) order.emplace_back(borderAt(p, share.second), share.second);
-    std::sort(order.begin(), order.end());
-    for (const auto& target : order) {
-      const int32_t to = target.second;
-      if (target.first > kBorderGrowth * before) break;
-      if (terminal >= 0 && to != terminal) continue;
-      bool ok = true;  // the parts that give faces up first: they are the ones that may lose their handle
-      for (size_t k = 0; k < area.size() && ok; ++k) ok = area[k].second == to || torusWith(area[k].second, p, to);
-      if (!ok || !torusWith(to, p, to)) continue;
-      for (int32_t f = p.first; f < p.end; ++f) {
-        if (labels[f] == to) continue;
-        labels[f] = to;
-        members[to].insert(members[to].end(), preparedOf[f].begin(), preparedOf[f].end());
-      }
-      for (const auto& share : area) {  // the parts that gave faces up keep the others
-        moved[share.second] = 1;
-        if (share.second == to) continue;
-        std::vector<int32_t>& list = members[share.second];
-        list.erase(std::remove_if(list.begin(), list.end(),
-                                  [&](int32_t f) { return labels[prep.inputTriangle[f]] != share.second; }),
-                   list.end());
-      }
-      return true;
-    }
-    return false;
-  };
   // Until nothing moves: a triangle given whole may let another go too. A
   // triangle is tried again only when one of its parts changed since (its
   // counts and its border are otherwise as they were).
   std::vector<uint8_t> changed(parts, 1), moved(parts, 0);
-  for (bool any = true; any && work <= budget;) {
+  for (bool any = true; any && h.work <= budget;) {
     any = false;
     std::vector<int32_t> still;
     for (int32_t t : shared) {
       bool retry = false;
       for (int32_t f = pieces[t].first; f < pieces[t].end && !retry; ++f) retry = labels[f] >= 0 && changed[labels[f]];
-      if (retry && work <= budget && giveOne(t, moved)) any = true;
+      if (retry && h.work <= budget && giveOne(h, m, terminalLabel, pieces[t], moved)) any = true;
       else still.push_back(t);
     }
     shared.swap(still);
