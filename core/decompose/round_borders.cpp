@@ -42,6 +42,13 @@ std::vector<std::pair<double, int32_t>> sharesOf(const Mesh& m, const LevelPiece
   return share;
 }
 
+// Whether all pieces of p have one label.
+bool oneLabel(const LevelPieces& p, const std::vector<int32_t>& labels) {
+  for (int32_t f = p.first; f < p.end; ++f)
+    if (labels[f] != labels[p.first]) return false;
+  return true;
+}
+
 // The parts' topology as the certificate counts it (docs/algorithm.md §7.3):
 // on the prepared (manifold) copy of the level's mesh, built once per rounding
 // for the witnesses and giveWhole. Not to be moved once built (the analyser
@@ -316,11 +323,8 @@ bool giveOne(Holdings& h, const Mesh& m, const std::vector<int32_t>& terminalLab
 void giveWhole(const Mesh& m, const std::vector<int32_t>& terminalLabel, const std::vector<LevelPieces>& pieces,
                PartCounts& pc, std::vector<int32_t>& labels) {
   std::vector<int32_t> shared;
-  for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t) {
-    bool uniform = true;
-    for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];
-    if (!uniform) shared.push_back(t);
-  }
+  for (int32_t t = 0; t < static_cast<int32_t>(pieces.size()); ++t)
+    if (!oneLabel(pieces[t], labels)) shared.push_back(t);
   if (shared.empty() || !pc.analyzer) return;
   int32_t parts = 0;
   for (int32_t l : labels) parts = std::max(parts, l + 1);
@@ -511,11 +515,7 @@ void roundBorders(DecomposeResult& r, std::vector<LevelPieces>& pieces, bool las
   const std::vector<int32_t> rounded = roundToTargets(r, pieces, witness, terminalLabel, labels);
   if (!reattachCutOff(r, pieces, witness, rounded, labels)) return;
   if (last) giveWhole(m, terminalLabel, pieces, counts, labels);
-  for (size_t t = 0; t < pieces.size(); ++t) {
-    bool uniform = true;
-    for (int32_t f = pieces[t].first; f < pieces[t].end; ++f) uniform = uniform && labels[f] == labels[pieces[t].first];
-    pieces[t].uniform = uniform;
-  }
+  for (LevelPieces& p : pieces) p.uniform = oneLabel(p, labels);
   const std::vector<int32_t> seeds = r.seedOf;  // the seeds this level started from
   nextWitnesses(labels, seeds, witness, r.seedOf);
   r.labels = std::move(labels);
