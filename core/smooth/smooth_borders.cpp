@@ -176,171 +176,211 @@ struct Pair {
   int32_t a = 0, b = 0;  // labels, a < b: phi = 0 on the a side, 1 on the b side
 };
 
-Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
-  const Mesh& m = *in.mesh;
-  const std::vector<int32_t>& labels = *in.labels;
-  const SmoothBordersOptions& opt = in.options;
-  const int32_t k = std::max(1, opt.rings);
-  Topology t;
-  buildTopology(m, t);
-  const int32_t nv = t.nv, nf = t.nf;
-
-  // Pairs of adjacent parts, and their border vertices.
-  std::map<std::pair<int32_t, int32_t>, int32_t> pairIndex;
+// What every step reads: the mesh, its combinatorics, the labels, the pairs of
+// adjacent parts and the band's half-width k.
+struct Context {
+  const Mesh& m;
+  const Topology& t;
+  const std::vector<int32_t>& labels;
   std::vector<Pair> pairs;
-  std::vector<std::vector<int32_t>> sources;
+  std::vector<std::vector<int32_t>> sources;  // per pair: its border vertices (with repeats)
+  int32_t k = 1;
+};
+
+// Pairs of adjacent parts, and their border vertices.
+void borderPairs(Context& c) {
+  const Topology& t = c.t;
+  std::map<std::pair<int32_t, int32_t>, int32_t> pairIndex;
   for (size_t e = 0; e < t.edgeKeys.size(); ++e) {
     if (t.edgeCount[e] != 2) continue;
-    const int32_t la = labels[t.edgeFaces[e][0]], lb = labels[t.edgeFaces[e][1]];
+    const int32_t la = c.labels[t.edgeFaces[e][0]], lb = c.labels[t.edgeFaces[e][1]];
     if (la < 0 || lb < 0 || la == lb) continue;
     const auto key = std::make_pair(std::min(la, lb), std::max(la, lb));
-    auto ins = pairIndex.emplace(key, static_cast<int32_t>(pairs.size()));
+    auto ins = pairIndex.emplace(key, static_cast<int32_t>(c.pairs.size()));
     if (ins.second) {
-      pairs.push_back({key.first, key.second});
-      sources.emplace_back();
+      c.pairs.push_back({key.first, key.second});
+      c.sources.emplace_back();
     }
-    sources[ins.first->second].push_back(static_cast<int32_t>(t.edgeKeys[e] >> 32));
-    sources[ins.first->second].push_back(static_cast<int32_t>(t.edgeKeys[e] & 0xffffffffu));
+    c.sources[ins.first->second].push_back(static_cast<int32_t>(t.edgeKeys[e] >> 32));
+    c.sources[ins.first->second].push_back(static_cast<int32_t>(t.edgeKeys[e] & 0xffffffffu));
   }
-  const int32_t np = static_cast<int32_t>(pairs.size());
-  out.borders = np;
+}
 
-  // The nearest two pairs of every vertex within k+1 rings (BFS per pair).
-  const int32_t far = std::numeric_limits<int32_t>::max();
-  std::vector<int32_t> p1(nv, kNone), d1(nv, far), d2(nv, far);
-  {
-    std::vector<int32_t> dist(nv, -1), touched;
-    for (int32_t p = 0; p < np; ++p) {
-      std::vector<int32_t> queue;
-      for (int32_t v : sources[p])
-        if (dist[v] < 0) dist[v] = 0, queue.push_back(v), touched.push_back(v);
-      for (size_t q = 0; q < queue.size(); ++q) {
-        const int32_t v = queue[q];
-        if (dist[v] >= k + 1) continue;
-        for (int32_t i = t.adjStart[v]; i < t.adjStart[v + 1]; ++i) {
-          const int32_t n = t.adj[i];
-          if (dist[n] >= 0) continue;
-          dist[n] = dist[v] + 1;
-          queue.push_back(n);
-          touched.push_back(n);
-        }
+// Pure label of v (all faces one label >= 0), else -1 (mixed) / -3 (a face < 0 or none).
+int32_t pureLabel(const Context& c, int32_t v) {
+  int32_t l = -3;
+  for (int32_t i = c.t.vfStart[v]; i < c.t.vfStart[v + 1]; ++i) {
+    const int32_t x = c.labels[c.t.vf[i]];
+    if (x < 0) return -3;
+    if (l == -3) l = x;
+    else if (l != x) return -1;
+  }
+  return l;
+}
+
+// The band round every border (docs/algorithm.md §6.9, step 1), and the level
+// set on it (steps 2-3).
+struct Band {
+  std::vector<int32_t> p1, d1, d2;         // per vertex: nearest pair and ring distances to the nearest two pairs
+  std::vector<std::vector<int32_t>> link;  // per vertex near a border: its link cycle (empty: not clean)
+  std::vector<int32_t> pure;               // per vertex near a border: pureLabel
+  std::vector<int32_t> cand;               // per vertex: the pair it is a candidate of
+  std::vector<int8_t> mixed, pinched;      // per candidate: on the border; passed by it more than once
+  std::vector<int32_t> freeOf, anchorOf;   // per vertex: the pair it is free / an anchor in
+  std::vector<std::vector<int32_t>> freeList;
+  std::vector<int32_t> facePair;  // per face: the pair of its free vertex
+  std::vector<std::vector<int32_t>> facesOfPair;
+  std::vector<double> phi;
+  std::vector<uint8_t> snapped;
+
+  int32_t pureOf(const Context& c, int32_t v) const { return p1[v] != kNone ? pure[v] : pureLabel(c, v); }
+};
+
+// The nearest two pairs of every vertex within k+1 rings (BFS per pair).
+void nearestPairs(const Context& c, Band& b) {
+  const Topology& t = c.t;
+  const int32_t nv = t.nv, far = std::numeric_limits<int32_t>::max();
+  b.p1.assign(nv, kNone);
+  b.d1.assign(nv, far);
+  b.d2.assign(nv, far);
+  std::vector<int32_t> dist(nv, -1), touched;
+  for (int32_t p = 0; p < static_cast<int32_t>(c.pairs.size()); ++p) {
+    std::vector<int32_t> queue;
+    for (int32_t v : c.sources[p])
+      if (dist[v] < 0) dist[v] = 0, queue.push_back(v), touched.push_back(v);
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int32_t v = queue[q];
+      if (dist[v] >= c.k + 1) continue;
+      for (int32_t i = t.adjStart[v]; i < t.adjStart[v + 1]; ++i) {
+        const int32_t n = t.adj[i];
+        if (dist[n] >= 0) continue;
+        dist[n] = dist[v] + 1;
+        queue.push_back(n);
+        touched.push_back(n);
       }
-      for (int32_t v : touched) {
-        const int32_t d = dist[v];
-        if (d < d1[v]) {
-          d2[v] = d1[v];
-          d1[v] = d;
-          p1[v] = p;
-        } else if (d < d2[v]) {
-          d2[v] = d;
-        }
-        dist[v] = -1;
-      }
-      touched.clear();
     }
+    for (int32_t v : touched) {
+      const int32_t d = dist[v];
+      if (d < b.d1[v]) {
+        b.d2[v] = b.d1[v];
+        b.d1[v] = d;
+        b.p1[v] = p;
+      } else if (d < b.d2[v]) {
+        b.d2[v] = d;
+      }
+      dist[v] = -1;
+    }
+    touched.clear();
   }
+}
 
-  // Per vertex: its link (empty: not clean) and its labels.
-  std::vector<uint8_t> isProtected(nv, 0);
+// Vertices kept out of every band: the caller's (the terminal loops), and those
+// of border edges on concave creases: eq. (1)'s beta term put the border there
+// (paper §5.4), so it stays. Orientation from the faces' own winding; an edge
+// both faces run the same way is skipped.
+std::vector<uint8_t> protectedVertices(const Context& c, const SmoothBordersInput& in) {
+  const Mesh& m = c.m;
+  const Topology& t = c.t;
+  std::vector<uint8_t> isProtected(t.nv, 0);
   if (in.protectedVertices)
     for (int32_t v : *in.protectedVertices)
-      if (v >= 0 && v < nv) isProtected[v] = 1;
-  // Borders on concave creases stay there (eq. (1)'s beta term put them
-  // there, paper §5.4): the vertices of a border edge whose faces turn inward
-  // by more than opt.creaseDegrees are kept out of every band. Orientation from
-  // the faces' own winding; an edge both faces run the same way is skipped.
-  if (opt.creaseDegrees < 180) {
-    const double cosCrease = std::cos(opt.creaseDegrees * 3.14159265358979323846 / 180.0);
-    for (size_t e = 0; e < t.edgeKeys.size(); ++e) {
-      if (t.edgeCount[e] != 2) continue;
-      const int32_t f0 = t.edgeFaces[e][0], f1 = t.edgeFaces[e][1];
-      if (labels[f0] < 0 || labels[f1] < 0 || labels[f0] == labels[f1]) continue;
-      const int32_t a = static_cast<int32_t>(t.edgeKeys[e] >> 32),
-                    b = static_cast<int32_t>(t.edgeKeys[e] & 0xffffffffu);
-      auto runs = [&](int32_t f) {  // +1: f runs a -> b
-        for (int j = 0; j < 3; ++j)
-          if (m.corner(f, j) == a && m.corner(f, (j + 1) % 3) == b) return 1;
-        return -1;
-      };
-      if (runs(f0) == runs(f1)) continue;
-      auto normalOf = [&](int32_t f) {
-        const Vec3 p0 = m.position(m.corner(f, 0));
-        return normalized(cross(m.position(m.corner(f, 1)) - p0, m.position(m.corner(f, 2)) - p0));
-      };
-      int32_t w1 = -1;
+      if (v >= 0 && v < t.nv) isProtected[v] = 1;
+  if (in.options.creaseDegrees >= 180) return isProtected;
+  const double cosCrease = std::cos(in.options.creaseDegrees * 3.14159265358979323846 / 180.0);
+  for (size_t e = 0; e < t.edgeKeys.size(); ++e) {
+    if (t.edgeCount[e] != 2) continue;
+    const int32_t f0 = t.edgeFaces[e][0], f1 = t.edgeFaces[e][1];
+    if (c.labels[f0] < 0 || c.labels[f1] < 0 || c.labels[f0] == c.labels[f1]) continue;
+    const int32_t a = static_cast<int32_t>(t.edgeKeys[e] >> 32), b = static_cast<int32_t>(t.edgeKeys[e] & 0xffffffffu);
+    auto runs = [&](int32_t f) {  // +1: f runs a -> b
       for (int j = 0; j < 3; ++j)
-        if (m.corner(f1, j) != a && m.corner(f1, j) != b) w1 = m.corner(f1, j);
-      const Vec3 n0 = normalOf(f0), n1 = normalOf(f1);
-      if (w1 >= 0 && dot(n0, m.position(w1) - m.position(a)) > 0 && dot(n0, n1) < cosCrease)
-        isProtected[a] = isProtected[b] = 1;
-    }
+        if (m.corner(f, j) == a && m.corner(f, (j + 1) % 3) == b) return 1;
+      return -1;
+    };
+    if (runs(f0) == runs(f1)) continue;
+    auto normalOf = [&](int32_t f) {
+      const Vec3 p0 = m.position(m.corner(f, 0));
+      return normalized(cross(m.position(m.corner(f, 1)) - p0, m.position(m.corner(f, 2)) - p0));
+    };
+    int32_t w1 = -1;
+    for (int j = 0; j < 3; ++j)
+      if (m.corner(f1, j) != a && m.corner(f1, j) != b) w1 = m.corner(f1, j);
+    const Vec3 n0 = normalOf(f0), n1 = normalOf(f1);
+    if (w1 >= 0 && dot(n0, m.position(w1) - m.position(a)) > 0 && dot(n0, n1) < cosCrease)
+      isProtected[a] = isProtected[b] = 1;
   }
-  std::vector<std::vector<int32_t>> link(nv);
+  return isProtected;
+}
+
+// Candidates: within k rings of one pair's border and at least two rings
+// nearer to it than to any other pair's (so candidates of two pairs are never
+// neighbours, and no face has free vertices of two pairs), clean with clean
+// neighbours, not protected, only that pair's two labels, and when on the
+// border, a simple border vertex (two label changes round it).
+void markCandidates(const Context& c, const std::vector<uint8_t>& isProtected, const std::vector<int32_t>* frozenLabels,
+                    Band& b) {
+  const Topology& t = c.t;
+  const int32_t nv = t.nv, np = static_cast<int32_t>(c.pairs.size());
+  b.link.assign(nv, {});
+  b.pure.assign(nv, -3);
   std::vector<uint8_t> clean(nv, 0);
   for (int32_t v = 0; v < nv; ++v)
-    if (p1[v] != kNone) {
-      link[v] = linkCycle(m, t, labels, v);
-      clean[v] = !link[v].empty();
+    if (b.p1[v] != kNone) {
+      b.link[v] = linkCycle(c.m, t, c.labels, v);
+      clean[v] = !b.link[v].empty();
     }
-  // Pure label of v (all faces one label >= 0), else -1 (mixed) / -3 (a face < 0 or none).
-  auto pureLabel = [&](int32_t v) -> int32_t {
-    int32_t l = -3;
-    for (int32_t i = t.vfStart[v]; i < t.vfStart[v + 1]; ++i) {
-      const int32_t x = labels[t.vf[i]];
-      if (x < 0) return -3;
-      if (l == -3) l = x;
-      else if (l != x) return -1;
-    }
-    return l;
-  };
-
-  // Candidates: within k rings of one pair's border and at least two rings
-  // nearer to it than to any other pair's (so candidates of two pairs are never
-  // neighbours, and no face has free vertices of two pairs), clean with clean neighbours, not protected, only that
-  // pair's two labels, and when on the border, a simple border vertex (two label changes round it).
   std::vector<uint8_t> pairFrozen(np, 0);
-  if (in.frozenLabels)
+  if (frozenLabels)
     for (int32_t p = 0; p < np; ++p)
-      for (int32_t l : *in.frozenLabels) pairFrozen[p] |= l == pairs[p].a || l == pairs[p].b;
-  std::vector<int32_t> cand(nv, kNone);
-  std::vector<int8_t> mixed(nv, 0), pinched(nv, 0);
+      for (int32_t l : *frozenLabels) pairFrozen[p] |= l == c.pairs[p].a || l == c.pairs[p].b;
+  b.cand.assign(nv, kNone);
+  b.mixed.assign(nv, 0);
+  b.pinched.assign(nv, 0);
   for (int32_t v = 0; v < nv; ++v) {
-    if (p1[v] == kNone || pairFrozen[p1[v]] || d1[v] > k || d2[v] <= d1[v] + 1 || !clean[v] || isProtected[v]) continue;
+    if (b.p1[v] == kNone || pairFrozen[b.p1[v]] || b.d1[v] > c.k || b.d2[v] <= b.d1[v] + 1 || !clean[v] ||
+        isProtected[v])
+      continue;
     bool ok = true;
     for (int32_t i = t.adjStart[v]; i < t.adjStart[v + 1] && ok; ++i) ok = clean[t.adj[i]] != 0;
     if (!ok) continue;
-    const Pair& pr = pairs[p1[v]];
-    const std::vector<int32_t>& lk = link[v];
+    const Pair& pr = c.pairs[b.p1[v]];
+    const std::vector<int32_t>& lk = b.link[v];
     const size_t n = lk.size();
     std::vector<int32_t> fanLabels(n);
     for (size_t i = 0; i < n; ++i) {
-      const int32_t f = faceOf3(m, t, v, lk[i], lk[(i + 1) % n]);
-      fanLabels[i] = f < 0 ? -3 : labels[f];
+      const int32_t f = faceOf3(c.m, t, v, lk[i], lk[(i + 1) % n]);
+      fanLabels[i] = f < 0 ? -3 : c.labels[f];
       if (fanLabels[i] != pr.a && fanLabels[i] != pr.b) ok = false;
     }
     if (!ok) continue;
     int changes = 0;
     for (size_t i = 0; i < n; ++i) changes += fanLabels[i] != fanLabels[(i + 1) % n];
-    cand[v] = p1[v];
-    mixed[v] = changes != 0;
-    pinched[v] = changes > 2;  // the border passes v more than once: free, or nothing
+    b.cand[v] = b.p1[v];
+    b.mixed[v] = changes != 0;
+    b.pinched[v] = changes > 2;  // the border passes v more than once: free, or nothing
   }
-
-  // Per pair: free vertices (all neighbours pure a/b, or mixed candidates of
-  // the pair) and anchors (mixed candidates that are not free).
-  std::vector<int32_t> freeOf(nv, kNone), anchorOf(nv, kNone);
-  std::vector<int32_t> pure(nv, -3);
   for (int32_t v = 0; v < nv; ++v)
-    if (p1[v] != kNone) pure[v] = pureLabel(v);
+    if (b.p1[v] != kNone) b.pure[v] = pureLabel(c, v);
+}
+
+// Per pair: free vertices (all neighbours pure a/b, or mixed candidates of
+// the pair) and anchors (mixed candidates that are not free); the faces of
+// each pair: those with a free vertex of it (at most one pair: free vertices
+// of different pairs are never neighbours).
+void markFreeAndAnchors(const Context& c, Band& b) {
+  const Topology& t = c.t;
+  const int32_t nv = t.nv, np = static_cast<int32_t>(c.pairs.size());
+  b.freeOf.assign(nv, kNone);
+  b.anchorOf.assign(nv, kNone);
   // A pinched candidate (the border passes it twice) may only be free: it
   // leaves S when it is not (fixpoint, shrinking).
   std::vector<uint8_t> inCand(nv, 0);
-  for (int32_t v = 0; v < nv; ++v) inCand[v] = cand[v] != kNone;
+  for (int32_t v = 0; v < nv; ++v) inCand[v] = b.cand[v] != kNone;
   auto inS = [&](int32_t n, int32_t p) {
     if (n < 0 || n >= nv) return false;
-    const int32_t l = p1[n] != kNone ? pure[n] : pureLabel(n);
-    if (l == pairs[p].a || l == pairs[p].b) return true;
-    return cand[n] == p && mixed[n] && inCand[n];
+    const int32_t l = b.pureOf(c, n);
+    if (l == c.pairs[p].a || l == c.pairs[p].b) return true;
+    return b.cand[n] == p && b.mixed[n] && inCand[n];
   };
   auto allNeighboursInS = [&](int32_t v, int32_t p) {
     for (int32_t i = t.adjStart[v]; i < t.adjStart[v + 1]; ++i)
@@ -350,260 +390,258 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
   for (bool changed = true; changed;) {
     changed = false;
     for (int32_t v = 0; v < nv; ++v)
-      if (inCand[v] && pinched[v] && !allNeighboursInS(v, cand[v])) inCand[v] = 0, changed = true;
+      if (inCand[v] && b.pinched[v] && !allNeighboursInS(v, b.cand[v])) inCand[v] = 0, changed = true;
   }
-  std::vector<std::vector<int32_t>> freeList(np);
+  b.freeList.assign(np, {});
   for (int32_t v = 0; v < nv; ++v) {
     if (!inCand[v]) continue;
-    const int32_t p = cand[v];
+    const int32_t p = b.cand[v];
     if (allNeighboursInS(v, p)) {
-      freeOf[v] = p;
-      freeList[p].push_back(v);
-    } else if (mixed[v]) {
-      anchorOf[v] = p;
+      b.freeOf[v] = p;
+      b.freeList[p].push_back(v);
+    } else if (b.mixed[v]) {
+      b.anchorOf[v] = p;
     }
   }
-
-  std::vector<double> phi(nv, 0.0);
-  std::vector<uint8_t> snapped(nv, 0);
-  // Fixed values: 1/2 -/+ (ring distance to the pair's border) / (2(k+1)) on
-  // pure a / b vertices (0 and 1 at k+1 rings). Proportional to the distance,
-  // not 0/1 at whatever depth the band reaches, so a band cut short on one side
-  // (another border near) does not pull the level set towards that side.
-  auto value = [&](int32_t v, int32_t p) -> double {
-    if (freeOf[v] == p) return phi[v];
-    if (anchorOf[v] == p) return 0.5;
-    const int32_t l = p1[v] != kNone ? pure[v] : pureLabel(v);
-    const int32_t d = p1[v] == p ? d1[v] : std::min(d2[v], k + 1);
-    const double off = 0.5 * std::min(1.0, std::max(1, d) / static_cast<double>(k + 1));
-    return l == pairs[p].a ? 0.5 - off : 0.5 + off;
-  };
-  auto sideOf = [&](int32_t v, int32_t p) -> int {
-    if (anchorOf[v] == p || (freeOf[v] == p && snapped[v])) return 0;
-    return value(v, p) < 0.5 ? -1 : 1;
-  };
-  auto labelOfSide = [&](int s, int32_t p) { return s < 0 ? pairs[p].a : pairs[p].b; };
-
-  // Faces of each pair: those with a free vertex of it (at most one pair: free
-  // vertices of different pairs are never neighbours).
-  std::vector<int32_t> facePair(nf, kNone);
-  for (int32_t f = 0; f < nf; ++f)
+  b.facePair.assign(t.nf, kNone);
+  for (int32_t f = 0; f < t.nf; ++f)
     for (int j = 0; j < 3; ++j)
-      if (freeOf[m.corner(f, j)] != kNone) facePair[f] = freeOf[m.corner(f, j)];
+      if (b.freeOf[c.m.corner(f, j)] != kNone) b.facePair[f] = b.freeOf[c.m.corner(f, j)];
+  b.facesOfPair.assign(np, {});
+  for (int32_t f = 0; f < t.nf; ++f)
+    if (b.facePair[f] != kNone) b.facesOfPair[b.facePair[f]].push_back(f);
+  b.phi.assign(nv, 0.0);
+  b.snapped.assign(nv, 0);
+}
 
-  std::vector<std::vector<int32_t>> facesOfPair(np);
-  for (int32_t f = 0; f < nf; ++f)
-    if (facePair[f] != kNone) facesOfPair[facePair[f]].push_back(f);
-  std::vector<uint8_t> pairOk(np, 0);
-  for (int32_t p = 0; p < np; ++p) {
-    const std::vector<int32_t>& U = freeList[p];
-    if (U.empty()) continue;
-    // The Dirichlet problem on U, clamped cotangent weights.
-    std::map<int32_t, int32_t> idx;
-    for (size_t i = 0; i < U.size(); ++i) idx[U[i]] = static_cast<int32_t>(i);
-    std::vector<Eigen::Triplet<double>> trip;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(U.size()));
-    for (size_t i = 0; i < U.size(); ++i) {
-      const int32_t u = U[i];
-      double diag = 0;
-      for (int32_t a = t.adjStart[u]; a < t.adjStart[u + 1]; ++a) {
-        const int32_t n = t.adj[a];
-        const int32_t e = t.findEdge(u, n);
-        double c = 0;
-        for (int s = 0; s < 2; ++s) {
-          const int32_t f = t.edgeFaces[e][s];
-          int32_t apex = -1;
-          for (int j = 0; j < 3; ++j)
-            if (m.corner(f, j) != u && m.corner(f, j) != n) apex = m.corner(f, j);
-          if (apex >= 0) c += cotangent(m.position(apex), m.position(u), m.position(n));
-        }
-        const double w = std::min(1e3, std::max(opt.minWeight, 0.5 * c));
-        diag += w;
-        auto it = idx.find(n);
-        if (it != idx.end()) trip.emplace_back(static_cast<int>(i), it->second, -w);
-        else rhs[static_cast<Eigen::Index>(i)] += w * value(n, p);
-      }
-      trip.emplace_back(static_cast<int>(i), static_cast<int>(i), diag);
-    }
-    Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(U.size()), static_cast<Eigen::Index>(U.size()));
-    A.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-    if (solver.info() != Eigen::Success) {
-      ++out.bordersRejected;
-      continue;
-    }
-    const Eigen::VectorXd x = solver.solve(rhs);
-    if (solver.info() != Eigen::Success || !x.allFinite()) {
-      ++out.bordersRejected;
-      continue;
-    }
-    for (size_t i = 0; i < U.size(); ++i) phi[U[i]] = std::min(1.0, std::max(0.0, x[static_cast<Eigen::Index>(i)]));
+// phi at v for pair p: solved on free vertices, 1/2 on anchors, and
+// 1/2 -/+ (ring distance to the pair's border) / (2(k+1)) on pure a / b
+// vertices (0 and 1 at k+1 rings). Proportional to the distance, not 0/1 at
+// whatever depth the band reaches, so a band cut short on one side (another
+// border near) does not pull the level set towards that side.
+double value(const Context& c, const Band& b, int32_t v, int32_t p) {
+  if (b.freeOf[v] == p) return b.phi[v];
+  if (b.anchorOf[v] == p) return 0.5;
+  const int32_t l = b.pureOf(c, v);
+  const int32_t d = b.p1[v] == p ? b.d1[v] : std::min(b.d2[v], c.k + 1);
+  const double off = 0.5 * std::min(1.0, std::max(1, d) / static_cast<double>(c.k + 1));
+  return l == c.pairs[p].a ? 0.5 - off : 0.5 + off;
+}
 
-    // Snap crossings that lie close to a free vertex onto it, where its link
-    // then changes side exactly twice (no pinch) and no neighbour is on the curve.
-    for (int32_t u : U) {
-      const int su = sideOf(u, p);
-      bool close = false;
-      for (int32_t a = t.adjStart[u]; a < t.adjStart[u + 1] && !close; ++a) {
-        const int32_t n = t.adj[a];
-        const int sn = sideOf(n, p);
-        if (sn == 0 || sn == su) continue;
-        const double vu = value(u, p), vn = value(n, p);
-        const double tu = (0.5 - vu) / (vn - vu);  // from u
-        close = tu < opt.snapFraction;
-      }
-      if (!close) continue;
-      const std::vector<int32_t>& lk = link[u];
-      bool ok = true;
-      int changes = 0;
-      for (size_t i = 0; i < lk.size() && ok; ++i) {
-        const int s0 = sideOf(lk[i], p), s1 = sideOf(lk[(i + 1) % lk.size()], p);
-        ok = s0 != 0 && s1 != 0;
-        changes += s0 != s1;
-      }
-      if (!ok || changes != 2) continue;
-      snapped[u] = 1;
-      phi[u] = 0.5;
-      ++out.snapped;
-    }
+// The side of the level set v is on: -1 (a), +1 (b), 0 (on it).
+int sideOf(const Context& c, const Band& b, int32_t v, int32_t p) {
+  if (b.anchorOf[v] == p || (b.freeOf[v] == p && b.snapped[v])) return 0;
+  return value(c, b, v, p) < 0.5 ? -1 : 1;
+}
 
-    // The level set must have as many pieces as the old border inside the
-    // pair's faces, and join the anchors as the old border did. The maximum
-    // principle rules out islands, not a level set that passes a hole on the
-    // other side: where the band reaches round the corner of a hole (a pair of
-    // pants, not an annulus; coarse meshes, thin bars) one border loop could
-    // become two. And where the band meets the untouched border at four or
-    // more anchors, another pairing would change the parts' topology. Union-find over border points
-    // (vertices; crossings as nv + index), once along the old border edges and
-    // once along the new border, inside the pair's faces.
-    {
-      std::map<uint64_t, int32_t> crossingNode;
-      std::map<int32_t, uint64_t> keyOfNode;
-      auto node = [&](uint64_t key) {
-        auto ins = crossingNode.emplace(key, nv + static_cast<int32_t>(crossingNode.size()));
-        keyOfNode[ins.first->second] = key;
-        return ins.first->second;
-      };
-      BorderPoints oldBorder, newBorder;
-      double oldLength = 0, newLength = 0;
-      auto pointOf = [&](int32_t nodeId) -> Vec3 {
-        if (nodeId < nv) return m.position(nodeId);
-        const uint64_t key = keyOfNode[nodeId];
-        const int32_t lo = static_cast<int32_t>(key >> 32), hi = static_cast<int32_t>(key & 0xffffffffu);
-        const double vl = value(lo, p), vh = value(hi, p);
-        const double sp = std::min(0.999, std::max(0.001, (0.5 - vl) / (vh - vl)));
-        return m.position(lo) + sp * (m.position(hi) - m.position(lo));
-      };
-      auto newLabel = [&](int32_t f) -> int32_t {  // uniform new label of a face, or -9 when split
-        if (facePair[f] != p) return labels[f];
-        int neg = 0, pos = 0;
-        for (int j = 0; j < 3; ++j) {
-          const int sj = sideOf(m.corner(f, j), p);
-          neg += (sj < 0), pos += (sj > 0);
-        }
-        if (neg && pos) return -9;
-        return neg ? pairs[p].a : pos ? pairs[p].b : labels[f];
-      };
-      for (int32_t f : facesOfPair[p]) {
-        const int32_t c[3] = {m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)};
-        int sd[3];
-        for (int j = 0; j < 3; ++j) sd[j] = sideOf(c[j], p);
-        const bool neg = sd[0] < 0 || sd[1] < 0 || sd[2] < 0;
-        const bool pos = sd[0] > 0 || sd[1] > 0 || sd[2] > 0;
-        if (neg && pos) {
-          std::vector<int32_t> ends;
-          for (int j = 0; j < 3; ++j) {
-            if (sd[j] == 0) ends.push_back(c[j]);
-            const int a = sd[j], b = sd[(j + 1) % 3];
-            if (a * b < 0) ends.push_back(node(edgeKey(c[j], c[(j + 1) % 3])));
-          }
-          if (ends.size() == 2) {
-            newBorder.unite(ends[0], ends[1]);
-            newLength += norm(pointOf(ends[0]) - pointOf(ends[1]));
-          }
-        }
-        for (int j = 0; j < 3; ++j) {
-          const int32_t a = c[j], b = c[(j + 1) % 3];
-          const int32_t e = t.findEdge(a, b);
-          if (e < 0 || t.edgeCount[e] != 2) continue;
-          const int32_t g = t.edgeFaces[e][0] == f ? t.edgeFaces[e][1] : t.edgeFaces[e][0];
-          // Edges inside the pair's faces count once (from the face with the smaller id, or the only one).
-          const bool once = facePair[g] != p || f < g;
-          if (labels[f] != labels[g]) {
-            oldBorder.unite(a, b);
-            if (once) oldLength += norm(m.position(a) - m.position(b));
-          }
-          const int32_t lf = newLabel(f), lg = newLabel(g);
-          if (sd[j] == 0 && sd[(j + 1) % 3] == 0 && lf != -9 && lg != -9 && lf != lg) {
-            newBorder.unite(a, b);
-            if (once) newLength += norm(m.position(a) - m.position(b));
-          }
-        }
+int32_t labelOfSide(const Context& c, int s, int32_t p) { return s < 0 ? c.pairs[p].a : c.pairs[p].b; }
+
+// Step 2: the Dirichlet problem on the pair's free vertices, clamped
+// cotangent weights (SimplicialLDLT). False when the solver fails.
+bool solveLevelSet(const Context& c, const SmoothBordersOptions& opt, int32_t p, Band& b) {
+  const Topology& t = c.t;
+  const Mesh& m = c.m;
+  const std::vector<int32_t>& U = b.freeList[p];
+  std::map<int32_t, int32_t> idx;
+  for (size_t i = 0; i < U.size(); ++i) idx[U[i]] = static_cast<int32_t>(i);
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(U.size()));
+  for (size_t i = 0; i < U.size(); ++i) {
+    const int32_t u = U[i];
+    double diag = 0;
+    for (int32_t a = t.adjStart[u]; a < t.adjStart[u + 1]; ++a) {
+      const int32_t n = t.adj[a];
+      const int32_t e = t.findEdge(u, n);
+      double cot = 0;
+      for (int s = 0; s < 2; ++s) {
+        const int32_t f = t.edgeFaces[e][s];
+        int32_t apex = -1;
+        for (int j = 0; j < 3; ++j)
+          if (m.corner(f, j) != u && m.corner(f, j) != n) apex = m.corner(f, j);
+        if (apex >= 0) cot += cotangent(m.position(apex), m.position(u), m.position(n));
       }
-      for (int32_t v = 0; v < nv; ++v)  // the anchors count as pieces even where no border passes them
-        if (anchorOf[v] == p) oldBorder.find(v), newBorder.find(v);
-      std::map<int32_t, int32_t> oldToNew, newToOld;
-      // And it must not be longer than the border it replaces (a straightened border is shorter).
-      bool same = oldBorder.pieces() == newBorder.pieces() && newLength <= oldLength;
-      for (int32_t v = 0; v < nv && same; ++v) {
-        if (anchorOf[v] != p) continue;
-        const int32_t ro = oldBorder.find(v), rn = newBorder.find(v);
-        const auto a = oldToNew.emplace(ro, rn), b = newToOld.emplace(rn, ro);
-        same = a.first->second == rn && b.first->second == ro;
+      const double w = std::min(1e3, std::max(opt.minWeight, 0.5 * cot));
+      diag += w;
+      auto it = idx.find(n);
+      if (it != idx.end()) trip.emplace_back(static_cast<int>(i), it->second, -w);
+      else rhs[static_cast<Eigen::Index>(i)] += w * value(c, b, n, p);
+    }
+    trip.emplace_back(static_cast<int>(i), static_cast<int>(i), diag);
+  }
+  Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(U.size()), static_cast<Eigen::Index>(U.size()));
+  A.setFromTriplets(trip.begin(), trip.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+  if (solver.info() != Eigen::Success) return false;
+  const Eigen::VectorXd x = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !x.allFinite()) return false;
+  for (size_t i = 0; i < U.size(); ++i) b.phi[U[i]] = std::min(1.0, std::max(0.0, x[static_cast<Eigen::Index>(i)]));
+  return true;
+}
+
+// Step 4's snapping: crossings that lie close to a free vertex move onto it,
+// where its link then changes side exactly twice (no pinch) and no neighbour
+// is on the curve. Returns how many did.
+int32_t snapCrossings(const Context& c, const SmoothBordersOptions& opt, int32_t p, Band& b) {
+  const Topology& t = c.t;
+  int32_t count = 0;
+  for (int32_t u : b.freeList[p]) {
+    const int su = sideOf(c, b, u, p);
+    bool close = false;
+    for (int32_t a = t.adjStart[u]; a < t.adjStart[u + 1] && !close; ++a) {
+      const int32_t n = t.adj[a];
+      const int sn = sideOf(c, b, n, p);
+      if (sn == 0 || sn == su) continue;
+      const double vu = value(c, b, u, p), vn = value(c, b, n, p);
+      const double tu = (0.5 - vu) / (vn - vu);  // from u
+      close = tu < opt.snapFraction;
+    }
+    if (!close) continue;
+    const std::vector<int32_t>& lk = b.link[u];
+    bool ok = true;
+    int changes = 0;
+    for (size_t i = 0; i < lk.size() && ok; ++i) {
+      const int s0 = sideOf(c, b, lk[i], p), s1 = sideOf(c, b, lk[(i + 1) % lk.size()], p);
+      ok = s0 != 0 && s1 != 0;
+      changes += s0 != s1;
+    }
+    if (!ok || changes != 2) continue;
+    b.snapped[u] = 1;
+    b.phi[u] = 0.5;
+    ++count;
+  }
+  return count;
+}
+
+// Step 3: the level set must have as many pieces as the old border inside the
+// pair's faces, and join the anchors as the old border did. The maximum
+// principle rules out islands, not a level set that passes a hole on the
+// other side: where the band reaches round the corner of a hole (a pair of
+// pants, not an annulus; coarse meshes, thin bars) one border loop could
+// become two. And where the band meets the untouched border at four or more
+// anchors, another pairing would change the parts' topology. Union-find over
+// border points (vertices; crossings as nv + index), once along the old
+// border edges and once along the new border, inside the pair's faces. The
+// new border must not be longer either (a straightened border is shorter).
+bool sameBorderPieces(const Context& c, const Band& b, int32_t p) {
+  const Mesh& m = c.m;
+  const Topology& t = c.t;
+  const int32_t nv = t.nv;
+  std::map<uint64_t, int32_t> crossingNode;
+  std::map<int32_t, uint64_t> keyOfNode;
+  auto node = [&](uint64_t key) {
+    auto ins = crossingNode.emplace(key, nv + static_cast<int32_t>(crossingNode.size()));
+    keyOfNode[ins.first->second] = key;
+    return ins.first->second;
+  };
+  BorderPoints oldBorder, newBorder;
+  double oldLength = 0, newLength = 0;
+  auto pointOf = [&](int32_t nodeId) -> Vec3 {
+    if (nodeId < nv) return m.position(nodeId);
+    const uint64_t key = keyOfNode[nodeId];
+    const int32_t lo = static_cast<int32_t>(key >> 32), hi = static_cast<int32_t>(key & 0xffffffffu);
+    const double vl = value(c, b, lo, p), vh = value(c, b, hi, p);
+    const double sp = std::min(0.999, std::max(0.001, (0.5 - vl) / (vh - vl)));
+    return m.position(lo) + sp * (m.position(hi) - m.position(lo));
+  };
+  auto newLabel = [&](int32_t f) -> int32_t {  // uniform new label of a face, or -9 when split
+    if (b.facePair[f] != p) return c.labels[f];
+    int neg = 0, pos = 0;
+    for (int j = 0; j < 3; ++j) {
+      const int sj = sideOf(c, b, m.corner(f, j), p);
+      neg += (sj < 0), pos += (sj > 0);
+    }
+    if (neg && pos) return -9;
+    return neg ? c.pairs[p].a : pos ? c.pairs[p].b : c.labels[f];
+  };
+  for (int32_t f : b.facesOfPair[p]) {
+    const int32_t cr[3] = {m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)};
+    int sd[3];
+    for (int j = 0; j < 3; ++j) sd[j] = sideOf(c, b, cr[j], p);
+    const bool neg = sd[0] < 0 || sd[1] < 0 || sd[2] < 0;
+    const bool pos = sd[0] > 0 || sd[1] > 0 || sd[2] > 0;
+    if (neg && pos) {
+      std::vector<int32_t> ends;
+      for (int j = 0; j < 3; ++j) {
+        if (sd[j] == 0) ends.push_back(cr[j]);
+        const int x = sd[j], y = sd[(j + 1) % 3];
+        if (x * y < 0) ends.push_back(node(edgeKey(cr[j], cr[(j + 1) % 3])));
       }
-      if (!same) {
-        ++out.bordersRejected;
-        for (int32_t u : U) snapped[u] = 0;
+      if (ends.size() == 2) {
+        newBorder.unite(ends[0], ends[1]);
+        newLength += norm(pointOf(ends[0]) - pointOf(ends[1]));
+      }
+    }
+    for (int j = 0; j < 3; ++j) {
+      const int32_t x = cr[j], y = cr[(j + 1) % 3];
+      const int32_t e = t.findEdge(x, y);
+      if (e < 0 || t.edgeCount[e] != 2) continue;
+      const int32_t g = t.edgeFaces[e][0] == f ? t.edgeFaces[e][1] : t.edgeFaces[e][0];
+      // Edges inside the pair's faces count once (from the face with the smaller id, or the only one).
+      const bool once = b.facePair[g] != p || f < g;
+      if (c.labels[f] != c.labels[g]) {
+        oldBorder.unite(x, y);
+        if (once) oldLength += norm(m.position(x) - m.position(y));
+      }
+      const int32_t lf = newLabel(f), lg = newLabel(g);
+      if (sd[j] == 0 && sd[(j + 1) % 3] == 0 && lf != -9 && lg != -9 && lf != lg) {
+        newBorder.unite(x, y);
+        if (once) newLength += norm(m.position(x) - m.position(y));
+      }
+    }
+  }
+  for (int32_t v = 0; v < nv; ++v)  // the anchors count as pieces even where no border passes them
+    if (b.anchorOf[v] == p) oldBorder.find(v), newBorder.find(v);
+  std::map<int32_t, int32_t> oldToNew, newToOld;
+  bool same = oldBorder.pieces() == newBorder.pieces() && newLength <= oldLength;
+  for (int32_t v = 0; v < nv && same; ++v) {
+    if (b.anchorOf[v] != p) continue;
+    const int32_t ro = oldBorder.find(v), rn = newBorder.find(v);
+    const auto x = oldToNew.emplace(ro, rn), y = newToOld.emplace(rn, ro);
+    same = x.first->second == rn && y.first->second == ro;
+  }
+  return same;
+}
+
+// Step 3, last: every anchor's fan must keep one stretch of each label (two changes).
+bool anchorsStayTwoSided(const Context& c, const Band& b, int32_t p) {
+  for (int32_t v = 0; v < c.t.nv; ++v) {
+    if (b.anchorOf[v] != p) continue;
+    const std::vector<int32_t>& lk = b.link[v];
+    std::vector<int32_t> seq;
+    for (size_t i = 0; i < lk.size(); ++i) {
+      const int32_t x = lk[i], y = lk[(i + 1) % lk.size()];
+      const int32_t f = faceOf3(c.m, c.t, v, x, y);
+      if (f < 0) return false;
+      if (b.facePair[f] != p) {
+        seq.push_back(c.labels[f]);
         continue;
       }
-    }
-
-    // Every anchor's fan must keep one stretch of each label (two changes).
-    bool ok = true;
-    for (int32_t v = 0; v < nv && ok; ++v) {
-      if (anchorOf[v] != p) continue;
-      const std::vector<int32_t>& lk = link[v];
-      std::vector<int32_t> seq;
-      for (size_t i = 0; i < lk.size(); ++i) {
-        const int32_t x = lk[i], y = lk[(i + 1) % lk.size()];
-        const int32_t f = faceOf3(m, t, v, x, y);
-        if (f < 0) {
-          ok = false;
-          break;
-        }
-        if (facePair[f] != p) {
-          seq.push_back(labels[f]);
-          continue;
-        }
-        const int sx = sideOf(x, p), sy = sideOf(y, p);
-        if (sx * sy < 0) {
-          seq.push_back(labelOfSide(sx, p));
-          seq.push_back(labelOfSide(sy, p));
-        } else if (sx != 0) {
-          seq.push_back(labelOfSide(sx, p));
-        } else if (sy != 0) {
-          seq.push_back(labelOfSide(sy, p));
-        } else {
-          seq.push_back(labels[f]);
-        }
+      const int sx = sideOf(c, b, x, p), sy = sideOf(c, b, y, p);
+      if (sx * sy < 0) {
+        seq.push_back(labelOfSide(c, sx, p));
+        seq.push_back(labelOfSide(c, sy, p));
+      } else if (sx != 0) {
+        seq.push_back(labelOfSide(c, sx, p));
+      } else if (sy != 0) {
+        seq.push_back(labelOfSide(c, sy, p));
+      } else {
+        seq.push_back(c.labels[f]);
       }
-      int changes = 0;
-      for (size_t i = 0; i < seq.size(); ++i) changes += seq[i] != seq[(i + 1) % seq.size()];
-      if (changes != 2) ok = false;
     }
-    if (!ok) {
-      ++out.bordersRejected;
-      for (int32_t u : U) snapped[u] = 0;
-      continue;
-    }
-    pairOk[p] = 1;
+    int changes = 0;
+    for (size_t i = 0; i < seq.size(); ++i) changes += seq[i] != seq[(i + 1) % seq.size()];
+    if (changes != 2) return false;
   }
-  for (int32_t f = 0; f < nf; ++f)
-    if (facePair[f] != kNone && !pairOk[facePair[f]]) facePair[f] = kNone;
+  return true;
+}
 
-  // Cut the faces. New vertices on crossed edges, shared by the edge's two
-  // faces, with positions distinct from every other vertex (the certificate
-  // welds by exact position).
+// Step 4: the faces the level set crosses are cut. New vertices on crossed
+// edges, shared by the edge's two faces, with positions distinct from every
+// other vertex (the certificate welds by exact position). b.facePair holds
+// only the pairs whose level set was accepted.
+void cutFaces(const Context& c, const Band& b, SmoothBordersOutput& out) {
+  const Mesh& m = c.m;
+  const int32_t nv = c.t.nv, nf = c.t.nf;
   out.mesh.positions = m.positions;
   out.mesh.triangles.clear();
   out.labels.clear();
@@ -613,48 +651,48 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
   taken.reserve(static_cast<size_t>(nv) * 2);
   for (int32_t v = 0; v < nv; ++v) taken.insert(m.position(v));
   std::map<uint64_t, int32_t> split;
-  auto crossing = [&](int32_t a, int32_t b, int32_t p) -> int32_t {
-    const uint64_t key = edgeKey(a, b);
+  auto crossing = [&](int32_t x, int32_t y, int32_t p) -> int32_t {
+    const uint64_t key = edgeKey(x, y);
     auto it = split.find(key);
     if (it != split.end()) return it->second;
-    const int32_t lo = std::min(a, b), hi = std::max(a, b);
-    const double vl = value(lo, p), vh = value(hi, p);
+    const int32_t lo = std::min(x, y), hi = std::max(x, y);
+    const double vl = value(c, b, lo, p), vh = value(c, b, hi, p);
     double s = (0.5 - vl) / (vh - vl);
     s = std::min(0.999, std::max(0.001, s));
     const Vec3 pl = m.position(lo), ph = m.position(hi);
-    Vec3 x = pl + s * (ph - pl);
-    for (int tries = 0; taken.contains(x) && tries < 64; ++tries) {
+    Vec3 pos = pl + s * (ph - pl);
+    for (int tries = 0; taken.contains(pos) && tries < 64; ++tries) {
       s = std::min(0.999, s + 1e-9 * (tries + 1));
-      x = pl + s * (ph - pl);
+      pos = pl + s * (ph - pl);
     }
-    taken.insert(x);
+    taken.insert(pos);
     const int32_t id = static_cast<int32_t>(out.mesh.positions.size() / 3);
-    out.mesh.positions.insert(out.mesh.positions.end(), x.begin(), x.end());
+    out.mesh.positions.insert(out.mesh.positions.end(), pos.begin(), pos.end());
     split.emplace(key, id);
     ++out.newVertices;
     return id;
   };
-  auto emit = [&](int32_t a, int32_t b, int32_t c, int32_t label, int32_t parent) {
-    out.mesh.triangles.insert(out.mesh.triangles.end(), {a, b, c});
+  auto emit = [&](int32_t x, int32_t y, int32_t z, int32_t label, int32_t parent) {
+    out.mesh.triangles.insert(out.mesh.triangles.end(), {x, y, z});
     out.labels.push_back(label);
     out.parent.push_back(parent);
   };
-  std::vector<uint8_t> pairChanged(np, 0);
+  std::vector<uint8_t> pairChanged(c.pairs.size(), 0);
   for (int32_t f = 0; f < nf; ++f) {
-    const int32_t p = facePair[f];
-    const int32_t c[3] = {m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)};
+    const int32_t p = b.facePair[f];
+    const int32_t cr[3] = {m.corner(f, 0), m.corner(f, 1), m.corner(f, 2)};
     if (p == kNone) {
-      emit(c[0], c[1], c[2], labels[f], f);
+      emit(cr[0], cr[1], cr[2], c.labels[f], f);
       continue;
     }
     int s[3];
-    for (int j = 0; j < 3; ++j) s[j] = sideOf(c[j], p);
+    for (int j = 0; j < 3; ++j) s[j] = sideOf(c, b, cr[j], p);
     const bool neg = s[0] < 0 || s[1] < 0 || s[2] < 0;
     const bool pos = s[0] > 0 || s[1] > 0 || s[2] > 0;
     if (!(neg && pos)) {
-      const int32_t l = neg ? pairs[p].a : pos ? pairs[p].b : labels[f];
-      if (l != labels[f]) pairChanged[p] = 1;
-      emit(c[0], c[1], c[2], l, f);
+      const int32_t l = neg ? c.pairs[p].a : pos ? c.pairs[p].b : c.labels[f];
+      if (l != c.labels[f]) pairChanged[p] = 1;
+      emit(cr[0], cr[1], cr[2], l, f);
       continue;
     }
     pairChanged[p] = 1;
@@ -663,32 +701,65 @@ Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
     for (int j = 0; j < 3; ++j)
       if (s[j] == 0) zero = j;
     if (zero >= 0) {  // through a vertex on the curve: two triangles
-      const int32_t a = c[zero], b = c[(zero + 1) % 3], cc = c[(zero + 2) % 3];
+      const int32_t a = cr[zero], bb = cr[(zero + 1) % 3], cc = cr[(zero + 2) % 3];
       const int sb = s[(zero + 1) % 3], sc = s[(zero + 2) % 3];
-      const int32_t x = crossing(b, cc, p);
-      emit(a, b, x, labelOfSide(sb, p), f);
-      emit(a, x, cc, labelOfSide(sc, p), f);
+      const int32_t x = crossing(bb, cc, p);
+      emit(a, bb, x, labelOfSide(c, sb, p), f);
+      emit(a, x, cc, labelOfSide(c, sc, p), f);
       continue;
     }
     int alone = 0;  // the corner on its own side
     for (int j = 0; j < 3; ++j)
       if (s[j] != s[(j + 1) % 3] && s[j] != s[(j + 2) % 3]) alone = j;
-    const int32_t a = c[alone], b = c[(alone + 1) % 3], cc = c[(alone + 2) % 3];
-    const int32_t x = crossing(a, b, p), y = crossing(a, cc, p);  // x on ab, y on ac
-    const int32_t la = labelOfSide(s[alone], p), lb = labelOfSide(-s[alone], p);
+    const int32_t a = cr[alone], bb = cr[(alone + 1) % 3], cc = cr[(alone + 2) % 3];
+    const int32_t x = crossing(a, bb, p), y = crossing(a, cc, p);  // x on ab, y on ac
+    const int32_t la = labelOfSide(c, s[alone], p), lb = labelOfSide(c, -s[alone], p);
     emit(a, x, y, la, f);
     // The quad x, b, c, y: the shorter diagonal.
-    const Vec3 px = out.mesh.position(x), pb = m.position(b), pc = m.position(cc), py = out.mesh.position(y);
+    const Vec3 px = out.mesh.position(x), pb = m.position(bb), pc = m.position(cc), py = out.mesh.position(y);
     if (norm(pc - px) <= norm(py - pb)) {
-      emit(x, b, cc, lb, f);
+      emit(x, bb, cc, lb, f);
       emit(x, cc, y, lb, f);
     } else {
-      emit(x, b, y, lb, f);
-      emit(b, cc, y, lb, f);
+      emit(x, bb, y, lb, f);
+      emit(bb, cc, y, lb, f);
     }
   }
-  for (int32_t p = 0; p < np; ++p) out.bordersSmoothed += pairChanged[p];
+  for (uint8_t changed : pairChanged) out.bordersSmoothed += changed;
   out.splitEdges.assign(split.begin(), split.end());
+}
+
+// The stage as docs/algorithm.md §6.9 numbers it: the band, the level set of
+// each pair and its checks (a pair that fails keeps its border), the cut.
+Status smoothImpl(const SmoothBordersInput& in, SmoothBordersOutput& out) {
+  Topology t;
+  buildTopology(*in.mesh, t);
+  Context c{*in.mesh, t, *in.labels, {}, {}, std::max(1, in.options.rings)};
+  borderPairs(c);
+  const int32_t np = static_cast<int32_t>(c.pairs.size());
+  out.borders = np;
+  Band b;
+  nearestPairs(c, b);
+  markCandidates(c, protectedVertices(c, in), in.frozenLabels, b);
+  markFreeAndAnchors(c, b);
+  std::vector<uint8_t> pairOk(np, 0);
+  for (int32_t p = 0; p < np; ++p) {
+    if (b.freeList[p].empty()) continue;
+    if (!solveLevelSet(c, in.options, p, b)) {
+      ++out.bordersRejected;
+      continue;
+    }
+    out.snapped += snapCrossings(c, in.options, p, b);
+    if (!sameBorderPieces(c, b, p) || !anchorsStayTwoSided(c, b, p)) {
+      ++out.bordersRejected;
+      for (int32_t u : b.freeList[p]) b.snapped[u] = 0;
+      continue;
+    }
+    pairOk[p] = 1;
+  }
+  for (int32_t& p : b.facePair)
+    if (p != kNone && !pairOk[p]) p = kNone;
+  cutFaces(c, b, out);
   return Status::success();
 }
 
