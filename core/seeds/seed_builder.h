@@ -19,6 +19,8 @@
 namespace toricut {
 namespace seeds_detail {
 
+struct LoopSearch;  // the state of one placement of loop seeds (loop_seeds.cpp)
+
 class SeedBuilder {
  public:
   SeedBuilder(const SeedInput& in, SeedSet& out)
@@ -37,6 +39,16 @@ class SeedBuilder {
   Status placeGivenSeeds();
   Status placeLoopSeeds();
   Status findGivenSeedLoops();
+  // The steps of placeLoopSeeds (loop_seeds.cpp), over the state of one search.
+  const std::vector<uint8_t>* modeMask(const LoopSearch& ls) const;
+  bool loopValid(const LoopSearch& ls, const Cycle& c) const;
+  void refreshRoot(LoopSearch& ls, int32_t s);
+  void sampleRoots(LoopSearch& ls);
+  bool seedOfRoot(LoopSearch& ls, int32_t s, std::vector<int32_t>& seed);
+  bool ripUpAtStall(LoopSearch& ls);
+  Status loopSeedsExhausted(LoopSearch& ls);
+  int32_t smallestCandidate(LoopSearch& ls, std::vector<int32_t>& bestSeed);
+  void placeOrSqueeze(LoopSearch& ls, int32_t s, const std::vector<int32_t>& seed);
   bool isVirtual(int32_t f) const { return in_.realFaces >= 0 && f >= in_.realFaces; }
   bool touches(const std::vector<uint8_t>& flag, int32_t f) const {
     return flag[mesh_.corner(f, 0)] || flag[mesh_.corner(f, 1)] || flag[mesh_.corner(f, 2)];
