@@ -20,6 +20,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace toricut {
@@ -68,27 +69,58 @@ Vec3 anyPerpendicular(const Vec3& n) {
 
 bool finite3(const Vec3& a) { return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]); }
 
-}  // namespace
+// Step 1's output: per face its unit normal, whether it is usable (not a
+// needle or zero-area face) and its mixed corner areas; the mean edge length.
+struct FaceGeometry {
+  std::vector<Vec3> normal;
+  std::vector<char> usable;
+  std::vector<std::array<double, 3>> cornerArea;
+  double meanEdge = 1.0;
+};
 
-Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRings) {
-  const size_t nv = mesh.numVertices();
+// Mixed Voronoi areas (Meyer et al.) of a face with squared edge lengths l2
+// (edge i opposite corner i): Voronoi for non-obtuse faces, else half the area
+// to the obtuse corner and a quarter to the others.
+std::array<double, 3> mixedCornerAreas(const Vec3 e[3], const double l2[3], double area) {
+  const double ew[3] = {l2[0] * (l2[1] + l2[2] - l2[0]), l2[1] * (l2[2] + l2[0] - l2[1]),
+                        l2[2] * (l2[0] + l2[1] - l2[2])};
+  std::array<double, 3> ca = {0, 0, 0};
+  if (ew[0] <= 0) {
+    ca[1] = -0.25 * l2[2] * area / dot(e[0], e[2]);
+    ca[2] = -0.25 * l2[1] * area / dot(e[0], e[1]);
+    ca[0] = area - ca[1] - ca[2];
+  } else if (ew[1] <= 0) {
+    ca[2] = -0.25 * l2[0] * area / dot(e[1], e[0]);
+    ca[0] = -0.25 * l2[2] * area / dot(e[1], e[2]);
+    ca[1] = area - ca[2] - ca[0];
+  } else if (ew[2] <= 0) {
+    ca[0] = -0.25 * l2[1] * area / dot(e[2], e[1]);
+    ca[1] = -0.25 * l2[0] * area / dot(e[2], e[0]);
+    ca[2] = area - ca[0] - ca[1];
+  } else {
+    const double s = 0.5 * area / (ew[0] + ew[1] + ew[2]);
+    ca[0] = s * (ew[1] + ew[2]);
+    ca[1] = s * (ew[2] + ew[0]);
+    ca[2] = s * (ew[0] + ew[1]);
+  }
+  for (double& x : ca)
+    if (!std::isfinite(x) || x < 0) x = area / 3.0;
+  return ca;
+}
+
+// 1. Face normals, angles, mixed corner areas; the angle-weighted vertex
+// normals (pseudo-normals, docs/algorithm.md §2.1) summed into `vertexNormal`.
+// A face whose cross product is tiny relative to its squared edge lengths
+// (zero-area, needle, duplicated vertex) is marked unusable: its normal is
+// round-off, and its normal differences over nearly-collinear edges make the
+// 3x3 normal equations singular. A needle has an angle near pi but a normal
+// made of round-off, so unusable faces are left out of the vertex normals too.
+FaceGeometry faceGeometry(const Mesh& mesh, std::vector<Vec3>& vertexNormal) {
   const size_t nf = mesh.numTriangles();
-  Curvature out;
-  out.normal.assign(nv, Vec3{0, 0, 0});
-  out.kMin.assign(nv, 0.0);
-  out.kMax.assign(nv, 0.0);
-  out.dMin.assign(nv, Vec3{1, 0, 0});
-  out.dMax.assign(nv, Vec3{0, 1, 0});
-  out.confidence.assign(nv, 0.0);
-  if (nv == 0) return out;
-
-  // 1. Face normals, angles, mixed corner areas. A face whose cross product is
-  // tiny relative to its squared edge lengths (zero-area, needle, duplicated
-  // vertex) is marked unusable: its normal is round-off, and its normal
-  // differences over nearly-collinear edges make the 3x3 normal equations singular.
-  std::vector<Vec3> faceNormal(nf, Vec3{0, 0, 0});
-  std::vector<char> faceUsable(nf, 0);
-  std::vector<std::array<double, 3>> cornerArea(nf, {0, 0, 0});
+  FaceGeometry g;
+  g.normal.assign(nf, Vec3{0, 0, 0});
+  g.usable.assign(nf, 0);
+  g.cornerArea.assign(nf, {0, 0, 0});
   double edgeSum = 0;
   size_t edgeCount = 0;
   for (size_t f = 0; f < nf; ++f) {
@@ -102,110 +134,101 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     for (double x : l2) edgeSum += std::sqrt(x), ++edgeCount;
     const double sumL2 = l2[0] + l2[1] + l2[2];
     if (!(twiceArea > 0) || !std::isfinite(twiceArea)) continue;
-    faceNormal[f] = (1.0 / twiceArea) * cr;
+    g.normal[f] = (1.0 / twiceArea) * cr;
     // Shape quality 4*sqrt(3)*A / sum(l^2) is 1 for equilateral, 0 for degenerate.
     const double quality = 2.0 * std::sqrt(3.0) * twiceArea / sumL2;
-    faceUsable[f] = quality > 1e-6 ? 1 : 0;
-    // Mixed Voronoi areas (Meyer et al.): Voronoi for non-obtuse faces, else
-    // half the area to the obtuse corner and a quarter to the others.
-    const double area = 0.5 * twiceArea;
-    const double ew[3] = {l2[0] * (l2[1] + l2[2] - l2[0]), l2[1] * (l2[2] + l2[0] - l2[1]),
-                          l2[2] * (l2[0] + l2[1] - l2[2])};
-    auto& ca = cornerArea[f];
-    if (ew[0] <= 0) {
-      ca[1] = -0.25 * l2[2] * area / dot(e[0], e[2]);
-      ca[2] = -0.25 * l2[1] * area / dot(e[0], e[1]);
-      ca[0] = area - ca[1] - ca[2];
-    } else if (ew[1] <= 0) {
-      ca[2] = -0.25 * l2[0] * area / dot(e[1], e[0]);
-      ca[0] = -0.25 * l2[2] * area / dot(e[1], e[2]);
-      ca[1] = area - ca[2] - ca[0];
-    } else if (ew[2] <= 0) {
-      ca[0] = -0.25 * l2[1] * area / dot(e[2], e[1]);
-      ca[1] = -0.25 * l2[0] * area / dot(e[2], e[0]);
-      ca[2] = area - ca[0] - ca[1];
-    } else {
-      const double s = 0.5 * area / (ew[0] + ew[1] + ew[2]);
-      ca[0] = s * (ew[1] + ew[2]);
-      ca[1] = s * (ew[2] + ew[0]);
-      ca[2] = s * (ew[0] + ew[1]);
-    }
-    for (double& x : ca)
-      if (!std::isfinite(x) || x < 0) x = area / 3.0;
-    // Angle-weighted vertex normals (pseudo-normals, docs/algorithm.md §2.1). A
-    // needle has an angle near pi but a normal made of round-off, so unusable
-    // faces are left out (a vertex with no usable face borrows its neighbours'
-    // normals below).
-    if (!faceUsable[f]) continue;
+    g.usable[f] = quality > 1e-6 ? 1 : 0;
+    g.cornerArea[f] = mixedCornerAreas(e, l2, 0.5 * twiceArea);
+    if (!g.usable[f]) continue;
     for (int i = 0; i < 3; ++i) {
       const Vec3 x = p[(i + 1) % 3] - p[i], y = p[(i + 2) % 3] - p[i];
       const double angle = portableAtan2(norm(cross(x, y)), dot(x, y));
       const int32_t v = mesh.corner(f, i);
-      out.normal[v] = out.normal[v] + angle * faceNormal[f];
+      vertexNormal[v] = vertexNormal[v] + angle * g.normal[f];
     }
   }
-  const double meanEdge = edgeCount ? edgeSum / static_cast<double>(edgeCount) : 1.0;
+  g.meanEdge = edgeCount ? edgeSum / static_cast<double>(edgeCount) : 1.0;
+  return g;
+}
 
-  // Vertices whose faces are all degenerate borrow the average normal of their
-  // face-neighbours; isolated vertices keep +z.
+// The summed normals made unit; vertices whose faces are all degenerate
+// borrow the average normal of their face-neighbours; isolated vertices keep +z.
+void finishVertexNormals(const Mesh& mesh, std::vector<Vec3>& normal) {
+  const size_t nv = normal.size(), nf = mesh.numTriangles();
   std::vector<char> hasNormal(nv, 0);
   for (size_t v = 0; v < nv; ++v) {
-    out.normal[v] = normalized(out.normal[v]);
-    hasNormal[v] = norm(out.normal[v]) > 0.5;
+    normal[v] = normalized(normal[v]);
+    hasNormal[v] = norm(normal[v]) > 0.5;
   }
-  {
-    std::vector<Vec3> borrowed(nv, Vec3{0, 0, 0});
-    for (size_t f = 0; f < nf; ++f)
-      for (int i = 0; i < 3; ++i) {
-        const int32_t v = mesh.corner(f, i);
-        if (hasNormal[v]) continue;
-        for (int j = 1; j < 3; ++j) {
-          const int32_t w = mesh.corner(f, (i + j) % 3);
-          if (hasNormal[w]) borrowed[v] = borrowed[v] + out.normal[w];
-        }
-      }
-    for (size_t v = 0; v < nv; ++v) {
+  std::vector<Vec3> borrowed(nv, Vec3{0, 0, 0});
+  for (size_t f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int32_t v = mesh.corner(f, i);
       if (hasNormal[v]) continue;
-      out.normal[v] = normalized(borrowed[v]);
-      if (norm(out.normal[v]) < 0.5) out.normal[v] = {0, 0, 1};
+      for (int j = 1; j < 3; ++j) {
+        const int32_t w = mesh.corner(f, (i + j) % 3);
+        if (hasNormal[w]) borrowed[v] = borrowed[v] + normal[w];
+      }
     }
+  for (size_t v = 0; v < nv; ++v) {
+    if (hasNormal[v]) continue;
+    normal[v] = normalized(borrowed[v]);
+    if (norm(normal[v]) < 0.5) normal[v] = {0, 0, 1};
   }
+}
 
-  // 2. Vertex frames: first incident edge projected to the tangent plane.
-  std::vector<Vec3> frameU(nv), frameV(nv);
+// A tangent frame (u, v) per vertex.
+struct Frames {
+  std::vector<Vec3> u, v;
+};
+
+// 2. Vertex frames: first incident edge projected to the tangent plane.
+Frames vertexFrames(const Mesh& mesh, const std::vector<Vec3>& normal) {
+  const size_t nv = normal.size(), nf = mesh.numTriangles();
+  Frames fr;
+  fr.u.resize(nv);
+  fr.v.resize(nv);
   std::vector<char> frameSet(nv, 0);
   for (size_t f = 0; f < nf; ++f)
     for (int i = 0; i < 3; ++i) {
       const int32_t v = mesh.corner(f, i);
       if (frameSet[v]) continue;
       const Vec3 e = mesh.position(mesh.corner(f, (i + 1) % 3)) - mesh.position(v);
-      const Vec3& n = out.normal[v];
+      const Vec3& n = normal[v];
       const Vec3 u = normalized(e - dot(e, n) * n);
       if (norm(u) < 0.5 || !finite3(u)) continue;
-      frameU[v] = u;
+      fr.u[v] = u;
       frameSet[v] = 1;
     }
   for (size_t v = 0; v < nv; ++v) {
-    if (!frameSet[v]) frameU[v] = anyPerpendicular(out.normal[v]);
-    frameV[v] = normalized(cross(out.normal[v], frameU[v]));
+    if (!frameSet[v]) fr.u[v] = anyPerpendicular(normal[v]);
+    fr.v[v] = normalized(cross(normal[v], fr.u[v]));
   }
+  return fr;
+}
 
-  // 3.-4. Per-face second fundamental form, accumulated in the vertex frames.
+// 3.-4. Per-face second fundamental form by least squares on the normal
+// differences along its edges, rotated into the frames of its corners and
+// accumulated with the corner areas, then divided by them (`weight`: per
+// vertex, the corner areas summed).
+std::vector<Tensor2> vertexTensors(const Mesh& mesh, const FaceGeometry& g, const std::vector<Vec3>& normal,
+                                   const Frames& fr, std::vector<double>& weight) {
+  const size_t nv = normal.size(), nf = mesh.numTriangles();
   std::vector<Tensor2> tensor(nv);
-  std::vector<double> weight(nv, 0.0);
+  weight.assign(nv, 0.0);
   for (size_t f = 0; f < nf; ++f) {
-    if (!faceUsable[f]) continue;
+    if (!g.usable[f]) continue;
     const int32_t vi[3] = {mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2)};
     const Vec3 p[3] = {mesh.position(vi[0]), mesh.position(vi[1]), mesh.position(vi[2])};
     const Vec3 e[3] = {p[2] - p[1], p[0] - p[2], p[1] - p[0]};
-    const Vec3& nf3 = faceNormal[f];
+    const Vec3& nf3 = g.normal[f];
     const Vec3 t = normalized(e[0]);
     const Vec3 b = normalized(cross(nf3, t));
     // Least squares for [E F G]: edge i runs from corner (i+1) to corner (i+2).
     Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
     Eigen::Vector3d atb = Eigen::Vector3d::Zero();
     for (int i = 0; i < 3; ++i) {
-      const Vec3 dn = out.normal[vi[(i + 2) % 3]] - out.normal[vi[(i + 1) % 3]];
+      const Vec3 dn = normal[vi[(i + 2) % 3]] - normal[vi[(i + 1) % 3]];
       const double et = dot(e[i], t), eb = dot(e[i], b);
       const double nt = dot(dn, t), nb = dot(dn, b);
       // Rows [et, eb, 0] -> nt and [0, et, eb] -> nb.
@@ -227,30 +250,32 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     const Tensor2 faceTensor{sol(0), sol(1), sol(2)};
     for (int i = 0; i < 3; ++i) {
       const int32_t v = vi[i];
-      Vec3 u = frameU[v], w = frameV[v];
+      Vec3 u = fr.u[v], w = fr.v[v];
       rotateFrame(u, w, nf3);
       const Tensor2 r = projectTensor(t, b, faceTensor, u, w);
-      const double a = cornerArea[f][i];
+      const double a = g.cornerArea[f][i];
       tensor[v].ku += a * r.ku;
       tensor[v].kuv += a * r.kuv;
       tensor[v].kv += a * r.kv;
       weight[v] += a;
     }
   }
-  std::vector<double> vertexArea(nv, 0.0);
-  for (size_t v = 0; v < nv; ++v) {
-    vertexArea[v] = weight[v];
+  for (size_t v = 0; v < nv; ++v)
     if (weight[v] > 0) {
       tensor[v].ku /= weight[v];
       tensor[v].kuv /= weight[v];
       tensor[v].kv /= weight[v];
     }
-  }
+  return tensor;
+}
 
-  // 5. Ring smoothing: each pass averages a vertex's tensor with its edge
-  // neighbours' (area weighted), the neighbour's frame first rotated so that its
-  // normal matches this vertex's normal.
-  for (int ring = 0; ring < smoothRings; ++ring) {
+// 5. Ring smoothing: each pass averages a vertex's tensor with its edge
+// neighbours' (area weighted), the neighbour's frame first rotated so that its
+// normal matches this vertex's normal.
+void smoothTensors(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normal, const Frames& fr,
+                   const std::vector<double>& vertexArea, int rings, std::vector<Tensor2>& tensor) {
+  const size_t nv = normal.size();
+  for (int ring = 0; ring < rings; ++ring) {
     std::vector<Tensor2> acc(nv);
     std::vector<double> accW(nv, 0.0);
     for (size_t v = 0; v < nv; ++v) {
@@ -259,9 +284,9 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     }
     auto addFrom = [&](int32_t to, int32_t from) {
       if (vertexArea[from] <= 0) return;
-      Vec3 u = frameU[from], w = frameV[from];
-      rotateFrame(u, w, out.normal[to]);
-      const Tensor2 r = projectTensor(u, w, tensor[from], frameU[to], frameV[to]);
+      Vec3 u = fr.u[from], w = fr.v[from];
+      rotateFrame(u, w, normal[to]);
+      const Tensor2 r = projectTensor(u, w, tensor[from], fr.u[to], fr.v[to]);
       acc[to].ku += vertexArea[from] * r.ku;
       acc[to].kuv += vertexArea[from] * r.kuv;
       acc[to].kv += vertexArea[from] * r.kv;
@@ -275,16 +300,19 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     for (size_t v = 0; v < nv; ++v)
       if (accW[v] > 0) tensor[v] = {acc[v].ku / accW[v], acc[v].kuv / accW[v], acc[v].kv / accW[v]};
   }
+}
 
-  // 6. Eigen-decomposition of [[ku, kuv], [kuv, kv]] in closed form. The
-  // confidence denominator gets a floor of 1e-6 / mean edge so that round-off
-  // curvatures on flat regions do not read as confident directions.
+// 6. Eigen-decomposition of [[ku, kuv], [kuv, kv]] in closed form. The
+// confidence denominator gets a floor of 1e-6 / mean edge so that round-off
+// curvatures on flat regions do not read as confident directions.
+void principalCurvatures(const std::vector<Tensor2>& tensor, const std::vector<double>& weight, const Frames& fr,
+                         double meanEdge, Curvature& out) {
   const double kFloor = 1e-6 / meanEdge;
-  for (size_t v = 0; v < nv; ++v) {
+  for (size_t v = 0; v < tensor.size(); ++v) {
     const Tensor2& k = tensor[v];
     if (weight[v] <= 0 || !std::isfinite(k.ku) || !std::isfinite(k.kuv) || !std::isfinite(k.kv)) {
-      out.dMin[v] = frameU[v];
-      out.dMax[v] = frameV[v];
+      out.dMin[v] = fr.u[v];
+      out.dMax[v] = fr.v[v];
       continue;
     }
     const double mean = 0.5 * (k.ku + k.kv);
@@ -297,7 +325,7 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     const double cos2 = radius > 0 ? half / radius : 1.0;
     const double c = std::sqrt(std::max(0.0, 0.5 * (1 + cos2)));
     const double s = (k.kuv < 0 ? -1.0 : 1.0) * std::sqrt(std::max(0.0, 0.5 * (1 - cos2)));
-    const Vec3 dLarge = normalized(c * frameU[v] + s * frameV[v]);
+    const Vec3 dLarge = normalized(c * fr.u[v] + s * fr.v[v]);
     const Vec3 dSmall = normalized(cross(out.normal[v], dLarge));
     out.kMin[v] = k1;
     out.kMax[v] = k2;
@@ -305,6 +333,27 @@ Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRing
     out.dMin[v] = dSmall;
     out.confidence[v] = std::min(1.0, (k2 - k1) / (std::fabs(k1) + std::fabs(k2) + kFloor));
   }
+}
+
+}  // namespace
+
+Curvature computeCurvature(const Mesh& mesh, const Halfedges& he, int smoothRings) {
+  const size_t nv = mesh.numVertices();
+  Curvature out;
+  out.normal.assign(nv, Vec3{0, 0, 0});
+  out.kMin.assign(nv, 0.0);
+  out.kMax.assign(nv, 0.0);
+  out.dMin.assign(nv, Vec3{1, 0, 0});
+  out.dMax.assign(nv, Vec3{0, 1, 0});
+  out.confidence.assign(nv, 0.0);
+  if (nv == 0) return out;
+  const FaceGeometry faces = faceGeometry(mesh, out.normal);
+  finishVertexNormals(mesh, out.normal);
+  const Frames frames = vertexFrames(mesh, out.normal);
+  std::vector<double> weight;
+  std::vector<Tensor2> tensor = vertexTensors(mesh, faces, out.normal, frames, weight);
+  smoothTensors(mesh, he, out.normal, frames, weight, smoothRings, tensor);
+  principalCurvatures(tensor, weight, frames, faces.meanEdge, out);
   return out;
 }
 
