@@ -200,47 +200,48 @@ void checkTerminals(const CertificateInput& in, const OracleMesh& m, const Group
   cert.terminalsOk = cert.failures.size() == before;
 }
 
-Certificate verifyImpl(const CertificateInput& in) {
-  Certificate cert;
-  if (!in.mesh || !in.labels) {
-    cert.failures.push_back(std::string("O-0 input: no ") + (in.mesh ? "labels" : "mesh") + " given");
-    return cert;
-  }
-  const Mesh& mesh = *in.mesh;
-  const std::vector<int32_t>& labels = *in.labels;
-  // O-1 (count): one label per triangle.
+// O-1 (count): one label per triangle, each >= -2.
+bool checkLabelCount(const Mesh& mesh, const std::vector<int32_t>& labels, Certificate& cert) {
   if (labels.size() != mesh.numTriangles()) {
     cert.failures.push_back("O-1 labels: " + str(static_cast<int64_t>(labels.size())) + " labels for " +
                             str(static_cast<int64_t>(mesh.numTriangles())) + " triangles");
-    return cert;
+    return false;
   }
   for (size_t f = 0; f < labels.size(); ++f)
     if (labels[f] < -2) {
       cert.failures.push_back("O-1 labels: triangle " + str(static_cast<int64_t>(f)) + " has label " + str(labels[f]) +
                               " (valid: >= 0, -1 genus-0 component, -2 dropped)");
-      return cert;
+      return false;
     }
-  // O-0: the oracle's own combinatorics.
-  OracleMesh m;
-  if (!buildOracleMesh(mesh, labels, m, cert.failures)) return cert;
-  const int32_t nf = m.numFaces(), nc = m.numComponents;
-  const GroupTopology comp = groupTopology(m, m.componentOf, nc);
+  return true;
+}
+
+// O-0: the genus of every component of the oracle's own surface.
+std::vector<int64_t> componentGenera(const OracleMesh& m, const GroupTopology& comp, Certificate& cert) {
   if (!comp.surface) cert.failures.push_back("O-0 surface: " + comp.defect);
-  std::vector<int64_t> componentGenus(nc, 0);
-  for (int32_t c = 0; c < nc; ++c) {
+  std::vector<int64_t> genus(m.numComponents, 0);
+  for (int32_t c = 0; c < m.numComponents; ++c) {
     const int64_t twiceGenus = 2 - comp.euler(c) - comp.boundaryLoops[c];
     if (twiceGenus < 0 || twiceGenus % 2 != 0)
       cert.failures.push_back("O-0 genus: component " + str(c) + " has chi = " + str(comp.euler(c)) + ", b = " +
                               str(comp.boundaryLoops[c]) + ": (2 - chi - b)/2 is not a non-negative integer");
-    componentGenus[c] = std::max<int64_t>(0, twiceGenus / 2);
-    cert.inputGenus += static_cast<int32_t>(componentGenus[c]);
+    genus[c] = std::max<int64_t>(0, twiceGenus / 2);
+    cert.inputGenus += static_cast<int32_t>(genus[c]);
   }
+  return genus;
+}
 
-  // O-1: per component, genus 0 -> all -1; genus g -> g distinct labels >= 0, not shared.
-  std::vector<int32_t> faceLabel(nf);
-  for (int32_t f = 0; f < nf; ++f) faceLabel[f] = labels[m.inputFace[f]];
+// O-1: per component, genus 0 -> all -1; genus g -> g distinct labels >= 0,
+// not shared with another component. Returns each label's (first) component;
+// wrongSign[c]: the faces of component c labelled against its genus.
+std::map<int32_t, int32_t> checkComponentLabels(const OracleMesh& m, const GroupTopology& comp,
+                                                const std::vector<int32_t>& labels,
+                                                const std::vector<int32_t>& faceLabel,
+                                                const std::vector<int64_t>& componentGenus,
+                                                std::vector<int64_t>& wrongSign, Certificate& cert) {
+  const int32_t nf = m.numFaces(), nc = m.numComponents;
   std::vector<std::set<int32_t>> componentLabels(nc);
-  std::vector<int64_t> wrongSign(nc, 0);
+  wrongSign.assign(nc, 0);
   std::vector<int32_t> wrongExample(nc, -1);
   for (int32_t f = 0; f < nf; ++f) {
     const int32_t c = m.componentOf[f], l = faceLabel[f];
@@ -269,8 +270,16 @@ Certificate verifyImpl(const CertificateInput& in) {
                                 " and in component " + str(c));
     }
   }
+  return labelComponent;
+}
 
-  // O-2/O-3: every part as its own cut-open surface.
+// O-2/O-3: every part as its own cut-open surface, connected and of genus 1.
+// Fills cert.partList (in label order) and returns the parts' topology;
+// faceGroup: per oracle face, its part index (-1 none).
+GroupTopology checkParts(const Mesh& mesh, const OracleMesh& m, const std::vector<int32_t>& faceLabel,
+                         const std::map<int32_t, int32_t>& labelComponent, std::vector<int32_t>& faceGroup,
+                         Certificate& cert) {
+  const int32_t nf = m.numFaces();
   std::vector<int32_t> partOfLabel;  // dense part index per label, in label order
   std::map<int32_t, int32_t> partIndex;
   for (const auto& lc : labelComponent) {
@@ -279,10 +288,10 @@ Certificate verifyImpl(const CertificateInput& in) {
   }
   const int32_t np = static_cast<int32_t>(partOfLabel.size());
   cert.parts = np;
-  std::vector<int32_t> faceGroup(nf, -1);
+  faceGroup.assign(nf, -1);
   for (int32_t f = 0; f < nf; ++f)
     if (faceLabel[f] >= 0) faceGroup[f] = partIndex[faceLabel[f]];
-  const GroupTopology parts = groupTopology(m, faceGroup, np);
+  GroupTopology parts = groupTopology(m, faceGroup, np);
   if (!parts.surface) cert.failures.push_back("O-3 parts: cut-open parts are not surfaces: " + parts.defect);
   std::vector<double> area(np, 0.0);
   for (int32_t f = 0; f < nf; ++f) {
@@ -292,11 +301,10 @@ Certificate verifyImpl(const CertificateInput& in) {
                c = mesh.position(mesh.corner(t, 2));
     area[faceGroup[f]] += 0.5 * norm(cross(b - a, c - a));
   }
-  std::vector<int64_t> genusSum(nc, 0), eulerSum(nc, 0);
   for (int32_t p = 0; p < np; ++p) {
     CertificatePart cp;
     cp.label = partOfLabel[p];
-    cp.component = labelComponent[cp.label];
+    cp.component = labelComponent.at(cp.label);
     cp.faces = static_cast<int32_t>(parts.faces[p]);
     cp.euler = static_cast<int32_t>(parts.euler(p));
     cp.boundaryLoops = static_cast<int32_t>(parts.boundaryLoops[p]);
@@ -313,32 +321,39 @@ Certificate verifyImpl(const CertificateInput& in) {
       cert.failures.push_back("O-3 part genus: " + where + " has genus " +
                               (twiceGenus % 2 != 0 ? "(2 - chi - b)/2 = " + str(twiceGenus) + "/2" : str(cp.genus)) +
                               " (chi = " + str(cp.euler) + ", b = " + str(cp.boundaryLoops) + "), expected 1");
-    genusSum[cp.component] += cp.genus;
-    eulerSum[cp.component] += cp.euler;
     cert.partList.push_back(cp);
   }
+  return parts;
+}
 
-  // O-4: genus bookkeeping, and the Euler identity chi_c = sum chi_P + V(G) - V(G~) + E(G)
-  // over the cut graph G (cut edges, with vertices counted as component
-  // wedges) and its preimage G~ in the parts (part wedges on cut edges).
+// O-4: genus bookkeeping, and the Euler identity chi_c = sum chi_P + V(G) - V(G~) + E(G)
+// over the cut graph G (cut edges, with vertices counted as component
+// wedges) and its preimage G~ in the parts (part wedges on cut edges).
+void checkBookkeeping(const OracleMesh& m, const GroupTopology& comp, const GroupTopology& parts,
+                      const std::vector<int32_t>& faceLabel, const std::vector<int64_t>& componentGenus,
+                      const std::vector<int64_t>& wrongSign, Certificate& cert) {
+  const int32_t nf = m.numFaces(), nc = m.numComponents;
+  std::vector<int64_t> genusSum(nc, 0), eulerSum(nc, 0);
+  for (const CertificatePart& cp : cert.partList) {
+    genusSum[cp.component] += cp.genus;
+    eulerSum[cp.component] += cp.euler;
+  }
   std::vector<int64_t> cutEdges(nc, 0), cutWedges(nc, 0), cutPartWedges(nc, 0);
-  {
-    std::vector<char> compWedgeOnCut(comp.numWedges, 0), partWedgeOnCut(parts.numWedges, 0);
-    for (int32_t h = 0; h < 3 * nf; ++h) {
-      const int32_t t = m.twin[h];
-      if (t < 0 || faceLabel[h / 3] == faceLabel[t / 3] || faceLabel[h / 3] < 0 || faceLabel[t / 3] < 0) continue;
-      const int32_t c = m.componentOf[h / 3];
-      if (h < t) ++cutEdges[c];
-      const int32_t corners[2] = {h, 3 * (h / 3) + (h % 3 + 1) % 3};
-      for (int32_t corner : corners) {
-        if (!compWedgeOnCut[comp.cornerWedge[corner]]) {
-          compWedgeOnCut[comp.cornerWedge[corner]] = 1;
-          ++cutWedges[c];
-        }
-        if (parts.cornerWedge[corner] >= 0 && !partWedgeOnCut[parts.cornerWedge[corner]]) {
-          partWedgeOnCut[parts.cornerWedge[corner]] = 1;
-          ++cutPartWedges[c];
-        }
+  std::vector<char> compWedgeOnCut(comp.numWedges, 0), partWedgeOnCut(parts.numWedges, 0);
+  for (int32_t h = 0; h < 3 * nf; ++h) {
+    const int32_t t = m.twin[h];
+    if (t < 0 || faceLabel[h / 3] == faceLabel[t / 3] || faceLabel[h / 3] < 0 || faceLabel[t / 3] < 0) continue;
+    const int32_t c = m.componentOf[h / 3];
+    if (h < t) ++cutEdges[c];
+    const int32_t corners[2] = {h, 3 * (h / 3) + (h % 3 + 1) % 3};
+    for (int32_t corner : corners) {
+      if (!compWedgeOnCut[comp.cornerWedge[corner]]) {
+        compWedgeOnCut[comp.cornerWedge[corner]] = 1;
+        ++cutWedges[c];
+      }
+      if (parts.cornerWedge[corner] >= 0 && !partWedgeOnCut[parts.cornerWedge[corner]]) {
+        partWedgeOnCut[parts.cornerWedge[corner]] = 1;
+        ++cutPartWedges[c];
       }
     }
   }
@@ -352,7 +367,30 @@ Certificate verifyImpl(const CertificateInput& in) {
       cert.failures.push_back("O-4 Euler identity: component " + str(c) + ": chi = " + str(comp.euler(c)) +
                               " but sum chi_P + V(cut) - V(cut~) + E(cut) = " + str(rhs));
   }
+}
 
+// The checks in the order of the header comment.
+Certificate verifyImpl(const CertificateInput& in) {
+  Certificate cert;
+  if (!in.mesh || !in.labels) {
+    cert.failures.push_back(std::string("O-0 input: no ") + (in.mesh ? "labels" : "mesh") + " given");
+    return cert;
+  }
+  const Mesh& mesh = *in.mesh;
+  const std::vector<int32_t>& labels = *in.labels;
+  if (!checkLabelCount(mesh, labels, cert)) return cert;
+  OracleMesh m;
+  if (!buildOracleMesh(mesh, labels, m, cert.failures)) return cert;
+  const GroupTopology comp = groupTopology(m, m.componentOf, m.numComponents);
+  const std::vector<int64_t> componentGenus = componentGenera(m, comp, cert);
+  std::vector<int32_t> faceLabel(m.numFaces());
+  for (int32_t f = 0; f < m.numFaces(); ++f) faceLabel[f] = labels[m.inputFace[f]];
+  std::vector<int64_t> wrongSign;
+  const std::map<int32_t, int32_t> labelComponent =
+      checkComponentLabels(m, comp, labels, faceLabel, componentGenus, wrongSign, cert);
+  std::vector<int32_t> faceGroup;
+  const GroupTopology parts = checkParts(mesh, m, faceLabel, labelComponent, faceGroup, cert);
+  checkBookkeeping(m, comp, parts, faceLabel, componentGenus, wrongSign, cert);
   if (in.cuts) checkCuts(in, m, comp, faceLabel, cert);
   if (in.cycles) checkCycles(in, m, comp, cert);
   if (in.terminals) checkTerminals(in, m, comp, faceLabel, cert);
