@@ -101,6 +101,93 @@ std::vector<double> coneVolumes(const PreparedMesh& out, const ComponentTopology
   return volume;
 }
 
+// The kept faces with their vertices split per fan and oriented consistently,
+// and each component's counts.
+void buildPrepared(const Mesh& welded, const FaceFilter& filter, const VertexFans& fans,
+                   const FaceOrientation& orientation, const ComponentTopology& topo, int32_t kept, PreparedMesh& out) {
+  const int32_t nt = static_cast<int32_t>(welded.numTriangles());
+  Mesh& m = out.mesh;
+  m.positions.resize(3 * size_t(fans.numVertices()));
+  for (int32_t v = 0; v < fans.numVertices(); ++v)
+    for (int k = 0; k < 3; ++k) m.positions[3 * size_t(v) + k] = welded.positions[3 * size_t(fans.origin[v]) + k];
+  out.vertexOrigin = fans.origin;
+  m.triangles.reserve(3 * size_t(kept));
+  out.inputTriangle.reserve(kept);
+  out.componentOf.reserve(kept);
+  for (int32_t t = 0; t < nt; ++t) {
+    if (!filter.keep[t]) continue;
+    const int32_t a = fans.cornerVertex[3 * t], b = fans.cornerVertex[3 * t + 1], c = fans.cornerVertex[3 * t + 2];
+    if (orientation.flip[t]) {
+      m.triangles.insert(m.triangles.end(), {a, c, b});
+    } else {
+      m.triangles.insert(m.triangles.end(), {a, b, c});
+    }
+    out.inputTriangle.push_back(t);
+    out.componentOf.push_back(orientation.component[t]);
+  }
+  out.components.resize(orientation.numComponents);
+  for (int32_t c = 0; c < orientation.numComponents; ++c) {
+    const ComponentCounts& k = topo.components[c];
+    ComponentInfo& info = out.components[c];
+    info.numVertices = k.numVertices;
+    info.numEdges = k.numEdges;
+    info.numFaces = k.numFaces;
+    info.boundaryLoops = k.boundaryLoops;
+    info.euler = static_cast<int32_t>(k.euler());
+    info.genus = static_cast<int32_t>(k.twiceGenus() / 2);
+  }
+}
+
+// Outward: the consistent orientation is now a valid halfedge structure; a
+// component whose coned volume is negative is flipped.
+Status orientOutward(const ComponentTopology& topo, const VertexFans& fans, const FaceOrientation& orientation,
+                     PreparedMesh& out) {
+  Mesh& m = out.mesh;
+  Halfedges he;
+  const Status status = buildHalfedges(m, he);
+  if (!status.ok()) return status;
+  const std::vector<double> volume = coneVolumes(out, topo, fans, he);
+  std::vector<char> inward(volume.size(), 0);
+  for (size_t c = 0; c < volume.size(); ++c) inward[c] = volume[c] < 0 ? 1 : 0;
+  for (size_t i = 0; i < out.inputTriangle.size(); ++i) {
+    const int32_t t = out.inputTriangle[i];
+    if (inward[out.componentOf[i]]) std::swap(m.triangles[3 * i + 1], m.triangles[3 * i + 2]);
+    if (orientation.flip[t] != inward[out.componentOf[i]]) ++out.flippedFaces;
+  }
+  return Status::success();
+}
+
+// What was repaired, counted and said.
+void recordRepairs(const Mesh& welded, const FaceFilter& filter, const VertexFans& fans,
+                   const FaceOrientation& orientation, PreparedMesh& out) {
+  const int32_t twoSided = 2 * static_cast<int32_t>(filter.oppositePairs.size());
+  out.droppedDegenerate = filter.degenerate;
+  out.droppedDuplicate = filter.duplicate;
+  out.droppedTwoSided = twoSided;
+  if (!filter.oppositePairs.empty()) out.firstTwoSidedPair = filter.oppositePairs.front();
+  out.splitVertices = fans.extraCopies;
+  const std::vector<ComponentRepairs> repairs =
+      countComponentRepairs(welded, filter, fans, orientation, out.droppedDetached);
+  for (size_t c = 0; c < repairs.size() && c < out.components.size(); ++c) out.components[c].repaired = repairs[c];
+
+  if (out.droppedDegenerate > 0)
+    out.warnings.push_back(plural(out.droppedDegenerate, "face repeats a vertex", "faces repeat a vertex") +
+                           " (dropped)");
+  if (out.droppedDuplicate > 0)
+    out.warnings.push_back(plural(out.droppedDuplicate, "face is a duplicate", "faces are duplicates") + " (dropped)");
+  if (twoSided > 0)
+    out.warnings.push_back(plural(twoSided / 2, "two-sided face pair", "two-sided face pairs") +
+                           " (the same triangle twice with opposite orientation; first: " + pairName(filter) +
+                           ") dropped; what remains is a manifold");
+  if (out.splitVertices > 0)
+    out.warnings.push_back(
+        plural(int64_t(fans.multiFan.size()), "non-manifold vertex is", "non-manifold vertices are") +
+        " split into one copy per fan (" + plural(out.splitVertices, "extra vertex", "extra vertices") + ")");
+  if (out.flippedFaces > 0)
+    out.warnings.push_back(plural(out.flippedFaces, "face was", "faces were") +
+                           " re-oriented (consistent and outward)");
+}
+
 Status prepareImpl(const Mesh& welded, PreparedMesh& out) {
   out = PreparedMesh{};
   const FaceFilter filter = filterFaces(welded);
@@ -135,76 +222,10 @@ Status prepareImpl(const Mesh& welded, PreparedMesh& out) {
 
   const VertexFans fans = splitVertexFans(welded, filter.keep, edges);
   const ComponentTopology topo = countComponents(welded, edges, fans, orientation);
-
-  Mesh& m = out.mesh;
-  m.positions.resize(3 * size_t(fans.numVertices()));
-  for (int32_t v = 0; v < fans.numVertices(); ++v)
-    for (int k = 0; k < 3; ++k) m.positions[3 * size_t(v) + k] = welded.positions[3 * size_t(fans.origin[v]) + k];
-  out.vertexOrigin = fans.origin;
-  m.triangles.reserve(3 * size_t(kept));
-  out.inputTriangle.reserve(kept);
-  out.componentOf.reserve(kept);
-  for (int32_t t = 0; t < nt; ++t) {
-    if (!filter.keep[t]) continue;
-    const int32_t a = fans.cornerVertex[3 * t], b = fans.cornerVertex[3 * t + 1], c = fans.cornerVertex[3 * t + 2];
-    if (orientation.flip[t]) {
-      m.triangles.insert(m.triangles.end(), {a, c, b});
-    } else {
-      m.triangles.insert(m.triangles.end(), {a, b, c});
-    }
-    out.inputTriangle.push_back(t);
-    out.componentOf.push_back(orientation.component[t]);
-  }
-
-  out.components.resize(orientation.numComponents);
-  for (int32_t c = 0; c < orientation.numComponents; ++c) {
-    const ComponentCounts& k = topo.components[c];
-    ComponentInfo& info = out.components[c];
-    info.numVertices = k.numVertices;
-    info.numEdges = k.numEdges;
-    info.numFaces = k.numFaces;
-    info.boundaryLoops = k.boundaryLoops;
-    info.euler = static_cast<int32_t>(k.euler());
-    info.genus = static_cast<int32_t>(k.twiceGenus() / 2);
-  }
-
-  // Outward: the consistent orientation is now a valid halfedge structure.
-  Halfedges he;
-  status = buildHalfedges(m, he);
+  buildPrepared(welded, filter, fans, orientation, topo, kept, out);
+  status = orientOutward(topo, fans, orientation, out);
   if (!status.ok()) return status;
-  const std::vector<double> volume = coneVolumes(out, topo, fans, he);
-  std::vector<char> inward(volume.size(), 0);
-  for (size_t c = 0; c < volume.size(); ++c) inward[c] = volume[c] < 0 ? 1 : 0;
-  for (size_t i = 0; i < out.inputTriangle.size(); ++i) {
-    const int32_t t = out.inputTriangle[i];
-    if (inward[out.componentOf[i]]) std::swap(m.triangles[3 * i + 1], m.triangles[3 * i + 2]);
-    if (orientation.flip[t] != inward[out.componentOf[i]]) ++out.flippedFaces;
-  }
-  out.droppedDegenerate = filter.degenerate;
-  out.droppedDuplicate = filter.duplicate;
-  out.droppedTwoSided = twoSided;
-  if (!filter.oppositePairs.empty()) out.firstTwoSidedPair = filter.oppositePairs.front();
-  out.splitVertices = fans.extraCopies;
-  const std::vector<ComponentRepairs> repairs =
-      countComponentRepairs(welded, filter, fans, orientation, out.droppedDetached);
-  for (size_t c = 0; c < repairs.size() && c < out.components.size(); ++c) out.components[c].repaired = repairs[c];
-
-  if (out.droppedDegenerate > 0)
-    out.warnings.push_back(plural(out.droppedDegenerate, "face repeats a vertex", "faces repeat a vertex") +
-                           " (dropped)");
-  if (out.droppedDuplicate > 0)
-    out.warnings.push_back(plural(out.droppedDuplicate, "face is a duplicate", "faces are duplicates") + " (dropped)");
-  if (twoSided > 0)
-    out.warnings.push_back(plural(twoSided / 2, "two-sided face pair", "two-sided face pairs") +
-                           " (the same triangle twice with opposite orientation; first: " + pairName(filter) +
-                           ") dropped; what remains is a manifold");
-  if (out.splitVertices > 0)
-    out.warnings.push_back(
-        plural(int64_t(fans.multiFan.size()), "non-manifold vertex is", "non-manifold vertices are") +
-        " split into one copy per fan (" + plural(out.splitVertices, "extra vertex", "extra vertices") + ")");
-  if (out.flippedFaces > 0)
-    out.warnings.push_back(plural(out.flippedFaces, "face was", "faces were") +
-                           " re-oriented (consistent and outward)");
+  recordRepairs(welded, filter, fans, orientation, out);
   return Status::success();
 }
 
