@@ -50,12 +50,15 @@ bool parseNumber(const char* s, double& out) {
   return end && *end == 0 && end != s;
 }
 
-}  // namespace
-
-int runDecompose(int argc, char** argv) {
+struct DecomposeArgs {
   std::string file, jsonOut, partsDir, glbOut;
   DecomposeRequest req;
   bool quiet = false;
+};
+
+// The command line into `args`. Returns -1 to go on, else the exit code.
+int parseDecomposeArgs(int argc, char** argv, DecomposeArgs& args) {
+  DecomposeRequest& req = args.req;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](double& out) {
@@ -64,9 +67,9 @@ int runDecompose(int argc, char** argv) {
       return true;
     };
     double x = 0;
-    if (a == "--json" && i + 1 < argc) jsonOut = argv[++i];
-    else if (a == "--parts-dir" && i + 1 < argc) partsDir = argv[++i];
-    else if (a == "--glb" && i + 1 < argc) glbOut = argv[++i];
+    if (a == "--json" && i + 1 < argc) args.jsonOut = argv[++i];
+    else if (a == "--parts-dir" && i + 1 < argc) args.partsDir = argv[++i];
+    else if (a == "--glb" && i + 1 < argc) args.glbOut = argv[++i];
     else if (a == "--alpha" && value(x)) req.options.alpha = x;
     else if (a == "--beta" && value(x)) req.options.beta = x;
     else if (a == "--weld-tolerance" && value(x)) req.weldTolerance = x;
@@ -77,19 +80,73 @@ int runDecompose(int argc, char** argv) {
     else if (a == "--smooth-borders") req.options.smoothBorders = true;
     else if (a == "--keep-refinement") req.options.keepRefinement = true;
     else if (a == "--include-mesh") req.includeMesh = true;
-    else if (a == "--quiet") quiet = true;
+    else if (a == "--quiet") args.quiet = true;
     else if (a == "--trace") req.options.trace = true;
     else if (a == "-h" || a == "--help") return usage(), 0;
-    else if (!a.empty() && a[0] != '-' && file.empty()) file = a;
+    else if (!a.empty() && a[0] != '-' && args.file.empty()) args.file = a;
     else {
       std::fprintf(stderr, "toricut decompose: unknown or incomplete argument '%s'\n", a.c_str());
       return usage();
     }
   }
-  if (file.empty()) return usage();
+  if (args.file.empty()) return usage();
+  return -1;
+}
 
+// One OBJ per part, torus_<label>.obj in `dir`. False (with a message) when one cannot be written.
+bool writePartFiles(const DecomposeResult& r, const std::string& dir) {
+  mkdir(dir.c_str(), 0755);
+  for (int32_t p = 0; p < r.numParts; ++p) {
+    Mesh part;
+    std::vector<int32_t> map(r.mesh.numVertices(), -1);
+    for (size_t t = 0; t < r.mesh.numTriangles(); ++t) {
+      if (r.labels[t] != p) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int32_t v = r.mesh.corner(t, k);
+        if (map[v] < 0) {
+          map[v] = static_cast<int32_t>(part.numVertices());
+          const Vec3 q = r.mesh.position(v);
+          part.positions.insert(part.positions.end(), q.begin(), q.end());
+        }
+        part.triangles.push_back(map[v]);
+      }
+    }
+    const std::string path = dir + "/torus_" + std::to_string(p) + ".obj";
+    if (!writeFile(path, writeObj(part)).ok()) {
+      std::fprintf(stderr, "toricut: cannot write %s\n", path.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+// The result as a table on stdout.
+void printSummary(const std::string& file, const Mesh& mesh, const DecomposeResult& r) {
+  std::printf("%s: %zu triangles, genus %d -> %d parts, certificate: %s\n", file.c_str(), mesh.numTriangles(), r.genus,
+              r.numParts, r.certificate.ok ? "verified" : "FAILED");
+  if (r.refinementLevels)
+    std::printf("refined where the seeds needed room (%d round(s)): %zu triangles; labels refer to the refined mesh\n",
+                r.refinementLevels, r.mesh.numTriangles());
+  if (r.smoothedBorders)
+    std::printf("%d border(s) straightened inside their faces: %zu triangles; labels refer to the refined mesh\n",
+                r.smoothedBorders, r.mesh.numTriangles());
+  std::printf("%6s %9s %12s %6s %9s\n", "part", "faces", "area", "genus", "boundary");
+  for (const DecomposedPart& p : r.parts)
+    std::printf("%6d %9d %12.6g %6d %9d\n", p.label, p.faces, p.area, p.genus, p.boundaryLoops);
+  std::printf("cuts: %zu   tunnels: %zu   handles: %zu   other cycles: %zu\n", r.cuts.size(), r.tunnels.size(),
+              r.handles.size(), r.otherCycles.size());
+  std::printf("time (ms): pre %.1f  cycles %.1f  decomp %.1f  verify %.1f  total %.1f\n", r.timings.pre,
+              r.timings.cycles, r.timings.decomp, r.timings.verify, r.timings.total);
+}
+
+}  // namespace
+
+int runDecompose(int argc, char** argv) {
+  DecomposeArgs args;
+  if (const int code = parseDecomposeArgs(argc, argv, args); code >= 0) return code;
+  const std::string& file = args.file;
   ReadOptions ro;
-  ro.weldTolerance = req.weldTolerance;
+  ro.weldTolerance = args.req.weldTolerance;
   ro.allowExternalFiles = true;
   Mesh mesh;
   ReadInfo info;
@@ -103,17 +160,18 @@ int runDecompose(int argc, char** argv) {
   st = prepareForDecomposition(mesh, prepared);
   keepReportOnly(prepared);  // only its report is printed: decompose() prepares its own
   DecomposeResult r;
-  if (st.ok()) st = decompose(mesh, req.options, r);
+  if (st.ok()) st = decompose(mesh, args.req.options, r);
   for (const std::string& line : r.trace) std::fprintf(stderr, "%s\n", line.c_str());
-  if (!jsonOut.empty()) {
+  bool quiet = args.quiet;
+  if (!args.jsonOut.empty()) {
     const std::string doc =
-        st.ok() || st.code == Code::VerifyFailed ? resultToJson(st, r, info, req, &prepared) : errorJson(st);
-    if (jsonOut == "-") {
+        st.ok() || st.code == Code::VerifyFailed ? resultToJson(st, r, info, args.req, &prepared) : errorJson(st);
+    if (args.jsonOut == "-") {
       std::fwrite(doc.data(), 1, doc.size(), stdout);
       std::fputc('\n', stdout);
       quiet = true;
-    } else if (!writeFile(jsonOut, doc).ok()) {
-      std::fprintf(stderr, "toricut: cannot write %s\n", jsonOut.c_str());
+    } else if (!writeFile(args.jsonOut, doc).ok()) {
+      std::fprintf(stderr, "toricut: cannot write %s\n", args.jsonOut.c_str());
       return 1;
     }
   }
@@ -126,52 +184,12 @@ int runDecompose(int argc, char** argv) {
     std::fprintf(stderr, "toricut: %s: %s (%s)\n", file.c_str(), st.message.c_str(), codeName(st.code));
     return 1;
   }
-  if (!glbOut.empty() && !writeFile(glbOut, writePartsGlb(r.mesh, r.labels, palette(r.numParts))).ok()) {
-    std::fprintf(stderr, "toricut: cannot write %s\n", glbOut.c_str());
+  if (!args.glbOut.empty() && !writeFile(args.glbOut, writePartsGlb(r.mesh, r.labels, palette(r.numParts))).ok()) {
+    std::fprintf(stderr, "toricut: cannot write %s\n", args.glbOut.c_str());
     return 1;
   }
-  if (!partsDir.empty()) {
-    mkdir(partsDir.c_str(), 0755);
-    for (int32_t p = 0; p < r.numParts; ++p) {
-      Mesh part;
-      std::vector<int32_t> map(r.mesh.numVertices(), -1);
-      for (size_t t = 0; t < r.mesh.numTriangles(); ++t) {
-        if (r.labels[t] != p) continue;
-        for (int k = 0; k < 3; ++k) {
-          const int32_t v = r.mesh.corner(t, k);
-          if (map[v] < 0) {
-            map[v] = static_cast<int32_t>(part.numVertices());
-            const Vec3 q = r.mesh.position(v);
-            part.positions.insert(part.positions.end(), q.begin(), q.end());
-          }
-          part.triangles.push_back(map[v]);
-        }
-      }
-      const std::string path = partsDir + "/torus_" + std::to_string(p) + ".obj";
-      if (!writeFile(path, writeObj(part)).ok()) {
-        std::fprintf(stderr, "toricut: cannot write %s\n", path.c_str());
-        return 1;
-      }
-    }
-  }
-  if (!quiet) {
-    std::printf("%s: %zu triangles, genus %d -> %d parts, certificate: %s\n", file.c_str(), mesh.numTriangles(),
-                r.genus, r.numParts, r.certificate.ok ? "verified" : "FAILED");
-    if (r.refinementLevels)
-      std::printf(
-          "refined where the seeds needed room (%d round(s)): %zu triangles; labels refer to the refined mesh\n",
-          r.refinementLevels, r.mesh.numTriangles());
-    if (r.smoothedBorders)
-      std::printf("%d border(s) straightened inside their faces: %zu triangles; labels refer to the refined mesh\n",
-                  r.smoothedBorders, r.mesh.numTriangles());
-    std::printf("%6s %9s %12s %6s %9s\n", "part", "faces", "area", "genus", "boundary");
-    for (const DecomposedPart& p : r.parts)
-      std::printf("%6d %9d %12.6g %6d %9d\n", p.label, p.faces, p.area, p.genus, p.boundaryLoops);
-    std::printf("cuts: %zu   tunnels: %zu   handles: %zu   other cycles: %zu\n", r.cuts.size(), r.tunnels.size(),
-                r.handles.size(), r.otherCycles.size());
-    std::printf("time (ms): pre %.1f  cycles %.1f  decomp %.1f  verify %.1f  total %.1f\n", r.timings.pre,
-                r.timings.cycles, r.timings.decomp, r.timings.verify, r.timings.total);
-  }
+  if (!args.partsDir.empty() && !writePartFiles(r, args.partsDir)) return 1;
+  if (!quiet) printSummary(file, mesh, r);
   return 0;
 }
 
