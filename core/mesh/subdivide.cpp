@@ -7,11 +7,20 @@
 
 namespace toricut {
 
-RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
-  RefinedMesh out;
-  out.mesh.positions = mesh.positions;
+namespace {
+
+// The undirected edges of a triangle list: per corner slot 3t+i its edge, per
+// edge its two ends (lo < hi, or lo == hi for a face that repeats a vertex)
+// and the faces on it; edges numbered in (lo, hi) order.
+struct EdgeList {
+  std::vector<int32_t> edgeOf;
+  std::vector<std::array<int32_t, 2>> ends;
+  std::vector<std::vector<int32_t>> facesOf;
+};
+
+EdgeList edgeList(const Mesh& mesh) {
   const size_t nt = mesh.numTriangles();
-  // Undirected edges: sort the 3F corner keys, number the unique edges.
+  // Sort the 3F corner keys, number the unique edges.
   struct Key {
     int32_t lo, hi;
     size_t slot;
@@ -26,22 +35,30 @@ RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
   std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
     return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.slot < y.slot;
   });
-  std::vector<int32_t> edgeOf(3 * nt), firstKey;  // per corner slot: its edge; per edge: its first key
+  EdgeList el;
+  el.edgeOf.resize(3 * nt);
   for (size_t i = 0; i < keys.size(); ++i) {
     if (i == 0 || keys[i].lo != keys[i - 1].lo || keys[i].hi != keys[i - 1].hi)
-      firstKey.push_back(static_cast<int32_t>(i));
-    edgeOf[keys[i].slot] = static_cast<int32_t>(firstKey.size() - 1);
+      el.ends.push_back({keys[i].lo, keys[i].hi});
+    el.edgeOf[keys[i].slot] = static_cast<int32_t>(el.ends.size() - 1);
   }
-  std::vector<std::vector<int32_t>> facesOf(firstKey.size());
+  el.facesOf.resize(el.ends.size());
   for (size_t i = 0; i < keys.size(); ++i)
-    facesOf[edgeOf[keys[i].slot]].push_back(static_cast<int32_t>(keys[i].slot / 3));
-  // Red triangles and their closure: two split edges make a triangle red.
-  std::vector<uint8_t> red(nt, 0), split(firstKey.size(), 0);
+    el.facesOf[el.edgeOf[keys[i].slot]].push_back(static_cast<int32_t>(keys[i].slot / 3));
+  return el;
+}
+
+// Red triangles and their closure: two split edges make a triangle red.
+// Returns per edge whether it is split; `red` per triangle.
+std::vector<uint8_t> closeRed(const EdgeList& el, size_t nt, const std::vector<uint8_t>& redIn,
+                              std::vector<uint8_t>& red) {
+  red.assign(nt, 0);
+  std::vector<uint8_t> split(el.ends.size(), 0);
   std::vector<int32_t> work;
   for (size_t t = 0; t < nt; ++t)
     if (t < redIn.size() && redIn[t]) work.push_back(static_cast<int32_t>(t));
   auto splitCount = [&](size_t t) {
-    return split[edgeOf[3 * t]] + split[edgeOf[3 * t + 1]] + split[edgeOf[3 * t + 2]];
+    return split[el.edgeOf[3 * t]] + split[el.edgeOf[3 * t + 1]] + split[el.edgeOf[3 * t + 2]];
   };
   while (!work.empty()) {
     const int32_t t = work.back();
@@ -49,41 +66,60 @@ RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
     if (red[t]) continue;
     red[t] = 1;
     for (int i = 0; i < 3; ++i) {
-      const int32_t e = edgeOf[3 * t + i];
+      const int32_t e = el.edgeOf[3 * t + i];
       if (split[e]) continue;
       split[e] = 1;
-      for (int32_t u : facesOf[e])
+      for (int32_t u : el.facesOf[e])
         if (!red[u] && splitCount(u) >= 2) work.push_back(u);
     }
   }
-  // Midpoints, in edge order.
+  return split;
+}
+
+// Midpoints of the split edges, in edge order, appended to out's positions;
+// per edge its midpoint vertex (-1: not split).
+std::vector<int32_t> appendMidpoints(const Mesh& mesh, const EdgeList& el, const std::vector<uint8_t>& split,
+                                     Mesh& out) {
   PositionSet taken;
-  taken.reserve(mesh.numVertices() + keys.size() / 2);
+  taken.reserve(mesh.numVertices() + 3 * mesh.numTriangles() / 2);
   for (size_t v = 0; v < mesh.numVertices(); ++v) taken.insert(mesh.position(static_cast<int32_t>(v)));
-  std::vector<int32_t> midpoint(firstKey.size(), -1);
+  std::vector<int32_t> midpoint(el.ends.size(), -1);
   int32_t next = static_cast<int32_t>(mesh.numVertices());
-  for (size_t e = 0; e < firstKey.size(); ++e) {
+  for (size_t e = 0; e < el.ends.size(); ++e) {
     if (!split[e]) continue;
-    const Key& k = keys[firstKey[e]];
-    if (k.lo == k.hi) {
+    const int32_t lo = el.ends[e][0], hi = el.ends[e][1];
+    if (lo == hi) {
       // A face that repeats a vertex has a zero-length edge a-a: its "midpoint"
       // is a itself, so its children repeat a vertex too and prepare() drops
       // them as it dropped their parent. (A new vertex there would turn each
       // such face into a pair of opposite faces: a two-sided sheet that the
       // input did not have.)
-      midpoint[e] = k.lo;
+      midpoint[e] = lo;
       continue;
     }
-    const Vec3 a = mesh.position(k.lo), b = mesh.position(k.hi);
+    const Vec3 a = mesh.position(lo), b = mesh.position(hi);
     Vec3 p = 0.5 * (a + b);
     // Slide a colliding midpoint to 1/2 + k/4096 of its edge (k = 1, -1, 2, -2, ...).
     for (int j = 1; !taken.insert(p) && j <= 4000; ++j) {
       const double s = 0.5 + (j % 2 ? 1 : -1) * ((j + 1) / 2) / 4096.0;
       p = a + s * (b - a);
     }
-    out.mesh.positions.insert(out.mesh.positions.end(), p.begin(), p.end());
+    out.positions.insert(out.positions.end(), p.begin(), p.end());
     midpoint[e] = next++;
   }
+  return midpoint;
+}
+
+}  // namespace
+
+RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
+  RefinedMesh out;
+  out.mesh.positions = mesh.positions;
+  const size_t nt = mesh.numTriangles();
+  const EdgeList el = edgeList(mesh);
+  std::vector<uint8_t> red;
+  const std::vector<uint8_t> split = closeRed(el, nt, redIn, red);
+  const std::vector<int32_t> midpoint = appendMidpoints(mesh, el, split, out.mesh);
   out.mesh.triangles.reserve(3 * nt);
   auto emit = [&](size_t t, std::initializer_list<int32_t> corners) {
     out.mesh.triangles.insert(out.mesh.triangles.end(), corners);
@@ -91,7 +127,7 @@ RefinedMesh refineLocally(const Mesh& mesh, const std::vector<uint8_t>& redIn) {
   };
   for (size_t t = 0; t < nt; ++t) {
     const int32_t c[3] = {mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)};
-    const int32_t m[3] = {midpoint[edgeOf[3 * t]], midpoint[edgeOf[3 * t + 1]], midpoint[edgeOf[3 * t + 2]]};
+    const int32_t m[3] = {midpoint[el.edgeOf[3 * t]], midpoint[el.edgeOf[3 * t + 1]], midpoint[el.edgeOf[3 * t + 2]]};
     if (red[t]) {
       ++out.red;
       emit(t, {c[0], m[0], m[2], m[0], c[1], m[1], m[2], m[1], c[2], m[0], m[1], m[2]});
