@@ -130,20 +130,30 @@ double orient2d(const Projected& a, const Projected& b, const Projected& c) {
   return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
 }
 
-// lk(A, B) = -(sum of crossing signs where A passes in front of B). Returns
-// false when the projection is degenerate (a vertex on a segment, a depth tie)
-// and another direction must be used.
-bool countCrossings(const ProjectedPolyline& A, const ProjectedPolyline& B, long long& result) {
-  result = 0;
-  if (A.p.size() < 2 || B.p.size() < 2) return true;
-  if (A.uhi < B.ulo || B.uhi < A.ulo || A.vhi < B.vlo || B.vhi < A.vlo) return true;  // no crossing at all
+// The signed crossings of two projected polylines (docs/algorithm.md §4.3 b, c).
+// A crossing whose two depths agree (a tie) is where the curves meet in space,
+// whatever the direction: they have no linking number then. Pulled apart one
+// way or the other, a tie changes the count by one, so the mean of the two ways
+// (the Gauss integral in exact arithmetic) is half the signed sum of every
+// other crossing, A's in front of B and B's in front of A alike.
+struct CrossingCount {
+  bool clean = true;      // no vertex on a segment: otherwise another direction must be used
+  long long linking = 0;  // -(signs of the crossings where A passes in front of B): lk(A, B) without ties
+  long long twice = 0;    // -(signs of every crossing but the ties): 2 lk, or twice the Gauss integral with ties
+  int ties = 0;
+};
+
+CrossingCount countCrossings(const ProjectedPolyline& A, const ProjectedPolyline& B) {
+  CrossingCount out;
+  if (A.p.size() < 2 || B.p.size() < 2) return out;
+  if (A.uhi < B.ulo || B.uhi < A.ulo || A.vhi < B.vlo || B.vhi < A.vlo) return out;  // no crossing at all
   const double scale = std::max(A.extent, B.extent);
   // Orientation values below this are treated as zero (degenerate): ~30x the
   // round-off bound of orient2d on centred coordinates. Plain double (not long
   // double) so native and WASM builds take the same decisions.
   const double tiny = 1e-14 * scale * scale;
   const double depthTiny = 1e-12 * scale;
-  long long sum = 0;
+  long long front = 0, all = 0;
   bool degenerate = false;
   auto test = [&](int32_t ia, int32_t ib) {
     const Projected &a0 = A.p[ia], &a1 = A.p[(ia + 1) % A.p.size()];
@@ -161,13 +171,13 @@ bool countCrossings(const ProjectedPolyline& A, const ProjectedPolyline& B, long
     const double depthA = a0.depth + s * (a1.depth - a0.depth);
     const double depthB = b0.depth + t * (b1.depth - b0.depth);
     if (std::fabs(depthA - depthB) <= depthTiny) {
-      degenerate = true;
+      ++out.ties;
       return;
     }
-    if (depthA < depthB) {
-      const double cr = (a1.u - a0.u) * (b1.v - b0.v) - (a1.v - a0.v) * (b1.u - b0.u);
-      sum += cr > 0 ? 1 : -1;
-    }
+    const double cr = (a1.u - a0.u) * (b1.v - b0.v) - (a1.v - a0.v) * (b1.u - b0.u);
+    const int sign = cr > 0 ? 1 : -1;  // as seen with A in front; B in front flips it
+    if (depthA < depthB) front += sign;
+    all += depthA < depthB ? sign : -sign;
   };
   // Only segments meeting the other curve's (u, v) box can take part in a test
   // that is not rejected by the v-interval check: the others are left out.
@@ -202,8 +212,29 @@ bool countCrossings(const ProjectedPolyline& A, const ProjectedPolyline& B, long
       activeB.push_back(s);
     }
   }
-  if (degenerate) return false;
-  result = -sum;
+  out.clean = !degenerate;
+  out.linking = -front;
+  out.twice = -all;
+  return out;
+}
+
+// The value two projections agree on: lk, or where the curves meet (ties in
+// both; they have no linking number) the mean of the two ways of pulling them
+// apart, rounded as std::round would, with an error of 0.5: a linking matrix
+// with such a pair is not to be trusted (docs/algorithm.md §4.4). False when
+// either projection is not clean or they disagree.
+bool agreedValue(const CrossingCount& c0, const CrossingCount& c1, long long& value, double& error) {
+  if (!c0.clean || !c1.clean) return false;
+  if (c0.ties == 0 && c1.ties == 0) {
+    if (c0.linking != c1.linking) return false;
+    value = c0.linking;
+    error = 0;
+    return true;
+  }
+  if (c0.ties == 0 || c1.ties == 0 || c0.twice != c1.twice) return false;
+  const long long t = c0.twice;
+  value = t >= 0 ? (t + 1) / 2 : -((1 - t) / 2);  // halves away from zero
+  error = 0.5;
   return true;
 }
 
@@ -277,9 +308,9 @@ bool crossingLinkingNumber(const Polyline& a, const Polyline& b, uint32_t seed, 
   const Vec3 center = boxCenter(ba);
   for (int attempt = 0; attempt < 16; ++attempt) {
     const Frame f = makeFrame(randomDirection(rng), center);
-    long long r = 0;
-    if (countCrossings(projectPolyline(a, f), projectPolyline(b, f), r)) {
-      result = r;
+    const CrossingCount c = countCrossings(projectPolyline(a, f), projectPolyline(b, f));
+    if (c.clean && c.ties == 0) {
+      result = c.linking;
       return true;
     }
   }
@@ -296,13 +327,14 @@ int64_t roundedLinkingNumber(const Polyline& a, const Polyline& b) {
     for (int c = 0; c < 3; ++c)
       both.lo[c] = std::min(both.lo[c], bb.lo[c]), both.hi[c] = std::max(both.hi[c], bb.hi[c]);
     std::mt19937 rng(20130721u);
-    long long x[2] = {0, 0};
-    bool clean = true;
-    for (int f = 0; f < 2 && clean; ++f) {
+    CrossingCount c[2];
+    for (int f = 0; f < 2 && (f == 0 || c[0].clean); ++f) {
       const Frame frame = makeFrame(randomDirection(rng), boxCenter(both));
-      clean = countCrossings(projectPolyline(a, frame), projectPolyline(b, frame), x[f]);
+      c[f] = countCrossings(projectPolyline(a, frame), projectPolyline(b, frame));
     }
-    if (clean && x[0] == x[1]) return x[0];
+    long long value = 0;
+    double error = 0;
+    if (agreedValue(c[0], c[1], value, error)) return value;
   }
   return static_cast<int64_t>(std::round(gaussSum(a, b)));
 }
@@ -522,11 +554,12 @@ std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<const PushOffs
     inBox[i] = boxOf(offs[i]->inward);
   }
   // Each pair: the crossing count in two fixed projections (each polyline is
-  // projected and sorted once per projection), accepted when both agree; else,
-  // and for tiny pairs, the exact Gauss sum, whose distance to an integer is the
-  // rounding diagnostic (with a fresh-direction crossing count when it is far).
-  // One projection's polylines are held at a time: the first one's counts wait
-  // in L for the second's.
+  // projected and sorted once per projection), accepted when both agree (where
+  // the curves meet, on the Gauss integral, which then counts as a rounding
+  // error of 0.5 when it is a half-integer); else, and for tiny pairs, the
+  // exact Gauss sum, whose distance to an integer is the rounding diagnostic
+  // (with a fresh-direction crossing count when it is far). One projection's
+  // polylines are held at a time: the first one's counts wait for the second's.
   constexpr size_t kDirectPairs = 256;
   enum : uint8_t { kSkip, kCrossings, kGauss };
   std::vector<uint8_t> route(k * k, kSkip);
@@ -544,6 +577,7 @@ std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<const PushOffs
   std::mt19937 rng(20130721u);
   const Frame frames[2] = {makeFrame(randomDirection(rng), boxCenter(all)),
                            makeFrame(randomDirection(rng), boxCenter(all))};
+  std::vector<CrossingCount> first(k * k);
   for (int f = 0; f < 2; ++f) {
     std::vector<ProjectedPolyline> projOut(k), projIn(k);
     for (size_t i = 0; i < k; ++i) {
@@ -553,9 +587,17 @@ std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<const PushOffs
     for (size_t i = 0; i < k; ++i)
       for (size_t j = 0; j < k; ++j) {
         if (route[i * k + j] != kCrossings) continue;
-        long long x = 0;
-        if (!countCrossings(projOut[i], projIn[j], x) || (f == 1 && x != L[i][j])) route[i * k + j] = kGauss;
-        else L[i][j] = static_cast<int32_t>(x);
+        const CrossingCount c = countCrossings(projOut[i], projIn[j]);
+        long long value = 0;
+        double error = 0;
+        if (f == 0 && c.clean) {
+          first[i * k + j] = c;
+        } else if (f == 0 || !agreedValue(first[i * k + j], c, value, error)) {
+          route[i * k + j] = kGauss;
+        } else {
+          L[i][j] = static_cast<int32_t>(value);
+          if (maxRoundingError) *maxRoundingError = std::max(*maxRoundingError, error);
+        }
       }
   }
   for (size_t i = 0; i < k; ++i)

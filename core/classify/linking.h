@@ -79,7 +79,9 @@ PushOffs pushOff(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>&
 // boxes prune far pairs. Pairs use the crossing count in two fixed projections
 // (must agree); tiny pairs (<= 256 segment pairs) and disagreements use the
 // Gauss sum. `maxRoundingError` receives the largest |lk - round(lk)| over the
-// Gauss sums (crossing counts are exact integers and contribute 0).
+// Gauss sums (crossing counts are exact integers and contribute 0), and 0.5
+// for a pair of curves that meet (no linking number; its entry is the mean of
+// the two ways of pulling them apart, rounded away from zero).
 // `unresolvedPushOffs` (optional) receives, per cycle, the number of vertices
 // whose push-off could not be validated (their row and column are suspect).
 std::vector<std::vector<int32_t>> linkingMatrix(const Mesh& mesh, const Halfedges& he, const std::vector<Vec3>& normals,

@@ -82,6 +82,44 @@ TEST(Linking, RoundedLinkingNumberMatchesTheRoundedGaussSum) {
   EXPECT_EQ(roundedLinkingNumber(hopfA(), far), 0);
 }
 
+// A square's rim in z = 0 and a square loop in the plane y = 0.5 whose bottom
+// side lies in z = dz: at dz = 0 it passes through the first rim at (1, 0.5, 0)
+// (no vertex there on either), and pulled up (dz > 0) or down (dz < 0) it is
+// unlinked or linked once.
+Polyline squareRim(int perSide, const std::function<Vec3(double, double)>& at) {
+  Polyline p;
+  const double corners[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < perSide; ++i) {
+      const double t = static_cast<double>(i) / perSide;
+      p.push_back(at(corners[side][0] + t * (corners[side + 1][0] - corners[side][0]),
+                     corners[side][1] + t * (corners[side + 1][1] - corners[side][1])));
+    }
+  return p;
+}
+
+TEST(LinkingMatrix, CurvesThatMeetCountAsTheMeanOfBothWaysApartAndAreNotTrusted) {
+  const Polyline rim = squareRim(17, [](double x, double y) { return Vec3{x, y, 0}; });
+  auto loop = [](double dz) { return squareRim(17, [dz](double x, double y) { return Vec3{0.5 + x, 0.5, dz + y}; }); };
+  const Polyline far = squareRim(17, [](double x, double y) { return Vec3{x + 10, y, 0}; });
+  auto entry = [&](const Polyline& b, double& error) {
+    std::vector<PushOffs> offs(2);
+    offs[0].outward = rim, offs[0].inward = far;  // only L[0][1] = lk(rim, b) is not 0
+    offs[1].outward = far, offs[1].inward = b;
+    return linkingMatrix(offs, &error)[0][1];
+  };
+  double up = 1, down = 1, meet = 0;
+  const int32_t unlinked = entry(loop(0.01), up), linked = entry(loop(-0.01), down);
+  EXPECT_EQ(unlinked, 0);
+  EXPECT_EQ(std::abs(linked), 1);
+  EXPECT_EQ(up, 0.0);
+  EXPECT_EQ(down, 0.0);
+  // Meeting: the mean of 0 and +-1, rounded away from zero, flagged as 0.5.
+  EXPECT_EQ(entry(loop(0.0), meet), linked);
+  EXPECT_EQ(meet, 0.5);
+  EXPECT_EQ(roundedLinkingNumber(rim, loop(0.0)), linked);
+}
+
 TEST(Linking, SegmentPairFormulaMatchesRiemannSumOfTheGaussIntegral) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> coord(-1.0, 1.0);
