@@ -482,24 +482,28 @@ PushOffs pushOffImpl(const Mesh& mesh, const Halfedges& he, const std::vector<Ve
   for (size_t k = 0; k < n; ++k) place(k);
   if (!index) return out;
   // Validation and repair (docs/algorithm.md §4.2, steps 2-3): halve eps where
-  // a rung or an adjacent segment of c+ / c- meets the surface.
-  std::vector<uint8_t> bad(n, 0);
+  // a rung or an adjacent segment of c+ / c- meets the surface. A round tests
+  // again only what moved: the rungs of the vertices halved, the segments at them.
+  std::vector<uint8_t> rungHits(n, 0), segmentHits(n, 0), moved(n, 1);
   for (int round = 0; round <= 6; ++round) {
-    std::fill(bad.begin(), bad.end(), 0);
+    for (size_t k = 0; k < n; ++k) {
+      const size_t next = (k + 1) % n;
+      if (moved[k])
+        rungHits[k] = index->segmentHits(base[k], out.outward[k], cycle[k]) ||
+                      index->segmentHits(base[k], out.inward[k], cycle[k]);
+      if (n >= 2 && (moved[k] || moved[next]))
+        segmentHits[k] = index->segmentHits(out.outward[k], out.outward[next]) ||
+                         index->segmentHits(out.inward[k], out.inward[next]);
+    }
     int count = 0;
     for (size_t k = 0; k < n; ++k) {
-      if (index->segmentHits(base[k], out.outward[k], cycle[k]) || index->segmentHits(base[k], out.inward[k], cycle[k]))
-        bad[k] = 1;
-      if (n < 2) continue;
-      const size_t next = (k + 1) % n;
-      if (index->segmentHits(out.outward[k], out.outward[next]) || index->segmentHits(out.inward[k], out.inward[next]))
-        bad[k] = bad[next] = 1;
+      moved[k] = rungHits[k] || (n >= 2 && (segmentHits[k] || segmentHits[(k + n - 1) % n]));
+      count += moved[k];
     }
-    for (uint8_t b : bad) count += b;
     out.unresolved = count;
     if (count == 0 || round == 6) break;
     for (size_t k = 0; k < n; ++k)
-      if (bad[k]) eps[k] *= 0.5, place(k);
+      if (moved[k]) eps[k] *= 0.5, place(k);
   }
   return out;
 }
