@@ -30,18 +30,27 @@ ShortestLoopFinder::ShortestLoopFinder(const Mesh& mesh, const Halfedges& he, co
 Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>& allowed, const Gf2Span& span,
                                   const Bits& target, double maxLength,
                                   const std::function<bool(int32_t)>* edgeAllowed) {
-  return search(r, allowed, span, target, maxLength, edgeAllowed);
+  if (!edgeAllowed) return search(r, allowed, kAnyEdge, span, target, maxLength);
+  return search(r, allowed, *edgeAllowed, span, target, maxLength);
 }
 
 Cycle ShortestLoopFinder::through(int32_t r, const std::vector<uint8_t>& allowed, const Gf2Span& span,
                                   const Bits& target, double maxLength) {
   return search(
-      r, [&](int32_t v) { return allowed[v] != 0; }, span, target, maxLength, nullptr);
+      r, [&](int32_t v) { return allowed[v] != 0; }, kAnyEdge, span, target, maxLength);
 }
 
-template <class Allowed>
-Cycle ShortestLoopFinder::search(int32_t r, const Allowed& allowed, const Gf2Span& span, const Bits& target,
-                                 double maxLength, const std::function<bool(int32_t)>* edgeAllowed) {
+Cycle ShortestLoopFinder::through(int32_t r, const std::vector<uint8_t>& allowed,
+                                  const std::vector<uint8_t>& edgeAllowed, const Gf2Span& span, const Bits& target,
+                                  double maxLength) {
+  return search(
+      r, [&](int32_t v) { return allowed[v] != 0; }, [&](int32_t e) { return edgeAllowed[e] != 0; }, span, target,
+      maxLength);
+}
+
+template <class Allowed, class EdgeAllowed>
+Cycle ShortestLoopFinder::search(int32_t r, const Allowed& allowed, const EdgeAllowed& edgeAllowed, const Gf2Span& span,
+                                 const Bits& target, double maxLength) {
   if (r < 0 || r >= static_cast<int32_t>(mesh_.numVertices()) || !allowed(r)) return {};
   const uint32_t s = ++stamp_;
   using Item = std::pair<double, int32_t>;
@@ -147,7 +156,7 @@ Cycle ShortestLoopFinder::search(int32_t r, const Allowed& allowed, const Gf2Spa
     }
     forEachOutgoing(he_, v, [&](int32_t h) {
       const int32_t u = headVertex(mesh_, h);
-      if (edgeAllowed && !(*edgeAllowed)(he_.edge[h])) {
+      if (!edgeAllowed(he_.edge[h])) {
       } else if (state_[u].settled != s) {
         if (allowed(u)) relax(u, d + edgeLength_[he_.edge[h]], h);
       } else if (v <= u) {
@@ -156,7 +165,7 @@ Cycle ShortestLoopFinder::search(int32_t r, const Allowed& allowed, const Gf2Spa
       // The incoming halfedge of the same face, from a settled smaller end.
       const int32_t g = prevHalfedge(h);
       const int32_t w = tailVertex(mesh_, g);
-      if (w < v && state_[w].settled == s && (!edgeAllowed || (*edgeAllowed)(he_.edge[g]))) addClosing(g);
+      if (w < v && state_[w].settled == s && edgeAllowed(he_.edge[g])) addClosing(g);
     });
   }
   if (drain(std::numeric_limits<double>::infinity(), c)) return c;
@@ -179,7 +188,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::vector<uint8_t>& al
   const size_t tries = std::min<size_t>(4, allowedOnC.size());
   for (size_t t = 0; t < tries; ++t) {
     const int32_t root = allowedOnC[t * allowedOnC.size() / tries];
-    Cycle next = search(root, allowed, span, target, bestLength * (1 + 1e-9), nullptr);
+    Cycle next = search(root, allowed, kAnyEdge, span, target, bestLength * (1 + 1e-9));
     if (next.empty()) continue;
     const double nextLength = cycleLength(mesh_, next);
     if (found && !(nextLength < bestLength)) continue;
@@ -205,7 +214,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::vector<uint8_t>& al
       walked += norm(mesh_.position(best[n]) - mesh_.position(best[k]));
       k = n;
     } while (walked < 0.5 * bestLength && k != at);
-    Cycle next = search(best[k], allowed, span, target, bestLength * (1 + 1e-9), nullptr);
+    Cycle next = search(best[k], allowed, kAnyEdge, span, target, bestLength * (1 + 1e-9));
     if (next.empty()) break;
     const double nextLength = cycleLength(mesh_, next);
     if (!(nextLength < bestLength * (1 - 1e-9))) break;

@@ -31,6 +31,9 @@ class ShortestLoopFinder {
   // The same over the vertices v with allowed[v] != 0 (no call per vertex reached).
   Cycle through(int32_t r, const std::vector<uint8_t>& allowed, const Gf2Span& span, const Bits& target,
                 double maxLength);
+  // The same over the edges e with edgeAllowed[e] != 0 too.
+  Cycle through(int32_t r, const std::vector<uint8_t>& allowed, const std::vector<uint8_t>& edgeAllowed,
+                const Gf2Span& span, const Bits& target, double maxLength);
 
   // Starting from loop c: the shortest loop in c's class + span through one of
   // its allowed vertices (allowed[v] != 0), then through the far side of each
@@ -39,9 +42,10 @@ class ShortestLoopFinder {
   Cycle shorten(const Cycle& c, const std::vector<uint8_t>& allowed, const Gf2Span& span, int rounds = 3);
 
  private:
-  template <class Allowed>
-  Cycle search(int32_t r, const Allowed& allowed, const Gf2Span& span, const Bits& target, double maxLength,
-               const std::function<bool(int32_t)>* edgeAllowed);
+  template <class Allowed, class EdgeAllowed>
+  Cycle search(int32_t r, const Allowed& allowed, const EdgeAllowed& edgeAllowed, const Gf2Span& span,
+               const Bits& target, double maxLength);
+  static bool kAnyEdge(int32_t) { return true; }
 
   const Mesh& mesh_;
   const Halfedges& he_;

@@ -127,8 +127,9 @@ void SeedBuilder::refreshRoot(LoopSearch& ls, int32_t s) {
   } else {
     const double any = std::numeric_limits<double>::infinity();
     const std::vector<uint8_t>* mask = modeMask(ls);
+    if (!mask) refreshRestMasks();
     ls.loop[s] = mask ? loops_.through(r, *mask, everything_, zero_, any)
-                      : loops_.through(r, ls.allowed, everything_, zero_, any, &ls.restEdge);
+                      : loops_.through(r, restVertex_, restEdge_, everything_, zero_, any);
     ls.loopAt[r] = ls.loop[s];
     ls.loopAtEpoch[r] = epoch;
   }
@@ -298,13 +299,12 @@ Status SeedBuilder::placeLoopSeeds() {
   ls.want = std::max<size_t>(64, static_cast<size_t>(in_.samplesPerGenus) * (g - out_.count()));
   ls.allowed = [&](int32_t v) {
     if (const std::vector<uint8_t>* mask = modeMask(ls)) return (*mask)[v] != 0;
-    bool ok = !forbiddenNear_[v], some = false;
-    forEachOutgoing(he_, v, [&](int32_t h) { some = some || owner_[faceOf(h)] < 0; });
-    return ok && some;
+    refreshRestMasks();
+    return restVertex_[v] != 0;
   };
   ls.restEdge = [&](int32_t e) {
-    const int32_t h = he_.edgeHalfedge[e];
-    return owner_[faceOf(h)] < 0 && he_.twin[h] >= 0 && owner_[faceOf(he_.twin[h])] < 0;
+    refreshRestMasks();
+    return restEdge_[e] != 0;
   };
   ls.loopAt.assign(nv, {});
   ls.loopAtEpoch.assign(nv, -1);

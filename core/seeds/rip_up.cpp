@@ -44,6 +44,7 @@ bool SeedBuilder::ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& lo
   restChanged();
   // Every vertex flag again, from the seeds' faces and the loops kept.
   auto reblock = [&](bool all) {
+    ++loopsVersion_;
     forbidden_ = baseForbidden_;
     forbiddenNear_ = baseForbiddenNear_;
     for (int32_t k = 0; k < out_.count(); ++k)

@@ -64,6 +64,7 @@ class SeedBuilder {
   void takeLoop(const Cycle& loop);
   void block(const std::vector<int32_t>& seed);
   std::vector<int32_t> seedsTouching(const std::vector<int32_t>& seed) const;
+  void refreshRestMasks();
   bool ripUpFor(const std::vector<int32_t>& squeezed, const Cycle& loop);
   void placeTerminalSeeds();
   // No vertex of the seed is on another seed or on an input boundary: the rest
@@ -121,8 +122,14 @@ class SeedBuilder {
   std::vector<uint8_t> allowed_;        // per vertex: not forbidden, and no face of its star is in a seed
   std::vector<uint8_t> apart_;          // per vertex: it and its ring unblocked (its star keeps off every seed)
   std::vector<uint8_t> forbiddenNear_;  // per vertex: forbidden or next to a forbidden vertex
-  std::vector<uint8_t> side_;           // per face, scratch: 1 left of the loop, 2 right, 3 both
-  std::vector<uint8_t> inSet_;          // per face, scratch
+  uint64_t loopsVersion_ = 0;           // bumped whenever loops are taken (forbidden_ / forbiddenNear_ change)
+  // What a loop may use in mode 2 of the loop search (docs/algorithm.md §6.2): the
+  // vertices not forbidden nor next to one with a face in the rest, and the edges
+  // with the rest on both sides; remade when the rest or the loops have changed.
+  std::vector<uint8_t> restVertex_, restEdge_;
+  std::pair<uint64_t, uint64_t> restMasksAt_{~0ull, ~0ull};  // (restVersion_, loopsVersion_) they were made at
+  std::vector<uint8_t> side_;                                // per face, scratch: 1 left of the loop, 2 right, 3 both
+  std::vector<uint8_t> inSet_;                               // per face, scratch
   // While the terminal seeds are placed: per face / vertex, the terminal whose
   // band holds it (-1 none, -2 several vertices' owners), and the terminal routed now.
   std::vector<int32_t> reservedBy_, reservedV_;

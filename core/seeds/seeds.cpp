@@ -172,9 +172,29 @@ void SeedBuilder::place(int32_t k, const std::vector<int32_t>& seed) {
   block(seed);
 }
 
+void SeedBuilder::refreshRestMasks() {
+  if (restMasksAt_ == std::make_pair(restVersion_, loopsVersion_)) return;
+  restMasksAt_ = {restVersion_, loopsVersion_};
+  const int32_t nv = static_cast<int32_t>(mesh_.numVertices());
+  restVertex_.assign(nv, 0);
+  for (int32_t v = 0; v < nv; ++v) {
+    if (forbiddenNear_[v]) continue;
+    forEachOutgoing(he_, v, [&](int32_t h) {
+      if (owner_[faceOf(h)] < 0) restVertex_[v] = 1;
+    });
+  }
+  const int32_t ne = static_cast<int32_t>(he_.edgeHalfedge.size());
+  restEdge_.assign(ne, 0);
+  for (int32_t e = 0; e < ne; ++e) {
+    const int32_t h = he_.edgeHalfedge[e];
+    restEdge_[e] = owner_[faceOf(h)] < 0 && he_.twin[h] >= 0 && owner_[faceOf(he_.twin[h])] < 0;
+  }
+}
+
 // A seed's loop passes these vertices: no later loop passes them (a rip-up
 // frees faces round them) nor another copy of the same input vertex.
 void SeedBuilder::takeLoop(const Cycle& loop) {
+  ++loopsVersion_;
   for (int32_t v : loop) {
     forbidden_[v] = forbiddenNear_[v] = 1;
     allowed_[v] = apart_[v] = 0;
