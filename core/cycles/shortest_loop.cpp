@@ -30,14 +30,14 @@ ShortestLoopFinder::ShortestLoopFinder(const Mesh& mesh, const Halfedges& he, co
 Cycle ShortestLoopFinder::through(int32_t r, const std::function<bool(int32_t)>& allowed, const Gf2Span& span,
                                   const Bits& target, double maxLength,
                                   const std::function<bool(int32_t)>* edgeAllowed) {
-  if (!edgeAllowed) return search(r, allowed, kAnyEdge, span, target, maxLength);
+  if (!edgeAllowed) return search(r, allowed, anyEdge, span, target, maxLength);
   return search(r, allowed, *edgeAllowed, span, target, maxLength);
 }
 
 Cycle ShortestLoopFinder::through(int32_t r, const std::vector<uint8_t>& allowed, const Gf2Span& span,
                                   const Bits& target, double maxLength) {
   return search(
-      r, [&](int32_t v) { return allowed[v] != 0; }, kAnyEdge, span, target, maxLength);
+      r, [&](int32_t v) { return allowed[v] != 0; }, anyEdge, span, target, maxLength);
 }
 
 Cycle ShortestLoopFinder::through(int32_t r, const std::vector<uint8_t>& allowed,
@@ -188,7 +188,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::vector<uint8_t>& al
   const size_t tries = std::min<size_t>(4, allowedOnC.size());
   for (size_t t = 0; t < tries; ++t) {
     const int32_t root = allowedOnC[t * allowedOnC.size() / tries];
-    Cycle next = search(root, allowed, kAnyEdge, span, target, bestLength * (1 + 1e-9));
+    Cycle next = search(root, allowed, anyEdge, span, target, bestLength * (1 + 1e-9));
     if (next.empty()) continue;
     const double nextLength = cycleLength(mesh_, next);
     if (found && !(nextLength < bestLength)) continue;
@@ -214,7 +214,7 @@ Cycle ShortestLoopFinder::shorten(const Cycle& c, const std::vector<uint8_t>& al
       walked += norm(mesh_.position(best[n]) - mesh_.position(best[k]));
       k = n;
     } while (walked < 0.5 * bestLength && k != at);
-    Cycle next = search(best[k], allowed, kAnyEdge, span, target, bestLength * (1 + 1e-9));
+    Cycle next = search(best[k], allowed, anyEdge, span, target, bestLength * (1 + 1e-9));
     if (next.empty()) break;
     const double nextLength = cycleLength(mesh_, next);
     if (!(nextLength < bestLength * (1 - 1e-9))) break;

@@ -45,7 +45,7 @@ class ShortestLoopFinder {
   template <class Allowed, class EdgeAllowed>
   Cycle search(int32_t r, const Allowed& allowed, const EdgeAllowed& edgeAllowed, const Gf2Span& span,
                const Bits& target, double maxLength);
-  static bool kAnyEdge(int32_t) { return true; }
+  static bool anyEdge(int32_t) { return true; }
 
   const Mesh& mesh_;
   const Halfedges& he_;
