@@ -484,7 +484,7 @@ PushOffs pushOffImpl(const Mesh& mesh, const Halfedges& he, const std::vector<Ve
   // Validation and repair (docs/algorithm.md §4.2, steps 2-3): halve eps where
   // a rung or an adjacent segment of c+ / c- meets the surface. A round tests
   // again only what moved: the rungs of the vertices halved, the segments at them.
-  std::vector<uint8_t> rungHits(n, 0), segmentHits(n, 0), moved(n, 1);
+  std::vector<uint8_t> rungHits(n, 0), sideHits(n, 0), moved(n, 1);
   for (int round = 0; round <= 6; ++round) {
     for (size_t k = 0; k < n; ++k) {
       const size_t next = (k + 1) % n;
@@ -492,12 +492,12 @@ PushOffs pushOffImpl(const Mesh& mesh, const Halfedges& he, const std::vector<Ve
         rungHits[k] = index->segmentHits(base[k], out.outward[k], cycle[k]) ||
                       index->segmentHits(base[k], out.inward[k], cycle[k]);
       if (n >= 2 && (moved[k] || moved[next]))
-        segmentHits[k] = index->segmentHits(out.outward[k], out.outward[next]) ||
-                         index->segmentHits(out.inward[k], out.inward[next]);
+        sideHits[k] = index->segmentHits(out.outward[k], out.outward[next]) ||
+                      index->segmentHits(out.inward[k], out.inward[next]);
     }
     int count = 0;
     for (size_t k = 0; k < n; ++k) {
-      moved[k] = rungHits[k] || (n >= 2 && (segmentHits[k] || segmentHits[(k + n - 1) % n]));
+      moved[k] = rungHits[k] || (n >= 2 && (sideHits[k] || sideHits[(k + n - 1) % n]));
       count += moved[k];
     }
     out.unresolved = count;
@@ -559,8 +559,8 @@ std::vector<std::vector<int32_t>> linkingMatrix(const std::vector<const PushOffs
   }
   // Each pair: the crossing count in two fixed projections (each polyline is
   // projected and sorted once per projection), accepted when both agree (where
-  // the curves meet, on the Gauss integral, which then counts as a rounding
-  // error of 0.5 when it is a half-integer); else, and for tiny pairs, the
+  // the curves meet, on the mean of the two ways of pulling them apart, which
+  // counts as a rounding error of 0.5); else, and for tiny pairs, the
   // exact Gauss sum, whose distance to an integer is the rounding diagnostic
   // (with a fresh-direction crossing count when it is far). One projection's
   // polylines are held at a time: the first one's counts wait for the second's.
